@@ -1,0 +1,175 @@
+import { ShaderCompileError } from '../shaderlib/assemble.ts';
+import { ProgramCache } from './program.ts';
+
+/** What a view draws. The view owns the context; the scene owns its GL objects. */
+export interface ViewScene {
+  /** create GL objects (again, after a lost context was restored) */
+  create(gl: WebGL2RenderingContext, programs: ProgramCache): void;
+  /** draw one frame at this drawing-buffer size */
+  render(gl: WebGL2RenderingContext, width: number, height: number): void;
+  /** delete GL objects (not the programs: the view's cache owns those) */
+  dispose(): void;
+}
+
+export interface ViewEvents {
+  /** a user-facing message for the notice area; null clears this view's message */
+  notify(message: string | null): void;
+  /** the view needs a new frame (context restored, size changed) */
+  invalidate(): void;
+}
+
+export interface Pixels {
+  width: number;
+  height: number;
+  /** RGBA, rows top to bottom */
+  data: Uint8Array;
+}
+
+/**
+ * One WebGL2 canvas, `<canvas data-view="name">`, drawn on demand. Without WebGL2 it shows one
+ * plain sentence instead; a shader error is shown in the view, and the rest of the panel works.
+ */
+export class GLView {
+  readonly element: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly gl: WebGL2RenderingContext | null;
+  private programs: ProgramCache | null = null;
+  private scene: ViewScene | null = null;
+  private message: HTMLElement;
+  private created = false;
+  private lost = false;
+  private failed = false;
+  private lastSize = '';
+  private resizeObserver: ResizeObserver | null = null;
+  private disposed = false;
+
+  constructor(
+    parent: HTMLElement,
+    readonly name: string,
+    readonly label: string,
+    private readonly events: ViewEvents,
+  ) {
+    this.element = document.createElement('figure');
+    this.element.className = 'view';
+    this.canvas = document.createElement('canvas');
+    this.canvas.dataset.view = name;
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', label);
+    this.message = document.createElement('p');
+    this.message.className = 'view-message';
+    this.message.hidden = true;
+    this.element.append(this.canvas, this.message);
+    parent.append(this.element);
+    this.gl = this.canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false, powerPreference: 'default' });
+    if (!this.gl) {
+      this.showMessage(`This browser cannot draw the ${label}: it has no WebGL2. The diagrams and plots still work.`);
+      this.canvas.hidden = true;
+      return;
+    }
+    this.programs = new ProgramCache(this.gl);
+    this.canvas.addEventListener('webglcontextlost', this.onLost);
+    this.canvas.addEventListener('webglcontextrestored', this.onRestored);
+    this.resizeObserver = new ResizeObserver(() => {
+      if (this.sizeKey() !== this.lastSize) this.events.invalidate();
+    });
+    this.resizeObserver.observe(this.canvas);
+  }
+
+  get available(): boolean {
+    return !!this.gl && !this.lost && !this.failed;
+  }
+
+  get programCache(): ProgramCache | null {
+    return this.programs;
+  }
+
+  setScene(scene: ViewScene): void {
+    this.scene = scene;
+    this.created = false;
+  }
+
+  private showMessage(text: string | null): void {
+    this.message.textContent = text ?? '';
+    this.message.hidden = text === null;
+    this.events.notify(text);
+  }
+
+  private onLost = (e: Event): void => {
+    e.preventDefault(); // allow restoration
+    this.lost = true;
+    this.created = false;
+    this.showMessage(`The graphics context of the ${this.label} was lost (the GPU was reset or is busy). The lab will redraw it when the browser gives it back.`);
+  };
+
+  private onRestored = (): void => {
+    this.lost = false;
+    this.programs?.restore();
+    this.showMessage(null);
+    this.events.invalidate();
+  };
+
+  private sizeKey(): string {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    return `${w}x${h}`;
+  }
+
+  /** Draw one frame now. Returns false when nothing could be drawn. */
+  draw(): boolean {
+    const gl = this.gl;
+    if (!gl || this.lost || this.disposed || !this.scene || this.failed) return false;
+    if (gl.isContextLost()) return false;
+    const key = this.sizeKey();
+    const [w, h] = key.split('x').map(Number) as [number, number];
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    this.lastSize = key;
+    try {
+      if (!this.created) {
+        this.scene.dispose();
+        this.scene.create(gl, this.programs!);
+        this.created = true;
+      }
+      gl.viewport(0, 0, w, h);
+      this.scene.render(gl, w, h);
+      return true;
+    } catch (e) {
+      if (e instanceof ShaderCompileError) {
+        this.failed = true;
+        this.showMessage(`The ${this.label} could not be drawn: its shader did not compile. ${e.message}`);
+        this.message.classList.add('view-error');
+        console.warn(e.message);
+        return false;
+      }
+      throw e;
+    }
+  }
+
+  /** Draw and read the frame back (rows top to bottom). */
+  readPixels(): Pixels | null {
+    const gl = this.gl;
+    if (!gl || !this.draw()) return null;
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const raw = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    const data = new Uint8Array(w * h * 4);
+    for (let y = 0; y < h; y++) data.set(raw.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+    return { width: w, height: h, data };
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.resizeObserver?.disconnect();
+    this.scene?.dispose();
+    this.programs?.dispose();
+    this.canvas.removeEventListener('webglcontextlost', this.onLost);
+    this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
+    // release the context now rather than at garbage collection: browsers keep only ~16
+    this.gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    this.element.remove();
+  }
+}

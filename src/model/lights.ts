@@ -1,0 +1,33 @@
+import { clamp } from './vec.ts';
+
+/**
+ * Distance attenuation of a point or spot light, slide 77: 1 / (a r² + b r + c),
+ * with r the distance from the light to the shaded point in scene units.
+ * OpenGL's names: k_q = a, k_l = b, k_c = c. Coefficients are ≥ 0 and not all zero (checked at
+ * input). A denominator that reaches 0 (all zero, or r = 0 with c = 0) has no finite value; the
+ * renderer then uses no attenuation (factor 1), and the panel says so.
+ */
+export function attenuation(r: number, a: number, b: number, c: number): number {
+  const d = a * r * r + b * r + c;
+  if (!(d > 0) || !Number.isFinite(d)) return d === Infinity ? 0 : 1;
+  return 1 / d;
+}
+
+/**
+ * Spot light factor (slide 41, OpenGL's GL_SPOT_CUTOFF and GL_SPOT_EXPONENT):
+ * (cos α)^e inside the cone, 0 outside, with α the angle between the spot axis and the
+ * direction from the light to the point.
+ *
+ * @param cosAngle cos α
+ * @param cutoffDeg cone half-angle in degrees, 0..90; 180 means no cone (a point light)
+ * @param exponent e, 0..128; 0 gives uniform light inside the cone
+ */
+export function spotFactor(cosAngle: number, cutoffDeg: number, exponent: number): number {
+  if (cutoffDeg >= 180) return 1;
+  const c = clamp(cosAngle, -1, 1);
+  const cosCut = cutoffDeg >= 90 ? 0 : Math.cos((cutoffDeg * Math.PI) / 180);
+  if (c < cosCut) return 0;
+  if (exponent === 0) return 1;
+  if (c <= 0) return 0;
+  return Math.exp(exponent * Math.log(c));
+}

@@ -1,0 +1,109 @@
+import { cosDeg } from '../../model/lambert.ts';
+import { svg, h } from '../../ui/dom.ts';
+
+const W = 380, H = 300;
+const O = { x: W / 2, y: 210 }; // where the beam's axis meets the surface
+const BEAM = 60; // beam width in diagram units (the "w" of the labels)
+const REACH = 170; // how far up the beam the light sits
+
+/**
+ * The cross-section of slide 55, drawn to scale: a parallel beam of fixed width w arriving at
+ * angle θ from the normal covers w / cos θ of the surface, so each unit of area receives
+ * cos θ of the energy. The light handle can be dragged, or moved with the arrow keys.
+ */
+export class BeamDiagram {
+  readonly element: HTMLElement;
+  private beam: SVGPolygonElement;
+  private footprint: SVGLineElement;
+  private footLabel: SVGTextElement;
+  private handle: SVGGElement;
+  private handleDot: SVGCircleElement;
+  private axis: SVGLineElement;
+  private caption: HTMLElement;
+  private theta = 0;
+
+  constructor(private readonly onTheta: (thetaDeg: number) => void) {
+    const s = svg('svg', { 'data-plot': 'beam', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'img', 'aria-label': 'Cross-section: a beam of light meeting the surface' });
+    const clipId = `above-${Math.random().toString(36).slice(2, 8)}`;
+    s.append(svg('defs', {}, svg('clipPath', { id: clipId }, svg('rect', { x: 0, y: 0, width: W, height: O.y }))));
+    this.beam = svg('polygon', { fill: '#ffcf66', 'fill-opacity': 0.55, stroke: '#b35900', 'stroke-width': 1, 'clip-path': `url(#${clipId})` });
+    this.axis = svg('line', { stroke: '#b35900', 'stroke-dasharray': '5 4', 'clip-path': `url(#${clipId})` });
+    const surface = svg('g', {}, svg('rect', { x: 20, y: O.y, width: W - 40, height: 14, fill: '#d9d4c7' }), svg('line', { x1: 20, x2: W - 20, y1: O.y, y2: O.y, stroke: '#555', 'stroke-width': 2 }));
+    this.footprint = svg('line', { y1: O.y, y2: O.y, stroke: '#c0392b', 'stroke-width': 6, 'stroke-linecap': 'butt' });
+    this.footLabel = svg('text', { y: O.y + 32, 'text-anchor': 'middle' });
+    const normal = svg('g', {}, svg('line', { x1: O.x, y1: O.y, x2: O.x, y2: O.y - 120, stroke: '#1b7f3b', 'stroke-width': 3 }), svg('polygon', { points: `${O.x - 6},${O.y - 112} ${O.x + 6},${O.y - 112} ${O.x},${O.y - 126}`, fill: '#1b7f3b' }), svg('text', { x: O.x + 8, y: O.y - 118, fill: '#1b7f3b' }, 'n'));
+    this.handleDot = svg('circle', { r: 12, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2 });
+    this.handle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Light direction θ (drag, or use the arrow keys; Shift for fine steps)', 'aria-valuemin': -180, 'aria-valuemax': 180 }, this.handleDot, svg('text', { 'text-anchor': 'middle', dy: -16 }, 'light'));
+    s.append(this.beam, this.axis, surface, this.footprint, this.footLabel, normal, this.handle);
+    this.caption = h('figcaption');
+    this.element = h('figure', { class: 'diagram' }, s, this.caption);
+
+    let dragging = false;
+    const angleAt = (e: PointerEvent): number => {
+      const r = s.getBoundingClientRect();
+      const x = ((e.clientX - r.left) / r.width) * W - O.x;
+      const y = O.y - ((e.clientY - r.top) / r.height) * H;
+      return Math.round((Math.atan2(x, y) * 180) / Math.PI * 2) / 2; // half-degree steps
+    };
+    this.handle.addEventListener('pointerdown', (e) => {
+      dragging = true;
+      this.handle.setPointerCapture(e.pointerId);
+      e.preventDefault();
+    });
+    this.handle.addEventListener('pointermove', (e) => {
+      if (dragging) this.onTheta(angleAt(e));
+    });
+    const end = (): void => {
+      dragging = false;
+    };
+    this.handle.addEventListener('pointerup', end);
+    this.handle.addEventListener('pointercancel', end);
+    this.handle.addEventListener('keydown', (e) => {
+      const step = e.shiftKey ? 0.5 : 5;
+      let t = this.theta;
+      if (e.key === 'ArrowLeft' || e.key === 'ArrowDown') t -= step;
+      else if (e.key === 'ArrowRight' || e.key === 'ArrowUp') t += step;
+      else if (e.key === 'Home') t = 0;
+      else return;
+      e.preventDefault();
+      this.onTheta(Math.max(-180, Math.min(180, t)));
+    });
+  }
+
+  update(thetaDeg: number): void {
+    this.theta = thetaDeg;
+    const sin = cosDeg(90 - thetaDeg), cos = cosDeg(thetaDeg);
+    const lx = sin, ly = cos; // toward the light, y up
+    const px = cos, py = -sin; // across the beam
+    const toSvg = (x: number, y: number): string => `${(O.x + x).toFixed(2)},${(O.y - y).toFixed(2)}`;
+    const far = 400;
+    const half = BEAM / 2;
+    this.beam.setAttribute('points', [toSvg(far * lx + half * px, far * ly + half * py), toSvg(far * lx - half * px, far * ly - half * py), toSvg(-far * lx - half * px, -far * ly - half * py), toSvg(-far * lx + half * px, -far * ly + half * py)].join(' '));
+    this.axis.setAttribute('x1', String(O.x));
+    this.axis.setAttribute('y1', String(O.y));
+    this.axis.setAttribute('x2', (O.x + far * lx).toFixed(2));
+    this.axis.setAttribute('y2', (O.y - far * ly).toFixed(2));
+    const hx = O.x + REACH * lx, hy = O.y - REACH * ly;
+    this.handleDot.setAttribute('cx', hx.toFixed(2));
+    this.handleDot.setAttribute('cy', hy.toFixed(2));
+    this.handle.querySelector('text')!.setAttribute('x', hx.toFixed(2));
+    this.handle.querySelector('text')!.setAttribute('y', hy.toFixed(2));
+    this.handle.setAttribute('aria-valuenow', String(thetaDeg));
+    this.handle.setAttribute('aria-valuetext', `${thetaDeg} degrees from the normal`);
+    const maxHalf = W / 2 - 20;
+    if (cos > 0) {
+      const foot = Math.min(maxHalf, half / cos);
+      this.footprint.setAttribute('x1', (O.x - foot).toFixed(2));
+      this.footprint.setAttribute('x2', (O.x + foot).toFixed(2));
+      this.footprint.setAttribute('visibility', 'visible');
+      this.footLabel.setAttribute('x', String(O.x));
+      this.footLabel.textContent = half / cos > maxHalf ? 'footprint w / cos θ → ∞ at grazing light' : 'footprint = w / cos θ';
+      this.caption.textContent = `The beam (width w) covers w / cos θ of the surface, so each unit of area receives cos θ of the energy: E = E₀ cos θ.`;
+    } else {
+      this.footprint.setAttribute('visibility', 'hidden');
+      this.footLabel.setAttribute('x', String(O.x));
+      this.footLabel.textContent = cos === 0 ? 'grazing: the beam runs along the surface' : 'the light is behind the surface';
+      this.caption.textContent = cos === 0 ? 'At exactly 90° the beam touches the surface along a line: no energy per unit area.' : 'With θ beyond 90° the light is below the surface: the lit side faces away, n·l < 0. The clamp max(0, n·l) makes this zero.';
+    }
+  }
+}

@@ -1,0 +1,75 @@
+import { loadChunks } from '../../gl/sources.ts';
+import { lambertRatio } from '../../model/lambert.ts';
+import { Plot } from '../../plot/plot.ts';
+import { sampleUniform } from '../../plot/sample.ts';
+import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
+import { h } from '../../ui/dom.ts';
+import { formatNumber, formatPercent } from '../../ui/format.ts';
+import { readoutList } from '../../ui/readout.ts';
+import { BeamDiagram } from './beam.ts';
+import { LECTURE_TABLE, readouts, stateOf } from './model.ts';
+import { LambertScene } from './scene.ts';
+import { schema } from './schema.ts';
+
+function mount(host: PanelHost): PanelInstance {
+  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag']);
+  const beam = new BeamDiagram((theta) => host.set({ theta }));
+
+  const plot = new Plot({
+    name: 'cosine',
+    title: 'E / E₀ against the angle of incidence θ',
+    width: 460,
+    height: 260,
+    x: { domain: [-180, 180], label: 'θ (degrees from the normal)', ticks: [-180, -135, -90, -45, 0, 45, 90, 135, 180] },
+    y: { domain: [-1.05, 1.05], label: 'E / E₀', ticks: [-1, -0.5, 0, 0.5, 1] },
+  });
+  plot.hline('zero', 0);
+  const plotFigure = h('figure', { class: 'plot-figure' }, plot.element, h('figcaption', { text: 'Lambert: E = E₀ cos θ. Points: the lecture’s table (0° → 100 %, 30° → 87 %, 60° → 50 %, 85° → 9 %).' }));
+
+  host.figures.append(beam.element, plotFigure);
+  const view = host.view('sphere', 'Lambertian sphere');
+  view.element.append(h('div', { class: 'view-mark centre-mark', 'aria-hidden': 'true' }));
+  view.element.append(h('figcaption', { text: 'The marked centre faces you; the light makes angle θ with its normal, so it shows k_d · I · cos θ.' }));
+  const scene = new LambertScene();
+  view.setScene(scene);
+
+  const ratio = host.readout('ratio', 'E / E₀', (x) => `${formatNumber(x, 4)} (${formatPercent(x, 3)})`);
+  const diffuse = host.readout('diffuse', 'I_diffuse = k_d · I_light · E/E₀', (x) => formatNumber(x, 4));
+  host.side.append(readoutList([['E / E₀ = cos θ', ratio], ['I_diffuse', diffuse]]));
+
+  const table = h('table', { class: 'lecture-table' }, h('caption', { text: 'The lecture’s table against cos θ' }), h('tr', {}, h('th', { text: 'θ' }), h('th', { text: 'lecture' }), h('th', { text: 'cos θ' })));
+  for (const [deg, pct] of LECTURE_TABLE) table.append(h('tr', {}, h('td', { text: `${deg}°` }), h('td', { text: `${pct} %` }), h('td', { text: formatPercent(lambertRatio(deg), 4) })));
+  host.side.append(table);
+  host.side.append(h('p', { class: 'note', text: 'Why only 0° to 90°? Beyond 90° the light is behind the surface and n·l is negative. Turn the clamp off to see that “negative light”, drawn in blue in the view and below zero in the plot.' }));
+
+  return {
+    async update(values) {
+      const s = stateOf(values);
+      beam.update(s.theta);
+      const r = readouts(s);
+      ratio.set(r.ratio);
+      diffuse.set(r.diffuse);
+      const curve = sampleUniform((t) => lambertRatio(t, s.clamp), -180, 180, 720);
+      plot.line('curve', curve, { stroke: '#0b5cad', 'stroke-width': 2.5 });
+      if (!s.clamp) {
+        // the negative lobe on its own, in the false colour of the view (NaN breaks the line)
+        const neg = sampleUniform((t) => (lambertRatio(t, false) < 0 ? lambertRatio(t, false) : NaN), -180, 180, 720);
+        plot.line('negative', neg, { stroke: '#0080ff', 'stroke-width': 4 });
+      }
+      else plot.remove('negative');
+      LECTURE_TABLE.forEach(([deg, pct], i) => plot.point(`table${i}`, deg, pct / 100, `${pct} %`, { fill: '#555' }));
+      plot.vline('theta', s.theta, `θ = ${formatNumber(s.theta)}°`);
+      plot.point('current', s.theta, r.ratio, '', { fill: '#b35900', r: 6 });
+      scene.state = s;
+      scene.gamma = values.gamma === true;
+      await shaders;
+      view.draw();
+    },
+    dispose() {
+      // the view (and its scene) is disposed by the host
+    },
+  };
+}
+
+const panel: PanelModule = { schema, mount };
+export default panel;

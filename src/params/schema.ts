@@ -1,0 +1,113 @@
+/**
+ * The parameter schema of CONTRACT.md. A panel declares each parameter once; the schema drives
+ * the controls, URL parsing and writing, embed attributes, defaults, the fuzzer and the README.
+ */
+export type Colour = readonly [number, number, number];
+export type ParamValue = number | boolean | string | readonly number[];
+export type ParamValues = Record<string, ParamValue>;
+
+interface Common {
+  name: string;
+  /** the visible label of the control */
+  label: string;
+  /** one line for the README and the control's title */
+  help?: string;
+}
+
+export interface NumberParam extends Common {
+  type: 'number' | 'integer';
+  unit?: string;
+  min: number;
+  max: number;
+  default: number;
+  /** 'log' sliders need logMin > 0: the smallest positive value on the slider (min may be 0) */
+  scale?: 'linear' | 'log';
+  logMin?: number;
+  /** slider resolution for linear sliders (default: range / 1000, 1 for integers) */
+  step?: number;
+}
+
+export interface BooleanParam extends Common {
+  type: 'boolean';
+  default: boolean;
+}
+
+export interface EnumParam extends Common {
+  type: 'enum';
+  options: readonly string[];
+  default: string;
+}
+
+export interface ColourParam extends Common {
+  type: 'colour';
+  default: Colour;
+}
+
+export interface VectorParam extends Common {
+  type: 'vector';
+  unit?: string;
+  size: number;
+  min: number;
+  max: number;
+  default: readonly number[];
+}
+
+export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColourParam | VectorParam;
+export type Schema = readonly ParamSpec[];
+
+/** Parameters every panel has. */
+export const COMMON_PARAMS: Schema = [
+  { name: 'gamma', label: 'Display gamma correction (γ = 2.2)', type: 'boolean', default: false, help: 'off: values are written to the framebuffer as computed, as OpenGL does' },
+  { name: 'embed', label: 'Embedded (no navigation)', type: 'boolean', default: false, help: 'the bare panel, for an iframe in a course page' },
+];
+
+/** A panel's schema followed by the common parameters. */
+export function withCommon(schema: Schema): Schema {
+  return [...schema, ...COMMON_PARAMS];
+}
+
+export function defaults(schema: Schema): ParamValues {
+  const v: ParamValues = {};
+  for (const p of schema) v[p.name] = p.default;
+  return v;
+}
+
+export function findParam(schema: Schema, name: string): ParamSpec | undefined {
+  return schema.find((p) => p.name === name);
+}
+
+/** Human-readable range, e.g. "−180..180 °" or "phong | blinn". */
+export function describeRange(p: ParamSpec): string {
+  switch (p.type) {
+    case 'number':
+    case 'integer':
+      return `${p.min}..${p.max}${p.unit ? ' ' + p.unit : ''}${p.scale === 'log' ? ' (log)' : ''}`;
+    case 'boolean':
+      return '0 | 1';
+    case 'enum':
+      return p.options.join(' | ');
+    case 'colour':
+      return 'r,g,b in 0..1 or #rrggbb';
+    case 'vector':
+      return `${p.size} numbers in ${p.min}..${p.max}${p.unit ? ' ' + p.unit : ''}, comma-separated`;
+  }
+}
+
+/** Sanity check of a schema (used by unit tests): defaults inside ranges, unique names. */
+export function validateSchema(schema: Schema): string[] {
+  const errors: string[] = [];
+  const seen = new Set<string>();
+  for (const p of schema) {
+    if (seen.has(p.name)) errors.push(`duplicate parameter ${p.name}`);
+    seen.add(p.name);
+    if (!/^[a-z][a-z0-9_]*$/.test(p.name)) errors.push(`bad name ${p.name}`);
+    if (p.type === 'number' || p.type === 'integer') {
+      if (!(p.min <= p.default && p.default <= p.max)) errors.push(`${p.name}: default outside range`);
+      if (p.scale === 'log' && !(p.logMin !== undefined && p.logMin > 0 && p.logMin < p.max)) errors.push(`${p.name}: log slider needs 0 < logMin < max`);
+      if (p.type === 'integer' && !Number.isInteger(p.default)) errors.push(`${p.name}: integer default`);
+    }
+    if (p.type === 'enum' && !p.options.includes(p.default)) errors.push(`${p.name}: default not an option`);
+    if (p.type === 'vector' && p.default.length !== p.size) errors.push(`${p.name}: default has wrong size`);
+  }
+  return errors;
+}

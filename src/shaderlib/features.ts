@@ -1,0 +1,55 @@
+import type { Defines } from './assemble.ts';
+
+/**
+ * What a lit-surface scene uses. One pure function, surfaceDefines(), turns it into the
+ * program's defines; the shaders compile nothing else.
+ */
+export interface SurfaceFeatures {
+  /** Lambert diffuse term */
+  diffuse: boolean;
+  specular: 'none' | 'phong' | 'blinn';
+  /** where lighting is computed: once per polygon, per vertex, per pixel */
+  shading: 'flat' | 'gouraud' | 'phong';
+  /** an ambient term (global ambient light and the lights' ambient parts) */
+  ambient: boolean;
+  lights: { directional: number; point: number; spot: number };
+  /** distance attenuation for point and spot lights */
+  attenuation: boolean;
+  /** max(0, n·l); off shows negative light in false colour */
+  clampNdotL: boolean;
+  /** 'mediump' emulates a phone GPU's fp16 arithmetic by rounding intermediates */
+  precision: 'highp' | 'mediump';
+  gamma: boolean;
+  /** orthographic views have one view direction; perspective ones compute v per point */
+  projection: 'orthographic' | 'perspective';
+}
+
+export const MAX_LIGHTS = 8;
+
+/** Named integer constants; shaders/chunks/common.glsl defines the same names and values. */
+export const SPECULAR_VARIANT = { none: 'SPECULAR_NONE', phong: 'SPECULAR_PHONG', blinn: 'SPECULAR_BLINN' } as const;
+export const SHADING_VARIANT = { flat: 'SHADING_FLAT', gouraud: 'SHADING_GOURAUD', phong: 'SHADING_PHONG' } as const;
+
+export function surfaceDefines(f: SurfaceFeatures): Defines {
+  const { directional, point, spot } = f.lights;
+  for (const n of [directional, point, spot]) {
+    if (!Number.isInteger(n) || n < 0) throw new Error(`light counts are whole numbers ≥ 0, got ${n}`);
+  }
+  if (directional + point + spot > MAX_LIGHTS) throw new Error(`at most ${MAX_LIGHTS} lights`);
+  const d: Record<string, number | boolean | string> = {
+    SHADING_FREQUENCY: SHADING_VARIANT[f.shading],
+    SPECULAR_MODEL: SPECULAR_VARIANT[f.specular],
+    USE_DIFFUSE: f.diffuse,
+    NUM_DIR_LIGHTS: directional,
+    NUM_POINT_LIGHTS: point,
+    NUM_SPOT_LIGHTS: spot,
+  };
+  // leave out what cannot matter, so that equivalent scenes share one program
+  if (f.ambient) d.USE_AMBIENT = 1;
+  if (f.attenuation && point + spot > 0) d.USE_ATTENUATION = 1;
+  if (!f.clampNdotL && f.diffuse) d.USE_SIGNED_LIGHT = 1;
+  if (f.precision === 'mediump') d.USE_FP16 = 1;
+  if (f.gamma) d.USE_GAMMA = 1;
+  if (f.projection === 'orthographic' && f.specular !== 'none') d.USE_ORTHOGRAPHIC = 1;
+  return d;
+}

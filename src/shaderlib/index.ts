@@ -1,0 +1,3 @@
+export * from './preprocess.ts';
+export * from './assemble.ts';
+export * from './features.ts';

@@ -1,0 +1,35 @@
+import { accessSync, constants } from 'node:fs';
+
+/** Where a Chromium is, in the order the README gives; undefined when there is none. */
+export async function findBrowser(): Promise<string | undefined> {
+  const ok = (p: string | undefined): p is string => {
+    if (!p) return false;
+    try {
+      accessSync(p, constants.X_OK);
+      return true;
+    } catch {
+      return false;
+    }
+  };
+  const env = process.env.PUPPETEER_EXECUTABLE_PATH;
+  if (ok(env)) return env;
+  try {
+    const puppeteer = (await import('puppeteer')).default;
+    const own = puppeteer.executablePath();
+    if (ok(own)) return own;
+  } catch {
+    // puppeteer has no browser of its own here
+  }
+  for (const p of ['/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome']) if (ok(p)) return p;
+  return undefined;
+}
+
+export const NO_BROWSER =
+  'No Chromium found: set PUPPETEER_EXECUTABLE_PATH, or run `npx puppeteer browsers install chrome`, or install one (Debian: `apt-get install chromium`).';
+
+/** Chromium flags: WebGL2 from SwiftShader, nothing from the network. */
+export function chromiumArgs(extra: string[] = []): string[] {
+  const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-features=Translate,MediaRouter', '--hide-scrollbars', '--force-color-profile=srgb', ...extra];
+  if (process.getuid?.() === 0) args.push('--no-sandbox');
+  return args;
+}

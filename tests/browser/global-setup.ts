@@ -1,0 +1,37 @@
+import { resolve } from 'node:path';
+import puppeteer, { type Browser } from 'puppeteer';
+import { build } from 'vite';
+import type { TestProject } from 'vitest/node';
+import { chromiumArgs, findBrowser, NO_BROWSER } from './browser-path.ts';
+import { serveStatic, type StaticServer } from './server.ts';
+
+export const DIST = resolve(import.meta.dirname, '../.dist');
+
+declare module 'vitest' {
+  export interface ProvidedContext {
+    wsEndpoint: string;
+    baseUrl: string;
+    browserPath: string;
+    distDir: string;
+  }
+}
+
+/**
+ * One Chromium for the whole browser suite, and the built site served on 127.0.0.1: the tests
+ * see what a user's browser sees after `npm run build`.
+ */
+export default async function setup(project: TestProject): Promise<() => Promise<void>> {
+  const browserPath = await findBrowser();
+  if (!browserPath) throw new Error(NO_BROWSER);
+  await build({ root: resolve(import.meta.dirname, '../..'), logLevel: 'warn', build: { outDir: DIST, emptyOutDir: true } });
+  const server: StaticServer = await serveStatic(DIST);
+  const browser: Browser = await puppeteer.launch({ executablePath: browserPath, headless: true, args: chromiumArgs() });
+  project.provide('wsEndpoint', browser.wsEndpoint());
+  project.provide('baseUrl', server.url);
+  project.provide('browserPath', browserPath);
+  project.provide('distDir', DIST);
+  return async () => {
+    await browser.close();
+    await server.close();
+  };
+}

@@ -1,0 +1,80 @@
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'puppeteer';
+import type { Frame } from './harness.ts';
+import { decodePng, encodePng } from './png.ts';
+
+export const GOLDEN_DIR = resolve(import.meta.dirname, '../golden');
+const OUT_DIR = resolve(import.meta.dirname, '../.out');
+
+export interface GoldenMeta {
+  browser: string;
+  renderer: string;
+  width: number;
+  height: number;
+}
+
+export async function rendererInfo(page: Page): Promise<{ browser: string; renderer: string }> {
+  const renderer = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const ext = gl?.getExtension('WEBGL_debug_renderer_info');
+    return gl && ext ? String(gl.getParameter(ext.UNMASKED_RENDERER_WEBGL)) : 'none';
+  });
+  return { browser: await page.browser().version(), renderer };
+}
+
+export interface GoldenResult {
+  /** largest difference of any channel */
+  maxDiff: number;
+  /** pixels with a channel more than 1 level away */
+  badPixels: number;
+  message: string;
+}
+
+/**
+ * Compare a frame with tests/golden/<name>.png: at most 1 level per channel, 0 pixels beyond.
+ * UPDATE_GOLDENS=1 (npm run test:golden) writes the frame and its metadata instead. A missing
+ * golden is a failure, never a silent pass. On a mismatch the actual frame and a diff image are
+ * written to tests/.out/.
+ */
+export async function compareGolden(page: Page, name: string, frame: Frame): Promise<GoldenResult> {
+  const png = resolve(GOLDEN_DIR, `${name}.png`);
+  const metaPath = resolve(GOLDEN_DIR, `${name}.json`);
+  const info = await rendererInfo(page);
+  if (process.env.UPDATE_GOLDENS === '1') {
+    mkdirSync(GOLDEN_DIR, { recursive: true });
+    writeFileSync(png, encodePng(frame.width, frame.height, frame.data));
+    const meta: GoldenMeta = { ...info, width: frame.width, height: frame.height };
+    writeFileSync(metaPath, JSON.stringify(meta, null, 2) + '\n');
+    return { maxDiff: 0, badPixels: 0, message: `wrote golden ${name}` };
+  }
+  if (!existsSync(png) || !existsSync(metaPath)) {
+    return { maxDiff: 255, badPixels: frame.width * frame.height, message: `golden ${name} is missing: run \`npm run test:golden\` and commit tests/golden/${name}.png` };
+  }
+  const meta = JSON.parse(readFileSync(metaPath, 'utf8')) as GoldenMeta;
+  const g = decodePng(readFileSync(png));
+  if (g.width !== frame.width || g.height !== frame.height) {
+    return { maxDiff: 255, badPixels: frame.width * frame.height, message: `golden ${name} is ${g.width}×${g.height}, the frame is ${frame.width}×${frame.height}` };
+  }
+  let maxDiff = 0, badPixels = 0;
+  const diff = new Uint8Array(frame.data.length);
+  for (let i = 0; i < frame.data.length; i += 4) {
+    let m = 0;
+    for (let c = 0; c < 4; c++) m = Math.max(m, Math.abs(frame.data[i + c]! - g.data[i + c]!));
+    maxDiff = Math.max(maxDiff, m);
+    if (m > 1) badPixels++;
+    diff[i] = m > 1 ? 255 : 0;
+    diff[i + 1] = m === 1 ? 128 : 0;
+    diff[i + 3] = 255;
+  }
+  let message = `golden ${name}: max diff ${maxDiff}, ${badPixels} pixels beyond 1`;
+  if (badPixels > 0) {
+    mkdirSync(OUT_DIR, { recursive: true });
+    writeFileSync(resolve(OUT_DIR, `${name}.actual.png`), encodePng(frame.width, frame.height, frame.data));
+    writeFileSync(resolve(OUT_DIR, `${name}.diff.png`), encodePng(frame.width, frame.height, diff));
+    if (meta.browser !== info.browser || meta.renderer !== info.renderer) {
+      message += ` (golden made with ${meta.browser} / ${meta.renderer}, this is ${info.browser} / ${info.renderer}: re-bless deliberately with npm run test:golden)`;
+    }
+  }
+  return { maxDiff, badPixels, message };
+}

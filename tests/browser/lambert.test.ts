@@ -1,0 +1,124 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { lambertRatio } from '../../src/model/lambert.ts';
+import { encodeColour, toByte } from '../../src/model/encode.ts';
+import { normalize, dot, type Vec3 } from '../../src/model/vec.ts';
+import { lightDirView } from '../../src/panels/lambert/model.ts';
+import { SPHERE_FILL } from '../../src/panels/lambert/scene.ts';
+import { compareGolden } from './golden.ts';
+import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+
+/**
+ * Expected 8-bit value of a sphere pixel from the double-precision model: the pixel centre's
+ * analytic normal on the unit sphere, the light θ from the view axis.
+ */
+function expectedPixel(f: Frame, x: number, y: number, theta: number, kd: number, intensity: number, light: Vec3, surface: Vec3, clamp: boolean): Vec3 | null {
+  const half = Math.min(f.width, f.height) / 2;
+  const nx = (x + 0.5 - f.width / 2) / (half * SPHERE_FILL);
+  const ny = -(y + 0.5 - f.height / 2) / (half * SPHERE_FILL);
+  const r2 = nx * nx + ny * ny;
+  if (r2 > 0.85 * 0.85) return null; // interior only: the silhouette is polygonal
+  const n = normalize([nx, ny, Math.sqrt(1 - r2)]);
+  const c = dot(n, lightDirView(theta));
+  const v = kd * intensity * (clamp ? Math.max(0, c) : c);
+  const out = encodeColour([v * light[0] * surface[0], v * light[1] * surface[1], v * light[2] * surface[2]], { gamma: false });
+  return [out[0], out[1], out[2]];
+}
+
+function comparePixels(f: Frame, check: (x: number, y: number) => Vec3 | null): { count: number; maxErr: number } {
+  let count = 0, maxErr = 0;
+  // a 20 × 20 grid of pixel centres; those inside the sphere's interior are checked
+  for (let i = 0; i < 20; i++) {
+    for (let j = 0; j < 20; j++) {
+      const x = Math.floor((f.width * (i + 1)) / 21), y = Math.floor((f.height * (j + 1)) / 21);
+      const e = check(x, y);
+      if (!e) continue;
+      count++;
+      for (let c = 0; c < 3; c++) maxErr = Math.max(maxErr, Math.abs(f.data[(y * f.width + x) * 4 + c]! / 255 - e[c]!));
+    }
+  }
+  return { count, maxErr };
+}
+
+describe('#/lambert', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/lambert');
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  it('shows the readouts of the default state (θ = 30°)', async () => {
+    expect(await readout(p.page, 'ratio')).toBeCloseTo(Math.cos(Math.PI / 6), 15);
+    expect(await readout(p.page, 'diffuse')).toBeCloseTo(0.8 * Math.cos(Math.PI / 6), 15);
+  });
+
+  it('matches its golden frame (≤ 1 per channel, 0 pixels beyond)', async () => {
+    const f = await readView(p.page, 'sphere');
+    const r = await compareGolden(p.page, 'lambert-default', f);
+    expect(r.badPixels, r.message).toBe(0);
+  });
+
+  it('draws k_d · I · cos θ at the centre pixel and ≥ 100 sphere pixels within 1/255 of the model', async () => {
+    for (const [route, theta, kd, intensity, light, surface, clamp] of [
+      ['#/lambert', 30, 0.8, 1, [1, 1, 1], [1, 1, 1], true],
+      ['#/lambert?theta=60&kd=1&intensity=1', 60, 1, 1, [1, 1, 1], [1, 1, 1], true],
+      ['#/lambert?theta=-75&kd=0.5&intensity=1.7&light=1,0.5,0.25&surface=0.2,1,0.6', -75, 0.5, 1.7, [1, 0.5, 0.25], [0.2, 1, 0.6], true],
+      ['#/lambert?theta=150&clamp=0&kd=1', 150, 1, 1, [1, 1, 1], [1, 1, 1], false],
+    ] as const) {
+      await navigate(p.page, route);
+      const f = await readView(p.page, 'sphere');
+      const cx = f.width / 2, cy = f.height / 2;
+      const centre = expectedPixel(f, cx, cy, theta, kd, intensity, light as Vec3, surface as Vec3, clamp)!;
+      for (let c = 0; c < 3; c++) expect(Math.abs(f.data[(cy * f.width + cx) * 4 + c]! - toByte(centre[c]!)), `${route} centre channel ${c}`).toBeLessThanOrEqual(1);
+      const r = comparePixels(f, (x, y) => expectedPixel(f, x, y, theta, kd, intensity, light as Vec3, surface as Vec3, clamp));
+      expect(r.count, route).toBeGreaterThanOrEqual(100);
+      expect(r.maxErr, route).toBeLessThanOrEqual(1 / 255);
+    }
+  });
+
+  it('red light on a green surface is black (slide 79)', async () => {
+    await navigate(p.page, '#/lambert?theta=0&light=1,0,0&surface=0,1,0&kd=1');
+    const f = await readView(p.page, 'sphere');
+    const i = ((f.height / 2) * f.width + f.width / 2) * 4;
+    expect([f.data[i], f.data[i + 1], f.data[i + 2]]).toEqual([0, 0, 0]);
+  });
+
+  it('shows negative light in false colour, not black, when the clamp is off', async () => {
+    await navigate(p.page, '#/lambert?theta=180&clamp=0&kd=1');
+    expect(await readout(p.page, 'ratio')).toBe(-1);
+    const f = await readView(p.page, 'sphere');
+    const i = ((f.height / 2) * f.width + f.width / 2) * 4;
+    expect(f.data[i + 2]).toBeGreaterThan(200);
+    expect(lambertRatio(180, false)).toBe(-1);
+  });
+
+  it('has no console errors', () => {
+    expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/lambert with bad addresses', () => {
+  for (const [route, param] of [
+    ['#/lambert?theta=abc', 'theta'],
+    ['#/lambert?theta=1e999', 'theta'],
+    ['#/lambert?kd=-1', 'kd'],
+    ['#/lambert?nosuch=3', 'nosuch'],
+  ] as const) {
+    it(`${route} gives a notice naming ${param} and a working panel`, async () => {
+      const p = await openPage(route);
+      const ns = await notices(p.page);
+      expect(ns.some((n) => n.includes(param))).toBe(true);
+      expect(Number.isFinite(await readout(p.page, 'ratio'))).toBe(true);
+      expect(p.errors).toEqual([]);
+      await p.close();
+    });
+  }
+  it('#/nosuchpanel gives a notice and the home page', async () => {
+    const p = await openPage('#/nosuchpanel');
+    expect((await notices(p.page)).some((n) => n.includes('nosuchpanel'))).toBe(true);
+    expect(await p.page.$('a[href="#/lambert"]')).not.toBeNull();
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+});

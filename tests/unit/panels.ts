@@ -1,0 +1,15 @@
+import type { Schema } from '../../src/params/schema.ts';
+import type { PanelMeta } from '../../src/shell/panel.ts';
+
+/** Every panel's meta and schema, found the way the shell finds them (one folder per panel). */
+const metas = import.meta.glob('../../src/panels/*/meta.ts', { eager: true, import: 'meta' }) as Record<string, PanelMeta>;
+const schemas = import.meta.glob('../../src/panels/*/schema.ts', { eager: true, import: 'schema' }) as Record<string, Schema>;
+
+export interface PanelInfo {
+  meta: PanelMeta;
+  schema: Schema;
+}
+
+export const PANEL_INFO: PanelInfo[] = Object.entries(metas)
+  .map(([path, meta]) => ({ meta, schema: schemas[path.replace('meta.ts', 'schema.ts')] ?? [] }))
+  .sort((a, b) => a.meta.order - b.meta.order);
