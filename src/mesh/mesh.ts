@@ -149,8 +149,10 @@ function angleAt(p: [number, number, number], q: [number, number, number], r: [n
  */
 export function withAveragedNormals(m: MeshData, weighting: NormalWeighting = 'uniform'): MeshData {
   const nv = vertexCount(m);
-  // weld by exact position so that repeated seam vertices share one normal
-  const key = (i: number): string => `${m.positions[3 * i]},${m.positions[3 * i + 1]},${m.positions[3 * i + 2]}`;
+  // weld by position (to 1e-9, below any tessellation's spacing) so that repeated seam
+  // vertices, whose coordinates differ by rounding (sin 2π ≠ 0), share one normal
+  const q = (x: number): number => Math.round(x * 1e9);
+  const key = (i: number): string => `${q(m.positions[3 * i]!)},${q(m.positions[3 * i + 1]!)},${q(m.positions[3 * i + 2]!)}`;
   const groupOf = new Int32Array(nv);
   const groups = new Map<string, number>();
   for (let i = 0; i < nv; i++) {

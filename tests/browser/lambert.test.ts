@@ -5,7 +5,7 @@ import { normalize, dot, type Vec3 } from '../../src/model/vec.ts';
 import { lightDirView } from '../../src/panels/lambert/model.ts';
 import { SPHERE_FILL } from '../../src/panels/lambert/scene.ts';
 import { compareGolden } from './golden.ts';
-import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+import { navigate, notices, openPage, readout, readView, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 /**
  * Expected 8-bit value of a sphere pixel from the double-precision model: the pixel centre's
@@ -91,6 +91,24 @@ describe('#/lambert', () => {
     const i = ((f.height / 2) * f.width + f.width / 2) * 4;
     expect(f.data[i + 2]).toBeGreaterThan(200);
     expect(lambertRatio(180, false)).toBe(-1);
+  });
+
+  it('dragging the light in the diagram, or its arrow keys, changes θ', async () => {
+    await navigate(p.page, '#/lambert');
+    const svgBox = (await (await p.page.$('[data-plot="beam"]'))!.boundingBox())!;
+    const handle = (await (await p.page.$('[data-plot="beam"] .handle circle'))!.boundingBox())!;
+    await p.page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
+    await p.page.mouse.down();
+    // drag to straight above the beam's foot: θ = 0 (the foot is at x = 190/380, y = 210/300 of the diagram)
+    await p.page.mouse.move(svgBox.x + svgBox.width / 2, svgBox.y + svgBox.height * 0.1, { steps: 5 });
+    await p.page.mouse.up();
+    await waitReady(p.page);
+    expect(await readout(p.page, 'ratio')).toBe(1);
+    expect(await p.page.evaluate(() => location.hash)).toBe('#/lambert?theta=0');
+    await p.page.$eval('[data-plot="beam"] .handle', (e) => (e as SVGGElement).focus());
+    await p.page.keyboard.press('ArrowRight');
+    await waitReady(p.page);
+    expect(await readout(p.page, 'ratio')).toBeCloseTo(Math.cos((5 * Math.PI) / 180), 14);
   });
 
   it('has no console errors', () => {

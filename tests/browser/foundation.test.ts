@@ -1,0 +1,162 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { join, relative, resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { assembleStage } from '../../src/shaderlib/assemble.ts';
+import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
+import { connect, navigate, notices, openPage, readout, url, waitReady } from './harness.ts';
+
+const SHADERS = resolve(import.meta.dirname, '../../shaders');
+function walk(dir: string): string[] {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? walk(join(dir, e.name)) : [join(dir, e.name)]));
+}
+const chunks = new Map(walk(SHADERS).filter((f) => /\.(glsl|vert|frag)$/.test(f)).map((f) => [relative(SHADERS, f), readFileSync(f, 'utf8')]));
+
+type Stats = { draws: number; live: Record<string, number> };
+const stats = (page: import('puppeteer').Page): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats)) as Stats);
+
+describe('the shader pipeline on SwiftShader', () => {
+  it('compiles and links every feature combination of the surface program', async () => {
+    const combos: SurfaceFeatures[] = [];
+    const lightSets = [
+      { directional: 0, point: 0, spot: 0 },
+      { directional: 1, point: 0, spot: 0 },
+      { directional: 0, point: 1, spot: 0 },
+      { directional: 2, point: 3, spot: 0 },
+    ];
+    for (const specular of ['none', 'phong', 'blinn'] as const)
+      for (const shading of ['flat', 'gouraud', 'phong'] as const)
+        for (const lights of lightSets)
+          for (const diffuse of [false, true])
+            for (const flags of [false, true])
+              combos.push({ diffuse, specular, shading, lights, ambient: flags, attenuation: flags, clampNdotL: !flags, precision: flags ? 'mediump' : 'highp', gamma: flags, projection: flags ? 'orthographic' : 'perspective' });
+    const programs = combos.map((f) => {
+      const defines = surfaceDefines(f);
+      const lookup = (n: string): string | undefined => chunks.get(n);
+      return {
+        key: JSON.stringify(f),
+        vs: assembleStage({ name: 'surface', entry: 'programs/surface.vert', defines, lookup }).source,
+        fs: assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines, lookup }).source,
+      };
+    });
+    const p = await openPage('#/');
+    const failures = await p.page.evaluate((progs) => {
+      const gl = document.createElement('canvas').getContext('webgl2')!;
+      const bad: string[] = [];
+      for (const pr of progs) {
+        const prog = gl.createProgram()!;
+        for (const [type, src] of [[gl.VERTEX_SHADER, pr.vs], [gl.FRAGMENT_SHADER, pr.fs]] as const) {
+          const sh = gl.createShader(type)!;
+          gl.shaderSource(sh, src);
+          gl.compileShader(sh);
+          if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS)) bad.push(`${pr.key}: ${gl.getShaderInfoLog(sh)}`);
+          gl.attachShader(prog, sh);
+        }
+        gl.linkProgram(prog);
+        if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) bad.push(`${pr.key}: link ${gl.getProgramInfoLog(prog)}`);
+      }
+      return bad;
+    }, programs);
+    expect(programs.length).toBe(144);
+    expect(failures).toEqual([]);
+    await p.close();
+  });
+});
+
+describe('the shell', () => {
+  it('lists every panel on the home page, with a line each', async () => {
+    const p = await openPage('#/');
+    const items = await p.page.$$eval('.panel-list li', (els) => els.map((e) => e.textContent ?? ''));
+    expect(items.length).toBeGreaterThanOrEqual(1);
+    expect(items.some((t) => t.includes('Lambert'))).toBe(true);
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+
+  it('#/lambert downloads its own chunk and no other panel’s; the home page downloads none', async () => {
+    const home = await openPage('#/');
+    expect(home.requests.filter((r) => /\/assets\/panel-/.test(r))).toEqual([]);
+    await home.close();
+    const p = await openPage('#/lambert');
+    const panelChunks = p.requests.map((r) => /\/assets\/panel-([\w-]+)-[\w-]+\.js$/.exec(r)?.[1]).filter(Boolean);
+    expect(panelChunks).toEqual(['lambert']);
+    expect(p.requests.every((r) => r.startsWith(url('').replace(/\/index\.html$/, '')) || r.startsWith('data:'))).toBe(true);
+    await p.close();
+  });
+
+  it('draws nothing while nothing changes: no draw call in the second after data-ready', async () => {
+    const p = await openPage('#/lambert');
+    const before = await stats(p.page);
+    expect(before.draws).toBeGreaterThan(0);
+    await new Promise((r) => setTimeout(r, 1000));
+    expect((await stats(p.page)).draws).toBe(before.draws);
+    // and one change draws again
+    await navigate(p.page, '#/lambert?theta=45');
+    expect((await stats(p.page)).draws).toBeGreaterThan(before.draws);
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+
+  it('a control rewrites the address in place and the readouts follow', async () => {
+    const p = await openPage('#/lambert');
+    const historyLength = await p.page.evaluate(() => history.length);
+    await p.page.focus('input[type="range"][name="theta"]');
+    for (let i = 0; i < 3; i++) await p.page.keyboard.press('ArrowRight');
+    await waitReady(p.page);
+    const hash = await p.page.evaluate(() => location.hash);
+    const theta = Number(/theta=([^&]+)/.exec(hash)?.[1]);
+    expect(theta).toBeGreaterThan(30);
+    expect(await readout(p.page, 'ratio')).toBeCloseTo(Math.cos((theta * Math.PI) / 180), 12);
+    expect(await p.page.evaluate(() => history.length)).toBe(historyLength);
+    // the exact number box
+    await p.page.$eval('input[type="number"][name="kd"]', (e) => {
+      (e as HTMLInputElement).value = '0.25';
+      e.dispatchEvent(new Event('change'));
+    });
+    await waitReady(p.page);
+    expect(await readout(p.page, 'diffuse')).toBeCloseTo(0.25 * Math.cos((theta * Math.PI) / 180), 12);
+    expect(await p.page.evaluate(() => location.hash)).toContain('kd=0.25');
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+
+  it('closing a panel leaves no live buffers, vertex arrays, textures or programs', async () => {
+    const p = await openPage('#/lambert');
+    const open = await stats(p.page);
+    expect(open.live.program).toBeGreaterThan(0);
+    expect(open.live.buffer).toBeGreaterThan(0);
+    await navigate(p.page, '#/');
+    const closed = await stats(p.page);
+    expect(closed.live).toEqual({ buffer: 0, vertexArray: 0, program: 0, shader: 0, texture: 0, framebuffer: 0, renderbuffer: 0, query: 0 });
+    await p.close();
+  });
+});
+
+describe('without WebGL2', () => {
+  it('the diagram, plot and readouts still work and the view says in one sentence that it cannot draw', async () => {
+    const b = await connect();
+    const page = await b.newPage();
+    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    await page.evaluateOnNewDocument(() => {
+      const orig = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (type === 'webgl2' || type === 'webgl') return null;
+        return (orig as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      } as typeof orig;
+    });
+    await page.goto(url('#/lambert?theta=60'));
+    await waitReady(page);
+    expect(await readout(page, 'ratio')).toBeCloseTo(0.5, 15);
+    expect(await page.$('[data-plot="beam"]')).not.toBeNull();
+    expect(await page.$('[data-plot="cosine"] path[data-layer="curve"]')).not.toBeNull();
+    const msg = await page.$eval('.view-message', (e) => e.textContent ?? '');
+    expect(msg).toMatch(/cannot draw/);
+    expect((await notices(page)).some((n) => n.includes('WebGL2'))).toBe(true);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
