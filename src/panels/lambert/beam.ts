@@ -1,10 +1,10 @@
 import { cosDeg } from '../../model/lambert.ts';
 import { svg, h } from '../../ui/dom.ts';
 
-const W = 380, H = 300;
-const O = { x: W / 2, y: 210 }; // where the beam's axis meets the surface
+const W = 380, H = 330;
+const O = { x: W / 2, y: 180 }; // where the beam's axis meets the surface
 const BEAM = 60; // beam width in diagram units (the "w" of the labels)
-const REACH = 170; // how far up the beam the light sits
+const REACH = 140; // how far from the surface the light sits
 
 /**
  * The cross-section of slide 55, drawn to scale: a parallel beam of fixed width w arriving at
@@ -21,16 +21,21 @@ export class BeamDiagram {
   private axis: SVGLineElement;
   private caption: HTMLElement;
   private theta = 0;
+  private aboveClip: string;
+  private belowClip: string;
 
   constructor(private readonly onTheta: (thetaDeg: number) => void) {
     const s = svg('svg', { 'data-plot': 'beam', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'img', 'aria-label': 'Cross-section: a beam of light meeting the surface' });
-    const clipId = `above-${Math.random().toString(36).slice(2, 8)}`;
-    s.append(svg('defs', {}, svg('clipPath', { id: clipId }, svg('rect', { x: 0, y: 0, width: W, height: O.y }))));
-    this.beam = svg('polygon', { fill: '#ffcf66', 'fill-opacity': 0.55, stroke: '#b35900', 'stroke-width': 1, 'clip-path': `url(#${clipId})` });
-    this.axis = svg('line', { stroke: '#b35900', 'stroke-dasharray': '5 4', 'clip-path': `url(#${clipId})` });
+    // the beam is drawn on the light's side only: above the surface, or below it (behind)
+    const tag = Math.random().toString(36).slice(2, 8);
+    this.aboveClip = `above-${tag}`;
+    this.belowClip = `below-${tag}`;
+    s.append(svg('defs', {}, svg('clipPath', { id: this.aboveClip }, svg('rect', { x: 0, y: 0, width: W, height: O.y })), svg('clipPath', { id: this.belowClip }, svg('rect', { x: 0, y: O.y + 14, width: W, height: H - O.y - 14 }))));
+    this.beam = svg('polygon', { fill: '#ffcf66', 'fill-opacity': 0.55, stroke: '#b35900', 'stroke-width': 1 });
+    this.axis = svg('line', { stroke: '#b35900', 'stroke-dasharray': '5 4' });
     const surface = svg('g', {}, svg('rect', { x: 20, y: O.y, width: W - 40, height: 14, fill: '#d9d4c7' }), svg('line', { x1: 20, x2: W - 20, y1: O.y, y2: O.y, stroke: '#555', 'stroke-width': 2 }));
     this.footprint = svg('line', { y1: O.y, y2: O.y, stroke: '#c0392b', 'stroke-width': 6, 'stroke-linecap': 'butt' });
-    this.footLabel = svg('text', { y: O.y + 32, 'text-anchor': 'middle' });
+    this.footLabel = svg('text', { y: O.y + 30, 'text-anchor': 'middle', 'paint-order': 'stroke', stroke: '#fbfbf9', 'stroke-width': 4 });
     const normal = svg('g', {}, svg('line', { x1: O.x, y1: O.y, x2: O.x, y2: O.y - 120, stroke: '#1b7f3b', 'stroke-width': 3 }), svg('polygon', { points: `${O.x - 6},${O.y - 112} ${O.x + 6},${O.y - 112} ${O.x},${O.y - 126}`, fill: '#1b7f3b' }), svg('text', { x: O.x + 8, y: O.y - 118, fill: '#1b7f3b' }, 'n'));
     this.handleDot = svg('circle', { r: 12, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2 });
     this.handle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Light direction θ (drag, or use the arrow keys; Shift for fine steps)', 'aria-valuemin': -180, 'aria-valuemax': 180 }, this.handleDot, svg('text', { 'text-anchor': 'middle', dy: -16 }, 'light'));
@@ -75,6 +80,9 @@ export class BeamDiagram {
     const sin = cosDeg(90 - thetaDeg), cos = cosDeg(thetaDeg);
     const lx = sin, ly = cos; // toward the light, y up
     const px = cos, py = -sin; // across the beam
+    const clip = `url(#${cos >= 0 ? this.aboveClip : this.belowClip})`;
+    this.beam.setAttribute('clip-path', clip);
+    this.axis.setAttribute('clip-path', clip);
     const toSvg = (x: number, y: number): string => `${(O.x + x).toFixed(2)},${(O.y - y).toFixed(2)}`;
     const far = 400;
     const half = BEAM / 2;

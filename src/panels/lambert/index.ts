@@ -21,7 +21,7 @@ function mount(host: PanelHost): PanelInstance {
     width: 460,
     height: 260,
     x: { domain: [-180, 180], label: 'θ (degrees from the normal)', ticks: [-180, -135, -90, -45, 0, 45, 90, 135, 180] },
-    y: { domain: [-1.05, 1.05], label: 'E / E₀', ticks: [-1, -0.5, 0, 0.5, 1] },
+    y: { domain: [-1.05, 1.2], label: 'E / E₀', ticks: [-1, -0.5, 0, 0.5, 1] },
   });
   plot.hline('zero', 0);
   const plotFigure = h('figure', { class: 'plot-figure' }, plot.element, h('figcaption', { text: 'Lambert: E = E₀ cos θ. Points: the lecture’s table (0° → 100 %, 30° → 87 %, 60° → 50 %, 85° → 9 %).' }));
