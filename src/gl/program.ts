@@ -86,7 +86,11 @@ export class Program {
 
   /** Rebuild after a lost context was restored (the sources are kept). */
   restore(): void {
+    // the lost context took the old program with it
+    if (this.handle) track('program', -1);
+    this.handle = null;
     this.locations.clear();
+    this.intUniforms.clear();
     this.handle = this.build();
   }
 

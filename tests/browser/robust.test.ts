@@ -1,0 +1,350 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import puppeteer from 'puppeteer';
+import { describe, expect, inject, it } from 'vitest';
+import { chromiumArgs } from './browser-path.ts';
+import { connect, navigate, notices, openPage, readView, url, waitReady } from './harness.ts';
+import { badReadouts, JUNK, panelIds, pick, rng } from './robust-util.ts';
+import { serveStatic } from './server.ts';
+
+type Stats = { draws: number; live: Record<string, number> };
+const stats = (page: import('puppeteer').Page): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats)) as Stats);
+const liveTotal = (s: Stats): number => Object.values(s.live).reduce((a, b) => a + b, 0);
+
+describe('hostile addresses', () => {
+  it('at least 500 malformed routes each give a working panel and never run anything', async () => {
+    const p = await openPage('#/');
+    const ids = await panelIds(p.page);
+    const r = rng(20261213);
+    const routes: string[] = [];
+    const names = ['theta', 'kd', 'n', 'model', 'light', 'clamp', 'gamma', 'embed', 'x', '', '=', 'theta[]', 'ТЕТА', '<b>'];
+    for (const id of ids) {
+      for (const j of JUNK) {
+        routes.push(`#/${id}?${pick(r, names)}=${encodeURIComponent(j)}`);
+        routes.push(`#/${id}?${pick(r, names)}=${j}`);
+      }
+      routes.push(`#/${id}?theta`, `#/${id}?=&=&&`, `#/${id}?theta=1&theta=2&theta=`, `#/${id}?${'a=1&'.repeat(300)}`, `#/${id}/`, `#/${id}?gamma=1&embed=1`);
+    }
+    while (routes.length < 500) {
+      const id = r() < 0.9 ? pick(r, ids) : pick(r, ['nosuch', '<script>', '..', '%2e%2e', 'lambert/../phong', '']);
+      const parts: string[] = [];
+      for (let k = Math.floor(r() * 4); k >= 0; k--) parts.push(`${pick(r, names)}${r() < 0.1 ? '' : '='}${encodeURIComponent(pick(r, JUNK))}`);
+      routes.push(`#/${id}?${parts.join('&')}`);
+    }
+    expect(routes.length).toBeGreaterThanOrEqual(500);
+    for (const route of routes) {
+      await p.page.evaluate((rt) => {
+        location.hash = rt;
+      }, route);
+      await waitReady(p.page);
+      const pwned = await p.page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned);
+      expect(pwned, route).toBeUndefined();
+      expect(await p.page.$('img[src="x"], main script, [role="alert"] script'), route).toBeNull();
+      expect(await badReadouts(p.page), route).toEqual([]);
+    }
+    expect(p.errors).toEqual([]);
+    console.log(`hostile addresses tried: ${routes.length}`);
+    await p.close();
+  }, 15 * 60_000);
+});
+
+/**
+ * A batch of in-page actions: controls set to random values (ends included), number boxes
+ * given junk, route changes. Each waits for data-ready and checks the readouts. Runs inside
+ * the page so that thousands of actions stay fast; returns what it did, or the failure.
+ */
+async function inPageBatch(page: import('puppeteer').Page, seed: number, n: number, ids: string[], junk: string[]): Promise<{ done: string[]; error?: string }> {
+  return page.evaluate(
+    async (seed, n, ids, junk) => {
+      let a = seed >>> 0;
+      const r = (): number => {
+        a = (a + 0x6d2b79f5) >>> 0;
+        let t = a;
+        t = Math.imul(t ^ (t >>> 15), t | 1);
+        t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+        return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+      };
+      const pick = <T,>(xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
+      const ready = (): Promise<boolean> =>
+        new Promise((resolve) => {
+          const ok = (): boolean => !!document.querySelector('[data-panel][data-ready]');
+          if (ok()) return resolve(true);
+          const t = setTimeout(() => (mo.disconnect(), resolve(false)), 20000);
+          const mo = new MutationObserver(() => {
+            if (ok()) {
+              clearTimeout(t);
+              mo.disconnect();
+              resolve(true);
+            }
+          });
+          mo.observe(document.body, { attributes: true, subtree: true, childList: true });
+        });
+      const done: string[] = [];
+      for (let i = 0; i < n; i++) {
+        let desc: string;
+        if (r() < 0.85) {
+          const controls = [...document.querySelectorAll<HTMLInputElement | HTMLSelectElement>('form.controls input[name], form.controls select[name]')];
+          if (!controls.length) continue;
+          const el = pick(controls);
+          if (el instanceof HTMLSelectElement) {
+            el.value = pick([...el.options].map((o) => o.value));
+            el.dispatchEvent(new Event('change', { bubbles: true }));
+          } else if (el.type === 'checkbox') {
+            el.checked = !el.checked;
+            el.dispatchEvent(new Event('change', { bubbles: true }));
+          } else {
+            let v: string;
+            if (el.type === 'range') {
+              const lo = Number(el.min), hi = Number(el.max);
+              v = String(r() < 0.3 ? pick([lo, hi]) : lo + r() * (hi - lo));
+            } else if (el.type === 'color') v = '#' + Math.floor(r() * 0xffffff).toString(16).padStart(6, '0');
+            else v = r() < 0.5 ? pick(junk) : String((r() - 0.5) * 10 ** Math.floor(r() * 8));
+            el.value = v;
+            el.dispatchEvent(new Event('input', { bubbles: true }));
+            el.dispatchEvent(new Event('change', { bubbles: true }));
+          }
+          desc = `set ${el.name} = ${JSON.stringify(el.value).slice(0, 50)}`;
+        } else {
+          const route = `#/${pick(ids)}${r() < 0.5 ? '' : `?${pick(['theta', 'n', 'kd', 'gamma', 'model'])}=${encodeURIComponent(pick(junk))}`}`;
+          location.hash = route;
+          await new Promise((res) => setTimeout(res, 0));
+          desc = `route ${route.slice(0, 60)}`;
+        }
+        done.push(desc);
+        if (!(await ready())) return { done, error: 'data-ready never came back' };
+        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
+        if (bad.length) return { done, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
+      }
+      return { done };
+    },
+    seed,
+    n,
+    ids,
+    junk,
+  );
+}
+
+describe('UI fuzzer', () => {
+  const actions = Number(process.env.FUZZ_ACTIONS ?? 5000);
+  const seed = Number(process.env.FUZZ_SEED ?? Date.now() % 1e9);
+  it(`survives ${actions} seeded random actions on every panel (seed printed for replay)`, async () => {
+    console.log(`fuzz seed ${seed} (replay: FUZZ_SEED=${seed} FUZZ_ACTIONS=${actions} npx vitest run --project browser tests/browser/robust.test.ts -t fuzzer)`);
+    const r = rng(seed);
+    const p = await openPage('#/');
+    const ids = await panelIds(p.page);
+    const log: string[] = [];
+    let count = 0;
+    const fail = (what: string): string => `seed ${seed}, action ${count}: ${what}\nlast actions:\n${log.slice(-8).join('\n')}`;
+    await navigate(p.page, `#/${ids[0]}`);
+    while (count < actions) {
+      const kind = r();
+      let desc = '';
+      if (kind < 0.7) {
+        const n = Math.min(20, actions - count);
+        const b = await inPageBatch(p.page, Math.floor(r() * 2 ** 31), n, ids, JUNK);
+        count += b.done.length;
+        log.push(...b.done);
+        if (b.error) throw new Error(fail(b.error));
+        if (p.errors.length) throw new Error(fail(p.errors.join('\n')));
+        if (!b.done.length) count++;
+        continue;
+      }
+      count++;
+      if (kind < 0.8) {
+        // real key presses on whatever can take focus
+        const focusables = await p.page.$$('[data-panel] input, [data-panel] select, [data-panel] button, [data-panel] [tabindex="0"]');
+        if (focusables.length) await pick(r, focusables).evaluate((e) => (e as HTMLElement).focus());
+        const key = pick(r, ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'Space', 'Enter', 'Tab', 'Escape']);
+        desc = `key ${key}`;
+        await p.page.keyboard.press(key as never);
+      } else if (kind < 0.95) {
+        // a real drag across a diagram, a plot, a view or a handle
+        const targets = await p.page.$$('[data-plot], canvas[data-view], [data-panel] .handle');
+        const box = targets.length ? await pick(r, targets).boundingBox() : null;
+        if (!box) continue;
+        const pt = (): [number, number] => [box.x + r() * box.width, box.y + r() * box.height];
+        const [x0, y0] = pt(), [x1, y1] = pt();
+        desc = `drag ${x0.toFixed(0)},${y0.toFixed(0)} → ${x1.toFixed(0)},${y1.toFixed(0)}`;
+        await p.page.mouse.move(x0, y0);
+        await p.page.mouse.down();
+        await p.page.mouse.move(x1, y1, { steps: 3 });
+        await p.page.mouse.up();
+      } else {
+        const width = 320 + Math.floor(r() * 1400), height = 320 + Math.floor(r() * 900), dpr = pick(r, [1, 1, 1.5, 2]);
+        desc = `viewport ${width}×${height} @${dpr}`;
+        await p.page.setViewport({ width, height, deviceScaleFactor: dpr });
+      }
+      log.push(desc);
+      try {
+        await waitReady(p.page, 20_000);
+      } catch {
+        throw new Error(fail('data-ready never came back'));
+      }
+      const bad = await badReadouts(p.page);
+      if (bad.length) throw new Error(fail(`non-finite readouts ${bad.join(', ')}`));
+      if (p.errors.length) throw new Error(fail(p.errors.join('\n')));
+    }
+    expect(await badReadouts(p.page)).toEqual([]);
+    expect(p.errors).toEqual([]);
+    console.log(`fuzzed ${count} actions over ${ids.length} panels, seed ${seed}`);
+    await p.close();
+  }, 30 * 60_000);
+});
+
+describe('lost context', () => {
+  it('says so, then rebuilds and draws a frame identical to the one before the loss', async () => {
+    const p = await openPage('#/');
+    for (const id of await panelIds(p.page)) {
+      await navigate(p.page, `#/${id}`);
+      const views = await p.page.$$eval('canvas[data-view]', (cs) => cs.map((c) => (c as HTMLCanvasElement).dataset.view!));
+      for (const name of views) {
+        const before = await readView(p.page, name);
+        await p.page.evaluate((n) => {
+          const c = document.querySelector(`canvas[data-view="${n}"]`) as HTMLCanvasElement;
+          (window as unknown as { __lose: WEBGL_lose_context }).__lose = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+          (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+        }, name);
+        await p.page.waitForFunction(() => [...document.querySelectorAll('[role="alert"] .notice')].some((e) => /lost/.test(e.textContent ?? '')), { polling: 'mutation' });
+        await p.page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+        await p.page.waitForFunction(() => ![...document.querySelectorAll('[role="alert"] .notice')].some((e) => /lost/.test(e.textContent ?? '')), { polling: 'mutation' });
+        await waitReady(p.page);
+        const after = await readView(p.page, name);
+        expect(after.width).toBe(before.width);
+        let diff = 0;
+        for (let i = 0; i < after.data.length; i++) if (after.data[i] !== before.data[i]) diff++;
+        expect(diff, `${id}/${name}: pixels that changed across the loss`).toBe(0);
+      }
+    }
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+});
+
+describe('no leaks', () => {
+  it('switching between all panels 100 times leaves live GL objects and the JS heap flat', async () => {
+    const p = await openPage('#/');
+    const ids = await panelIds(p.page);
+    const cdp = await p.page.createCDPSession();
+    const heap = async (): Promise<number> => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    };
+    const cycle = async (): Promise<void> => {
+      for (const id of ids) await navigate(p.page, `#/${id}`);
+      await navigate(p.page, '#/');
+    };
+    for (let i = 0; i < 10; i++) await cycle(); // warm up: caches, JIT
+    const heap0 = await heap();
+    const live0 = await stats(p.page);
+    for (let i = 0; i < 100; i++) await cycle();
+    const heap1 = await heap();
+    const live1 = await stats(p.page);
+    console.log(`heap before ${(heap0 / 1e6).toFixed(2)} MB, after 100 more switches ${(heap1 / 1e6).toFixed(2)} MB; live GL objects ${liveTotal(live0)} → ${liveTotal(live1)}`);
+    expect(live1.live).toEqual(live0.live);
+    expect(liveTotal(live1)).toBe(0);
+    // margin: 1 MB or 10 %, whichever is larger (allocation noise, not growth per switch)
+    expect(heap1 - heap0).toBeLessThan(Math.max(1e6, heap0 * 0.1));
+    expect(p.errors).toEqual([]);
+    await p.close();
+  }, 15 * 60_000);
+});
+
+describe('a shader that fails to compile', () => {
+  it('shows a readable error in the view, naming the chunk and line, and the rest of the panel works', async () => {
+    const dist = inject('distDir');
+    const assets = join(dist, 'assets');
+    const file = readdirSync(assets).find((f) => f.endsWith('.js') && readFileSync(join(assets, f), 'utf8').includes('float lambertTerm'));
+    expect(file, 'the lambert chunk module').toBeDefined();
+    const broken = readFileSync(join(assets, file!), 'utf8').replace('return max(NoL, 0.0);', 'return max(NoL, 0.0) + notDeclared;');
+    const b = await connect();
+    const page = await b.newPage();
+    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    await page.setRequestInterception(true);
+    page.on('request', (req) => {
+      if (req.url().endsWith(`/assets/${file}`)) void req.respond({ status: 200, contentType: 'text/javascript', body: broken });
+      else void req.continue();
+    });
+    await page.goto(url('#/lambert?theta=60'));
+    await waitReady(page);
+    const msg = await page.$eval('.view-message', (e) => e.textContent ?? '');
+    expect(msg).toMatch(/did not compile/);
+    expect(msg).toMatch(/chunks\/lambert\.glsl:\d+/);
+    expect(msg).toContain('notDeclared');
+    expect((await notices(page)).some((n) => /did not compile/.test(n))).toBe(true);
+    // the rest works
+    expect(Number(await page.$eval('[data-readout="ratio"]', (e) => (e as HTMLElement).dataset.value))).toBeCloseTo(0.5, 15);
+    await page.$eval('input[type="number"][name="theta"]', (e) => {
+      (e as HTMLInputElement).value = '0';
+      e.dispatchEvent(new Event('change'));
+    });
+    await waitReady(page);
+    expect(Number(await page.$eval('[data-readout="ratio"]', (e) => (e as HTMLElement).dataset.value))).toBe(1);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('strict Content-Security-Policy', () => {
+  it('every panel works with no violation', async () => {
+    const csp = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:";
+    const server = await serveStatic(inject('distDir'), { 'content-security-policy': csp });
+    const b = await connect();
+    const page = await b.newPage();
+    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    await page.evaluateOnNewDocument(() => {
+      (window as unknown as { __violations: string[] }).__violations = [];
+      document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __violations: string[] }).__violations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
+    });
+    await page.goto(`${server.url}/index.html#/`);
+    await waitReady(page);
+    const ids = await panelIds(page);
+    for (const id of ids) {
+      await navigate(page, `#/${id}`);
+      expect(await page.$$eval('[data-readout]', (e) => e.length), id).toBeGreaterThan(0);
+      expect(await badReadouts(page), id).toEqual([]);
+    }
+    expect(await page.evaluate(() => (window as unknown as { __violations: string[] }).__violations)).toEqual([]);
+    expect(errors).toEqual([]);
+    await page.close();
+    await server.close();
+  });
+});
+
+describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
+  it('every panel opens, its plots and diagrams work, each view says it cannot draw here', async () => {
+    const browser = await puppeteer.launch({ executablePath: inject('browserPath'), headless: true, args: chromiumArgs(['--disable-webgl', '--disable-webgl2']) });
+    try {
+      const page = await browser.newPage();
+      await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(String(e)));
+      page.on('console', (m) => {
+        if (m.type() === 'error') errors.push(m.text());
+      });
+      await page.goto(url('#/'));
+      await waitReady(page);
+      expect(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'))).toBe(false);
+      for (const id of await panelIds(page)) {
+        await navigate(page, `#/${id}`);
+        expect(await page.$$eval('[data-plot]', (e) => e.length), id).toBeGreaterThan(0);
+        const messages = await page.$$eval('.view-message', (els) => els.map((e) => e.textContent ?? ''));
+        expect(messages.length, id).toBeGreaterThan(0);
+        for (const m of messages) expect(m, id).toMatch(/cannot draw/);
+        expect(await badReadouts(page), id).toEqual([]);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await browser.close();
+    }
+  });
+});
