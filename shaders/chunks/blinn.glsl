@@ -8,5 +8,11 @@ float specularTerm(vec3 N, vec3 V, vec3 L) {
   float len2 = FP(dot(s, s));
   if (len2 < 1e-12) return 0.0;     // l = −v: no halfway direction, no highlight
   vec3 Hv = FP(s * inversesqrt(len2));
-  return specularLobe(FP(dot(N, Hv)), u_shininess);
+  float NoH = FP(dot(N, Hv));
+#if defined(USE_ROBUST_LOBE)
+  float lobe = NoH > 0.0 ? robustLobe(oneMinusCos(N, Hv, NoH), u_shininess) : 0.0;
+#else
+  float lobe = specularLobe(NoH, u_shininess);
+#endif
+  return normalizeLobe(lobe);
 }

@@ -6,5 +6,10 @@
 float specularTerm(vec3 N, vec3 V, vec3 L) {
   vec3 R = FP(reflect(-L, N));
   float RoV = FP(dot(R, V));
-  return specularLobe(RoV, u_shininess);
+#if defined(USE_ROBUST_LOBE)
+  float lobe = RoV > 0.0 ? robustLobe(oneMinusCos(R, V, RoV), u_shininess) : 0.0;
+#else
+  float lobe = specularLobe(RoV, u_shininess);
+#endif
+  return normalizeLobe(lobe);
 }

@@ -22,6 +22,10 @@ export interface SurfaceFeatures {
   gamma: boolean;
   /** orthographic views have one view direction; perspective ones compute v per point */
   projection: 'orthographic' | 'perspective';
+  /** scale the specular lobe by its energy normalisation (uniform u_lobeNormalization) */
+  normalizedLobe?: boolean;
+  /** evaluate the lobe from 1 − c without cancellation, for stiff exponents */
+  robustLobe?: boolean;
 }
 
 export const MAX_LIGHTS = 8;
@@ -51,5 +55,7 @@ export function surfaceDefines(f: SurfaceFeatures): Defines {
   if (f.precision === 'mediump') d.USE_FP16 = 1;
   if (f.gamma) d.USE_GAMMA = 1;
   if (f.projection === 'orthographic' && f.specular !== 'none') d.USE_ORTHOGRAPHIC = 1;
+  if (f.normalizedLobe && f.specular !== 'none') d.USE_NORMALIZED_LOBE = 1;
+  if (f.robustLobe && f.specular !== 'none') d.USE_ROBUST_LOBE = 1;
   return d;
 }

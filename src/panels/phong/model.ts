@@ -1,0 +1,130 @@
+import { cosDeg } from '../../model/lambert.ts';
+import { blinnLobeAngle, blinnMatchingExponent, blinnNormalization, halfMaxAngleOf, phongLobeAngle, phongNormalization } from '../../model/phong.ts';
+import type { Vec3 } from '../../model/vec.ts';
+import type { ParamValues } from '../../params/schema.ts';
+
+export type Model = 'phong' | 'blinn';
+
+export interface PhongState {
+  n: number;
+  phi: number;
+  theta: number;
+  model: Model;
+  ka: number;
+  kd: number;
+  ks: number;
+  normalized: boolean;
+  precision: 'highp' | 'mediump';
+  lobe: 'auto' | 'pow' | 'robust';
+  logy: boolean;
+  zoom: boolean;
+}
+
+export function stateOf(v: ParamValues): PhongState {
+  return {
+    n: v.n as number,
+    phi: v.phi as number,
+    theta: v.theta as number,
+    model: v.model === 'blinn' ? 'blinn' : 'phong',
+    ka: v.ka as number,
+    kd: v.kd as number,
+    ks: v.ks as number,
+    normalized: v.normalized === true,
+    precision: v.precision === 'mediump' ? 'mediump' : 'highp',
+    lobe: v.lobe === 'pow' || v.lobe === 'robust' ? v.lobe : 'auto',
+    logy: v.logy === true,
+    zoom: v.zoom === true,
+  };
+}
+
+/** The normalisation factor of the model's lobe. */
+export function normalizationOf(model: Model, n: number): number {
+  return model === 'phong' ? phongNormalization(n) : blinnNormalization(n);
+}
+
+/** The model's in-plane lobe at φ (degrees between v and r). */
+export function lobeOf(model: Model, phiDeg: number, n: number): number {
+  return model === 'phong' ? phongLobeAngle(phiDeg, n) : blinnLobeAngle(phiDeg, n);
+}
+
+/**
+ * n from which `lobe=auto` evaluates the lobe robustly: there pow's float steps near the peak,
+ * n · 6e-8, pass a quarter of one 8-bit level (4096 · 6e-8 ≈ 2.4e-4 ≈ 0.06/255).
+ */
+export const ROBUST_FROM = 4096;
+
+export function useRobust(s: Pick<PhongState, 'lobe' | 'n'>): boolean {
+  return s.lobe === 'robust' || (s.lobe === 'auto' && s.n >= ROBUST_FROM);
+}
+
+export interface Readouts {
+  phong: number;
+  blinn: number;
+  halfmax: number;
+  specular: number;
+  blinnmatch: number;
+  normalization: number;
+}
+
+/**
+ * The panel's readouts for the in-plane configuration: l at −θ, r at +θ, v at θ + φ from n.
+ * specular is masked by n·l > 0 (θ = 90° is grazing: no light, no highlight).
+ */
+export function readouts(s: PhongState): Readouts {
+  const phong = phongLobeAngle(s.phi, s.n);
+  const blinn = blinnInPlane(s.theta, s.phi, s.n);
+  const lobe = s.model === 'phong' ? phong : blinn;
+  const normalization = normalizationOf(s.model, s.n);
+  const lit = cosDeg(s.theta) > 0 ? 1 : 0;
+  return {
+    phong,
+    blinn,
+    halfmax: halfMaxAngleOf(s.model, s.n),
+    specular: lit * s.ks * lobe * (s.normalized ? normalization : 1),
+    blinnmatch: blinnMatchingExponent(s.n),
+    normalization,
+  };
+}
+
+/**
+ * Blinn-Phong's lobe in the plane for l at −θ and v at θ + φ: h sits φ/2 from n while l and v
+ * are less than 180° apart (2θ + φ < 180°). At 180° v = −l and h does not exist; beyond it
+ * l + v points into the surface. Both give 0.
+ */
+export function blinnInPlane(thetaDeg: number, phiDeg: number, n: number): number {
+  if (2 * thetaDeg + phiDeg >= 180 || 2 * thetaDeg + phiDeg <= -180) return 0;
+  return blinnLobeAngle(phiDeg, n);
+}
+
+/** Unit vector in the plane of incidence at angle a (degrees) from the normal, toward +x. */
+export function planeDir(aDeg: number): Vec3 {
+  return [cosDeg(90 - aDeg), cosDeg(aDeg), 0];
+}
+
+/** Direction toward the light in view space for the sphere: θ from the view axis +z, toward +x. */
+export function lightDirView(thetaDeg: number): Vec3 {
+  return [cosDeg(90 - thetaDeg), 0, cosDeg(thetaDeg)];
+}
+
+/** The incidence angles of slide 74's intensity plots. */
+export const SLIDE74_INCIDENCE = [60, 25, 0] as const;
+
+export interface IntensityParts {
+  ambient: number;
+  diffuse: number;
+  specular: number;
+  total: number;
+}
+
+/**
+ * Slide 74: what is reflected toward a viewer at angle α (degrees from n, in the plane) for
+ * light at incidence θi: ambient k_a, diffuse k_d cos θi (the same for every viewer), specular
+ * k_s · lobe(α − θi) (the viewer's angle from r), scaled when normalised.
+ */
+export function intensityParts(s: PhongState, thetaI: number, alpha: number): IntensityParts {
+  const ambient = s.ka;
+  const diffuse = s.kd * Math.max(0, cosDeg(thetaI));
+  const scale = s.normalized ? normalizationOf(s.model, s.n) : 1;
+  const specular = cosDeg(thetaI) > 0 ? s.ks * scale * (s.model === 'phong' ? phongLobeAngle(alpha - thetaI, s.n) : blinnInPlane(thetaI, alpha - thetaI, s.n)) : 0;
+  return { ambient, diffuse, specular, total: ambient + diffuse + specular };
+}

@@ -1,0 +1,16 @@
+import type { Schema } from '../../params/schema.ts';
+
+export const schema: Schema = [
+  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1e6, default: 10, scale: 'log', logMin: 0.1, help: 'exponent of the lobe (cos φ)^n: larger is a tighter, shinier highlight' },
+  { name: 'phi', label: 'Viewer angle φ from r', type: 'number', unit: '°', min: -90, max: 90, default: 10, step: 0.1, help: 'angle between v and the mirror direction r, in the plane of incidence' },
+  { name: 'theta', label: 'Light angle θ from the normal', type: 'number', unit: '°', min: 0, max: 90, default: 45, step: 0.5, help: 'angle of incidence of l' },
+  { name: 'model', label: 'Specular model', type: 'enum', options: ['phong', 'blinn'], default: 'phong', help: 'phong: (r·v)^n; blinn: (n·h)^n with the halfway vector h' },
+  { name: 'ka', label: 'Ambient coefficient k_a', type: 'number', min: 0, max: 1, default: 0.1, step: 0.01 },
+  { name: 'kd', label: 'Diffuse coefficient k_d', type: 'number', min: 0, max: 1, default: 0.5, step: 0.01 },
+  { name: 'ks', label: 'Specular coefficient k_s', type: 'number', min: 0, max: 1, default: 0.5, step: 0.01 },
+  { name: 'normalized', label: 'Energy-normalised lobe', type: 'boolean', default: false, help: 'scale the lobe by (n+2)/2π (Phong) or (n+8)/8π (Blinn-Phong)' },
+  { name: 'precision', label: 'GPU precision', type: 'enum', options: ['highp', 'mediump'], default: 'highp', help: 'mediump rounds every step to a half float, as a phone GPU would' },
+  { name: 'lobe', label: 'Lobe evaluation in the shader', type: 'enum', options: ['auto', 'pow', 'robust'], default: 'auto', help: 'pow: exp2(n·log2 c); robust: 1 − c from a cross product and log1p; auto: robust for n ≥ 4096' },
+  { name: 'logy', label: 'Logarithmic y axis', type: 'boolean', default: false },
+  { name: 'zoom', label: 'Zoom the falloff plot on the peak', type: 'boolean', default: false },
+];
