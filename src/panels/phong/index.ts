@@ -1,0 +1,91 @@
+import { loadChunks } from '../../gl/sources.ts';
+import { halfLobeFirstStep } from '../../model/phong.ts';
+import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
+import { h } from '../../ui/dom.ts';
+import { formatNumber } from '../../ui/format.ts';
+import { readoutList } from '../../ui/readout.ts';
+import { ReflectionDiagram } from './diagram.ts';
+import { FalloffPlot, FAMILY } from './falloff.ts';
+import { IntensityPlots } from './intensity.ts';
+import { readouts, ROBUST_FROM, stateOf, useRobust } from './model.ts';
+import { PhongScene } from './scene.ts';
+import { schema } from './schema.ts';
+
+/** Three significant digits: an exponent people can read and type back. */
+const sig3 = (x: number): number => Number(x.toPrecision(3));
+
+function mount(host: PanelHost): PanelInstance {
+  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag']);
+  const diagram = new ReflectionDiagram((phi) => host.set({ phi }));
+  const falloff = new FalloffPlot();
+  const falloffCaption = h('figcaption');
+  const intensity = new IntensityPlots();
+  host.figures.append(
+    diagram.element,
+    h('figure', { class: 'plot-figure' }, falloff.plot.element, falloffCaption),
+  );
+  const view = host.view('sphere', 'Shiny sphere');
+  const viewCaption = h('figcaption');
+  view.element.append(viewCaption);
+  const scene = new PhongScene();
+  view.setScene(scene);
+  host.figures.append(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
+
+  const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));
+  const rBlinn = host.readout('blinn', '(n·h)^n', (x) => formatNumber(x, 4));
+  const rHalf = host.readout('halfmax', 'half-maximum angle', (x) => `${formatNumber(x, 4)}°`);
+  const rSpec = host.readout('specular', 'I_specular / I_light', (x) => formatNumber(x, 4));
+  const rMatch = host.readout('blinnmatch', 'Blinn-Phong exponent matching this Phong lobe', (x) => formatNumber(x, 4));
+  const rNorm = host.readout('normalization', 'normalisation factor', (x) => formatNumber(x, 4));
+  host.side.append(readoutList([
+    ['Phong (cos φ)^n', rPhong],
+    ['Blinn-Phong (n·h)^n, h φ/2 from n', rBlinn],
+    ['half maximum at φ =', rHalf],
+    ['I_specular = k_s · lobe', rSpec],
+    ['Blinn-Phong n′ ≈ 4n matching it', rMatch],
+    ['normalisation factor', rNorm],
+  ]));
+  const matchButton = h('button', { type: 'button', class: 'match' });
+  matchButton.addEventListener('click', () => {
+    const s = stateOf(host.values());
+    host.set({ model: 'blinn', n: Math.min(1e6, sig3(readouts(s).blinnmatch)) });
+  });
+  host.side.append(h('p', {}, matchButton));
+  const precisionNote = h('p', { class: 'note' });
+  host.side.append(precisionNote);
+
+  return {
+    async update(values) {
+      const s = stateOf(values);
+      const r = readouts(s);
+      rPhong.set(r.phong);
+      rBlinn.set(r.blinn);
+      rHalf.set(r.halfmax);
+      rSpec.set(r.specular);
+      rMatch.set(r.blinnmatch);
+      rNorm.set(r.normalization);
+      diagram.update(s);
+      falloff.update(s);
+      intensity.update(s);
+      matchButton.textContent = s.model === 'phong' ? `Show Blinn-Phong with n′ = ${formatNumber(sig3(r.blinnmatch))} (same half width)` : 'Blinn-Phong is on: compare the dashed Phong curve of the same n';
+      matchButton.disabled = s.model !== 'phong';
+      falloffCaption.textContent = `Bold: the ${s.model === 'phong' ? 'Phong' : 'Blinn-Phong'} lobe for n = ${formatNumber(s.n)}; grey: n = ${FAMILY.join(', ')}; dashed: ${s.model === 'phong' ? `Blinn-Phong with n′ = ${formatNumber(r.blinnmatch, 4)}, equal near the peak, wider in the tails` : `Phong with the same n, about four times narrower`}.${s.precision === 'mediump' ? ' Red: what a half-float (mediump) shader computes.' : ''}`;
+      const step = halfLobeFirstStep(s.n);
+      const robust = useRobust(s);
+      precisionNote.textContent = s.precision === 'mediump'
+        ? `mediump (fp16, 11 significant bits): near the peak the lobe base is 1 or at most 1 − 2⁻¹¹, so the highlight is flat on top and falls in steps; the first step is ${formatNumber(step * 100, 3)} % of the peak${step * 255 > 1 ? ', more than one level of 255: visible' : ', under one level of 255: invisible'}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504).` : ''}`
+        : `highp (fp32): the lobe is evaluated ${robust ? 'robustly, from 1 − c = |a × b|² / (1 + c) and log1p' : 'as exp2(n · log2 c)'}${s.lobe === 'auto' ? ` (auto: robust from n = ${ROBUST_FROM})` : ''}. Plain pow steps by about n · 6·10⁻⁸ near the peak: ${formatNumber(s.n * 6e-8 * 100, 2)} % here.`;
+      viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.n > 3e4 ? ' At this n the highlight is narrower than a pixel of the view.' : ''}`;
+      scene.state = s;
+      scene.gamma = values.gamma === true;
+      await shaders;
+      view.draw();
+    },
+    dispose() {
+      // the view (and its scene) is disposed by the host
+    },
+  };
+}
+
+const panel: PanelModule = { schema, mount };
+export default panel;

@@ -1,0 +1,88 @@
+import { GpuMesh } from '../../gl/mesh.ts';
+import type { Program, ProgramCache } from '../../gl/program.ts';
+import type { ViewScene } from '../../gl/view.ts';
+import { icosphere } from '../../mesh/mesh.ts';
+import { surfaceDefines } from '../../shaderlib/features.ts';
+import { lightDirView, normalizationOf, useRobust, type PhongState } from './model.ts';
+
+/** Fraction of the view's half-size the sphere's radius fills. */
+export const SPHERE_FILL = 0.9;
+/** Icosphere subdivision level: 20·4⁵ = 20 480 triangles. */
+export const SPHERE_LEVEL = 5;
+/** Background grey of the view. */
+export const CLEAR: readonly [number, number, number] = [0.08, 0.08, 0.1];
+
+/**
+ * A shiny sphere seen along −z by an orthographic camera (v = +z everywhere), lit by one white
+ * directional light θ from the view axis, per-pixel lighting. The model, the precision and the
+ * lobe's form select the program's defines: nothing is branched on at run time.
+ */
+export class PhongScene implements ViewScene {
+  private mesh: GpuMesh | null = null;
+  private programs: ProgramCache | null = null;
+  state: PhongState | null = null;
+  gamma = false;
+
+  create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
+    this.programs = programs;
+    this.mesh = new GpuMesh(gl, icosphere(SPHERE_LEVEL));
+  }
+
+  program(): Program {
+    const s = this.state!;
+    return this.programs!.get({
+      name: 'surface',
+      vertex: 'programs/surface.vert',
+      fragment: 'programs/surface.frag',
+      defines: surfaceDefines({
+        diffuse: true,
+        specular: s.model,
+        shading: 'phong',
+        ambient: true,
+        lights: { directional: 1, point: 0, spot: 0 },
+        attenuation: false,
+        clampNdotL: true,
+        precision: s.precision,
+        gamma: this.gamma,
+        projection: 'orthographic',
+        normalizedLobe: s.normalized,
+        robustLobe: useRobust(s),
+      }),
+    });
+  }
+
+  render(gl: WebGL2RenderingContext, width: number, height: number): void {
+    const s = this.state;
+    if (!s || !this.mesh) return;
+    const p = this.program();
+    gl.clearColor(CLEAR[0], CLEAR[1], CLEAR[2], 1);
+    gl.clearDepth(1);
+    gl.enable(gl.DEPTH_TEST);
+    gl.enable(gl.CULL_FACE);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    p.use();
+    const aspect = width / height;
+    const sx = aspect >= 1 ? SPHERE_FILL / aspect : SPHERE_FILL;
+    const sy = aspect >= 1 ? SPHERE_FILL : SPHERE_FILL * aspect;
+    p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, 0, 0, 0, 1]);
+    p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    p.set('u_ka', [s.ka, s.ka, s.ka]);
+    p.set('u_kd', [s.kd, s.kd, s.kd]);
+    p.set('u_ks', [s.ks, s.ks, s.ks]);
+    p.set('u_shininess', s.n);
+    p.set('u_lobeNormalization', normalizationOf(s.model, s.n));
+    // one white light: ambient, diffuse and specular parts 1 (no separate global ambient)
+    p.set('u_ambientLight', [0, 0, 0]);
+    p.set('u_dirLightDirView[0]', lightDirView(s.theta));
+    p.set('u_dirLightColour[0].ambient', [1, 1, 1]);
+    p.set('u_dirLightColour[0].diffuse', [1, 1, 1]);
+    p.set('u_dirLightColour[0].specular', [1, 1, 1]);
+    this.mesh.draw();
+  }
+
+  dispose(): void {
+    this.mesh?.dispose();
+    this.mesh = null;
+  }
+}
