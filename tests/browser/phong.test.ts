@@ -1,0 +1,257 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { encodeColour, toByte } from '../../src/model/encode.ts';
+import { halfVector, roundHalf, specularLobe, specularLobeHalf } from '../../src/model/phong.ts';
+import { reflectVector } from '../../src/model/reflect.ts';
+import { dot, normalize, type Vec3 } from '../../src/model/vec.ts';
+import { lightDirView, normalizationOf, readouts, stateOf, type Model, type PhongState } from '../../src/panels/phong/model.ts';
+import { schema } from '../../src/panels/phong/schema.ts';
+import { SPHERE_FILL } from '../../src/panels/phong/scene.ts';
+import { withCommon } from '../../src/params/schema.ts';
+import { parseQuery } from '../../src/params/url.ts';
+import { compareGolden } from './golden.ts';
+import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+
+const V: Vec3 = [0, 0, 1];
+const state = (q: string): PhongState => stateOf(parseQuery(q, withCommon(schema)).values);
+
+/** The analytic unit normal under a pixel centre, or null outside the sphere's interior. */
+function normalAt(f: Frame, x: number, y: number, rMax = 0.85): Vec3 | null {
+  const half = Math.min(f.width, f.height) / 2;
+  const nx = (x + 0.5 - f.width / 2) / (half * SPHERE_FILL);
+  const ny = -(y + 0.5 - f.height / 2) / (half * SPHERE_FILL);
+  const r2 = nx * nx + ny * ny;
+  if (r2 > rMax * rMax) return null;
+  return normalize([nx, ny, Math.sqrt(1 - r2)]);
+}
+
+/** The lobe base the shader computes: r·v (Phong) or n·h (Blinn-Phong). */
+function lobeBase(model: Model, n: Vec3, l: Vec3): number {
+  return model === 'phong' ? dot(reflectVector(l, n), V) : dot(n, halfVector(l, V));
+}
+
+/** The double-precision model of one grey sphere pixel (one white light, ambient 1·k_a). */
+function expected(s: PhongState, n: Vec3, lobe: (c: number) => number = (c) => specularLobe(c, s.n)): number {
+  const l = lightDirView(s.theta);
+  const NoL = dot(n, l);
+  const spec = NoL > 0 ? s.ks * lobe(lobeBase(s.model, n, l)) * (s.normalized ? normalizationOf(s.model, s.n) : 1) : 0;
+  return encodeColour([s.ka + s.kd * Math.max(0, NoL) + spec, 0, 0], { gamma: false })[0];
+}
+
+/** ulp of a half float at |x| (normal range). */
+function halfUlp(x: number): number {
+  return 2 ** (Math.floor(Math.log2(Math.abs(x))) - 10);
+}
+
+/** x rounded to a half float, or null when x lies within 0.15 ulp of a rounding midpoint. */
+function halfSure(x: number): number | null {
+  const f = x / halfUlp(x) - Math.floor(x / halfUlp(x));
+  return Math.abs(f - 0.5) < 0.15 ? null : roundHalf(x);
+}
+
+/**
+ * The lobe base as the USE_FP16 shader computes it (shaders/chunks/phong.glsl, blinn.glsl):
+ * Phong RoV = FP(FP(reflect(−L, N)) · V) with V = +z; Blinn-Phong Hv = FP(s · inversesqrt(FP(s·s)))
+ * with s = FP(L + V), then FP(N · Hv). null where the rounding could go either way.
+ */
+function halfBase(model: Model, n: Vec3, l: Vec3): number | null {
+  if (model === 'phong') return halfSure(reflectVector(l, n)[2]);
+  const sv = [roundHalf(l[0]), roundHalf(l[1]), roundHalf(l[2] + 1)] as const;
+  const len2 = roundHalf(sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2]);
+  const hv: Vec3 = [roundHalf(sv[0] / Math.sqrt(len2)), roundHalf(sv[1] / Math.sqrt(len2)), roundHalf(sv[2] / Math.sqrt(len2))];
+  return halfSure(dot(n, hv));
+}
+
+function grid(f: Frame, each: (x: number, y: number, n: Vec3, px: number) => void, count = 24): void {
+  for (let i = 0; i < count; i++) {
+    for (let j = 0; j < count; j++) {
+      const x = Math.floor((f.width * (i + 1)) / (count + 1)), y = Math.floor((f.height * (j + 1)) / (count + 1));
+      const n = normalAt(f, x, y);
+      if (n) each(x, y, n, f.data[(y * f.width + x) * 4]!);
+    }
+  }
+}
+
+describe('#/phong', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/phong');
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  it('shows the readouts of the default state against closed forms', async () => {
+    const c = Math.cos((10 * Math.PI) / 180);
+    expect(await readout(p.page, 'phong')).toBeCloseTo(Math.pow(c, 10), 14);
+    expect(await readout(p.page, 'blinn')).toBeCloseTo(Math.pow(Math.cos((5 * Math.PI) / 180), 10), 14);
+    expect(await readout(p.page, 'halfmax')).toBeCloseTo((Math.acos(Math.pow(2, -1 / 10)) * 180) / Math.PI, 12);
+    expect(await readout(p.page, 'specular')).toBeCloseTo(0.5 * Math.pow(c, 10), 14);
+    for (const name of ['falloff', 'reflection', 'intensity']) expect(await p.page.$(`[data-plot="${name}"]`), name).not.toBeNull();
+  });
+
+  for (const model of ['phong', 'blinn'] as const) {
+    it(`${model}: matches its goldens for n = 1, 10, 100, 1000, 10⁴ (≤ 1 per channel, 0 pixels beyond)`, async () => {
+      for (const n of [1, 10, 100, 1000, 1e4]) {
+        await navigate(p.page, `#/phong?model=${model}&n=${n}`);
+        const f = await readView(p.page, 'sphere');
+        const r = await compareGolden(p.page, `phong-${model}-n${n}`, f);
+        expect(r.badPixels, r.message).toBe(0);
+      }
+    });
+  }
+
+  it('highp: ≥ 100 sphere pixels within 1/255 of the double-precision model', async () => {
+    for (const q of ['n=1', 'n=10', 'n=100&theta=30&ka=0&kd=0.3&ks=1', 'model=blinn&n=1', 'model=blinn&n=10', 'model=blinn&n=100&theta=70', 'n=5&normalized=1&ks=0.3', 'model=blinn&n=0&theta=80&ks=0.2', 'n=10&lobe=robust', 'model=blinn&n=40&lobe=robust']) {
+      await navigate(p.page, `#/phong?${q}`);
+      const s = state(q);
+      const f = await readView(p.page, 'sphere');
+      let count = 0, maxErr = 0, lit = 0;
+      grid(f, (_x, _y, n, px) => {
+        // the mask n·l > 0 is a step: where the mesh's normal and the analytic one straddle it
+        // the two may disagree by the whole highlight, so the terminator itself is left out
+        if (Math.abs(dot(n, lightDirView(s.theta))) < 0.02) return;
+        count++;
+        const e = expected(s, n);
+        if (e > s.ka + 0.05) lit++;
+        maxErr = Math.max(maxErr, Math.abs(px / 255 - e));
+      });
+      expect(count, q).toBeGreaterThanOrEqual(100);
+      expect(lit, q).toBeGreaterThan(20);
+      expect(maxErr * 255, q).toBeLessThanOrEqual(1);
+    }
+  });
+
+  it('mediump matches highp at small n, where the half-float model says it must', async () => {
+    for (const model of ['phong', 'blinn'] as const) {
+      const q = `model=${model}&n=1&ks=1`;
+      const s = state(q);
+      // the model: rounding the base and each step to a half float changes no pixel by a level
+      await navigate(p.page, `#/phong?${q}`);
+      const hi = await readView(p.page, 'sphere');
+      await navigate(p.page, `#/phong?${q}&precision=mediump`);
+      const lo = await readView(p.page, 'sphere');
+      let count = 0, modelMax = 0, frameMax = 0;
+      grid(hi, (x, y, n) => {
+        count++;
+        const l = lightDirView(s.theta);
+        const c = lobeBase(model, n, l);
+        modelMax = Math.max(modelMax, Math.abs(specularLobe(roundHalf(c), 1) - specularLobe(c, 1)));
+        const i = (y * hi.width + x) * 4;
+        frameMax = Math.max(frameMax, Math.abs(hi.data[i]! - lo.data[i]!));
+      });
+      expect(count).toBeGreaterThanOrEqual(100);
+      expect(modelMax * 255).toBeLessThan(0.5);
+      expect(frameMax, model).toBeLessThanOrEqual(1);
+    }
+  });
+
+  it('mediump differs from highp at large n, pixel by pixel as the half-float model predicts', async () => {
+    for (const model of ['phong', 'blinn'] as const) {
+      const q = `model=${model}&n=1000&ka=0&kd=0.2&ks=0.8`;
+      const s = state(q);
+      const l = lightDirView(s.theta);
+      await navigate(p.page, `#/phong?${q}`);
+      const hi = await readView(p.page, 'sphere');
+      await navigate(p.page, `#/phong?${q}&precision=mediump`);
+      const lo = await readView(p.page, 'sphere');
+      // every pixel, not a grid: the highlight is a few pixels across
+      let sure = 0, differ = 0, looked = 0;
+      for (let y = 0; y < hi.height; y++) {
+        for (let x = 0; x < hi.width; x++) {
+          const n = normalAt(hi, x, y);
+          if (!n) continue;
+          const c = halfBase(model, n, l);
+          if (c === null) continue; // too close to a rounding boundary to say which way it goes
+          looked++;
+          const dbl = expected(s, n), half = expected(s, n, () => specularLobeHalf(c, s.n));
+          if (Math.abs(half - dbl) < 8 / 255) continue; // the model says these must differ by ≥ 8 levels
+          sure++;
+          const i = (y * hi.width + x) * 4;
+          // 3 levels: the mesh's interpolated normal is ~1e-4 rad off the analytic one, which at
+          // n = 1000 moves a steep flank by up to 2 levels; the fp16 difference is ≥ 8
+          expect(Math.abs(hi.data[i]! / 255 - dbl) * 255, `highp ${model} (${x}, ${y})`).toBeLessThanOrEqual(3);
+          expect(Math.abs(lo.data[i]! / 255 - half) * 255, `mediump ${model} (${x}, ${y})`).toBeLessThanOrEqual(3);
+          if (Math.abs(lo.data[i]! - hi.data[i]!) >= 6) differ++;
+        }
+      }
+      expect(looked, model).toBeGreaterThan(10_000);
+      expect(sure, model).toBeGreaterThanOrEqual(3);
+      expect(differ, model).toBe(sure);
+    }
+  });
+
+  it('a light below the horizon leaks no highlight (specular masked by n·l > 0)', async () => {
+    for (const model of ['phong', 'blinn'] as const) {
+      await navigate(p.page, `#/phong?model=${model}&theta=90&n=1&ka=0&kd=0&ks=1`);
+      const f = await readView(p.page, 'sphere');
+      let dark = 0, bright = 0;
+      grid(f, (_x, _y, n, px) => {
+        const NoL = dot(n, lightDirView(90));
+        if (NoL < -0.02) {
+          dark++;
+          expect(px, `${model} n·l = ${NoL}`).toBe(0);
+        } else if (NoL > 0.2 && lobeBase(model, n, lightDirView(90)) > 0.3) {
+          bright++;
+          expect(px).toBeGreaterThan(50);
+        }
+      });
+      expect(dark).toBeGreaterThan(50);
+      expect(bright).toBeGreaterThan(10);
+    }
+  });
+
+  it('readouts equal the model at extremes of every parameter, with no console errors', async () => {
+    const routes = [
+      'n=0', 'n=1e6', 'n=1e6&precision=mediump', 'n=1e6&model=blinn', 'n=1e6&model=blinn&precision=mediump', 'n=1e6&lobe=pow', 'n=1e6&normalized=1',
+      'n=1e6&normalized=1&precision=mediump&model=blinn', 'n=0&model=blinn&phi=90&theta=45', 'phi=-90&theta=0', 'phi=90&theta=90&model=blinn',
+      'ka=0&kd=0&ks=0', 'ka=1&kd=1&ks=1&normalized=1&n=0', 'n=0.1&logy=1&zoom=1', 'n=1e6&logy=1&zoom=1&precision=mediump', 'theta=0&phi=0&n=1e6&lobe=robust', 'gamma=1&n=50',
+    ];
+    for (const q of routes) {
+      await navigate(p.page, `#/phong?${q}`);
+      const want = readouts(state(q));
+      for (const k of ['phong', 'blinn', 'halfmax', 'specular'] as const) {
+        const v = await readout(p.page, k);
+        expect(Number.isFinite(v), `${q} ${k}`).toBe(true);
+        expect(v, `${q} ${k}`).toBe(want[k]);
+      }
+      const f = await readView(p.page, 'sphere');
+      expect(f.width).toBeGreaterThan(0);
+      const d = await p.page.$eval('[data-plot="falloff"] [data-layer="current"]', (e) => e.getAttribute('d') ?? '');
+      expect(d, q).not.toContain('NaN');
+      expect(d.length, q).toBeGreaterThan(10);
+    }
+    expect(p.errors).toEqual([]);
+  });
+
+  it('draws the n = 10⁶ needle in the falloff plot, with the exact peak', async () => {
+    await navigate(p.page, '#/phong?n=1e6&zoom=1');
+    const d = await p.page.$eval('[data-plot="falloff"] [data-layer="current"]', (e) => e.getAttribute('d') ?? '');
+    const ys = [...d.matchAll(/[ML][-\d.]+,([-\d.]+)/g)].map((m) => Number(m[1]));
+    // the top of the curve reaches y = 1 (the plot's scale puts 1.05 at the top edge 12 px)
+    expect(Math.min(...ys)).toBeLessThan(30);
+    expect(p.errors).toEqual([]);
+  });
+
+  it('has no console errors', () => {
+    expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/phong with bad addresses', () => {
+  for (const [route, param] of [
+    ['#/phong?n=-1', 'n'],
+    ['#/phong?n=abc', 'n'],
+    ['#/phong?model=cook', 'model'],
+    ['#/phong?precision=lowp', 'precision'],
+    ['#/phong?phi=400', 'phi'],
+  ] as const) {
+    it(`${route} gives a notice naming ${param} and a working panel`, async () => {
+      const p = await openPage(route);
+      const ns = await notices(p.page);
+      expect(ns.some((n) => n.includes(param)), ns.join(' | ')).toBe(true);
+      expect(Number.isFinite(await readout(p.page, 'phong'))).toBe(true);
+      expect(p.errors).toEqual([]);
+      await p.close();
+    });
+  }
+});
