@@ -11,7 +11,13 @@ float specularLobe(float c, float n) {
   float base = clamp(c, 0.0, 1.0);  // a base a rounding error above 1 grows without bound at large n
   if (base <= 0.0) return 0.0;      // pow of a negative base is undefined
   if (n == 0.0 || base == 1.0) return 1.0;  // the n → 0⁺ limit; never pow(0, 0)
+#if defined(USE_FP16)
+  // n·log2(c) beyond −65504 is −∞ in a half float, and exp2(−∞) is NaN on some GPUs
+  // (SwiftShader among them): a black pixel. −126: exp2 is then 0 in any precision.
+  return FP(exp2(max(FP(n * FP(log2(base))), -126.0)));
+#else
   return FP(exp2(FP(n * FP(log2(base)))));
+#endif
 }
 
 #if defined(USE_ROBUST_LOBE)
@@ -26,7 +32,7 @@ float robustLobe(float x, float n) {
   if (n == 0.0 || x == 0.0) return 1.0;
   // 0.01: the series' first left-out term, x⁵/5, is then below float's resolution of ln(1 − x)
   float lg = x < 0.01 ? -x * (1.0 + x * (0.5 + x * (1.0 / 3.0 + x * 0.25))) : log(1.0 - x);
-  return FP(exp(FP(n * FP(lg))));
+  return FP(exp(max(FP(n * FP(lg)), -126.0)));   // −126: never exp(−∞) (see above)
 }
 
 // 1 − a·b for unit a, b with a·b > 0, from |a × b|² = sin² of their angle.

@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { encodeColour, toByte } from '../../src/model/encode.ts';
+import { encodeColour } from '../../src/model/encode.ts';
 import { halfVector, roundHalf, specularLobe, specularLobeHalf } from '../../src/model/phong.ts';
 import { reflectVector } from '../../src/model/reflect.ts';
 import { dot, normalize, type Vec3 } from '../../src/model/vec.ts';
@@ -178,6 +178,28 @@ describe('#/phong', () => {
       expect(sure, model).toBeGreaterThanOrEqual(3);
       expect(differ, model).toBe(sure);
     }
+  });
+
+  it('the robust lobe survives mediump at n = 10⁴ where pow collapses', async () => {
+    const q = 'n=1e4&ka=0&kd=0.2&ks=0.8&theta=30';
+    await navigate(p.page, `#/phong?${q}&lobe=robust`);
+    const hi = await readView(p.page, 'sphere');
+    await navigate(p.page, `#/phong?${q}&lobe=robust&precision=mediump`);
+    const robust = await readView(p.page, 'sphere');
+    await navigate(p.page, `#/phong?${q}&lobe=pow&precision=mediump`);
+    const pow = await readView(p.page, 'sphere');
+    let robustMax = 0, powBad = 0, lit = 0, holes = 0;
+    for (let i = 0; i < hi.data.length; i += 4) {
+      if (hi.data[i]! > 0.2 * 255 + 20) lit++;
+      // exp2(−∞) is NaN on SwiftShader: a half float's −∞ exponent must never reach it
+      if (hi.data[i]! > 10 && (robust.data[i] === 0 || pow.data[i] === 0)) holes++;
+      robustMax = Math.max(robustMax, Math.abs(robust.data[i]! - hi.data[i]!));
+      if (Math.abs(pow.data[i]! - hi.data[i]!) > 20) powBad++;
+    }
+    expect(holes).toBe(0);
+    expect(lit).toBeGreaterThan(5); // there is a highlight to compare
+    expect(robustMax).toBeLessThanOrEqual(4);
+    expect(powBad).toBeGreaterThan(5);
   });
 
   it('a light below the horizon leaks no highlight (specular masked by n·l > 0)', async () => {

@@ -1,3 +1,5 @@
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { blinnLobeAngle, blinnMatchingExponent, blinnSpecular, halfLobeFirstStep, halfMaxAngle, halfMaxAngleOf, halfVector, phongLobeAngle, phongSpecular, robustLobe, roundHalf, specularLobe, specularLobeHalf } from '../../src/model/phong.ts';
 import { cosDeg } from '../../src/model/lambert.ts';
@@ -8,6 +10,7 @@ import { parseQuery } from '../../src/params/url.ts';
 import { lobeOf, planeDir, readouts, stateOf, useRobust } from '../../src/panels/phong/model.ts';
 import { schema } from '../../src/panels/phong/schema.ts';
 import { crossings, samplePeaked } from '../../src/plot/sample.ts';
+import { assembleStage } from '../../src/shaderlib/assemble.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
 
 const NS = [0.5, 1, 2, 5, 10, 33.3, 100, 1000, 1e4, 1e5, 1e6];
@@ -239,4 +242,31 @@ describe('surfaceDefines for the phong panel', () => {
     expect(useRobust(state('n=1e4&lobe=pow'))).toBe(false);
     expect(useRobust(state('n=1&lobe=robust'))).toBe(true);
   });
+});
+
+describe('lobe chunks: the new defines add code only when set', () => {
+  const read = (name: string): string | undefined => {
+    try {
+      return readFileSync(resolve(import.meta.dirname, '../../shaders', name), 'utf8');
+    } catch {
+      return undefined;
+    }
+  };
+  const base: SurfaceFeatures = { diffuse: true, specular: 'phong', shading: 'phong', ambient: true, lights: { directional: 1, point: 0, spot: 0 }, attenuation: false, clampNdotL: true, precision: 'highp', gamma: false, projection: 'orthographic' };
+  const frag = (f: SurfaceFeatures): string => assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines: surfaceDefines(f), lookup: read }).source;
+  for (const specular of ['phong', 'blinn'] as const) {
+    it(`${specular}: off, the lobe is the plain pow form with no normalisation uniform`, () => {
+      const s = frag({ ...base, specular });
+      expect(s).toContain(`specularLobe(${specular === 'phong' ? 'RoV' : 'NoH'}, u_shininess)`);
+      expect(s).not.toContain('robustLobe');
+      expect(s).not.toContain('u_lobeNormalization');
+      expect(s).not.toContain('max(FP(n * FP(log2(base))), -126.0)'); // the fp16 guard is fp16-only
+    });
+    it(`${specular}: on, the robust lobe and the normalisation are compiled in`, () => {
+      const s = frag({ ...base, specular, robustLobe: true, normalizedLobe: true, precision: 'mediump' });
+      expect(s).toContain('robustLobe(oneMinusCos(');
+      expect(s).toContain('uniform float u_lobeNormalization;');
+      expect(s).toContain('-126.0');
+    });
+  }
 });

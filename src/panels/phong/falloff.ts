@@ -43,7 +43,7 @@ export class FalloffPlot {
     const main = curve(s.n);
     p.line('current', main, { stroke: '#0b5cad', 'stroke-width': 3, 'data-n': s.n, 'data-samples': main.length });
     if (s.precision === 'mediump') {
-      // what the fp16 shader computes: the base rounded to a half float first, so it steps
+      // what the fp16 shader computes with pow: the base rounded to a half float first, so it steps
       const base = (x: number): number => Math.cos(((s.model === 'phong' ? x : x / 2) * Math.PI) / 180);
       const pts = samplePeaked((x) => specularLobeHalf(base(x), s.n), -span, span, { peak: 0, width: Math.max(half, s.zoom ? span / 4 : 3), perWidth: 120 });
       p.line('fp16', pts, { stroke: '#c0392b', 'stroke-width': 1.5 });

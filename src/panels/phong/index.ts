@@ -69,11 +69,13 @@ function mount(host: PanelHost): PanelInstance {
       intensity.update(s);
       matchButton.textContent = s.model === 'phong' ? `Show Blinn-Phong with n′ = ${formatNumber(sig3(r.blinnmatch))} (same half width)` : 'Blinn-Phong is on: compare the dashed Phong curve of the same n';
       matchButton.disabled = s.model !== 'phong';
-      falloffCaption.textContent = `Bold: the ${s.model === 'phong' ? 'Phong' : 'Blinn-Phong'} lobe for n = ${formatNumber(s.n)}; grey: n = ${FAMILY.join(', ')}; dashed: ${s.model === 'phong' ? `Blinn-Phong with n′ = ${formatNumber(r.blinnmatch, 4)}, equal near the peak, wider in the tails` : `Phong with the same n, about four times narrower`}.${s.precision === 'mediump' ? ' Red: what a half-float (mediump) shader computes.' : ''}`;
+      falloffCaption.textContent = `Bold: the ${s.model === 'phong' ? 'Phong' : 'Blinn-Phong'} lobe for n = ${formatNumber(s.n)}; grey: n = ${FAMILY.join(', ')}; dashed: ${s.model === 'phong' ? `Blinn-Phong with n′ = ${formatNumber(r.blinnmatch, 4)}, equal near the peak, wider in the tails` : `Phong with the same n, about four times narrower`}.${s.precision === 'mediump' ? ' Red: what a half-float (mediump) shader computes with pow.' : ''}`;
       const step = halfLobeFirstStep(s.n);
       const robust = useRobust(s);
+      const powNote = `with exp2(n · log2 c) the lobe base near the peak is 1 or at most 1 − 2⁻¹¹, so the highlight is flat on top and falls in steps; the first step is ${formatNumber(step * 100, 3)} % of the peak${step * 255 > 1 ? ', more than one level of 255: visible' : ', under one level of 255: invisible'}`;
+      const robustNote = 'the robust form takes 1 − c from the cross product, whose small components a half float keeps to 11 bits, so the highlight keeps its shape (set the lobe to pow to see it collapse)';
       precisionNote.textContent = s.precision === 'mediump'
-        ? `mediump (fp16, 11 significant bits): near the peak the lobe base is 1 or at most 1 − 2⁻¹¹, so the highlight is flat on top and falls in steps; the first step is ${formatNumber(step * 100, 3)} % of the peak${step * 255 > 1 ? ', more than one level of 255: visible' : ', under one level of 255: invisible'}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504).` : ''}`
+        ? `mediump (fp16, 11 significant bits): ${robust ? robustNote : powNote}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504); the shader keeps n in float and rounds n · log c.` : ''}`
         : `highp (fp32): the lobe is evaluated ${robust ? 'robustly, from 1 − c = |a × b|² / (1 + c) and log1p' : 'as exp2(n · log2 c)'}${s.lobe === 'auto' ? ` (auto: robust from n = ${ROBUST_FROM})` : ''}. Plain pow steps by about n · 6·10⁻⁸ near the peak: ${formatNumber(s.n * 6e-8 * 100, 2)} % here.`;
       viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.n > 3e4 ? ' At this n the highlight is narrower than a pixel of the view.' : ''}`;
       scene.state = s;
