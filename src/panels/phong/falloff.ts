@@ -8,7 +8,10 @@ import { lobeOf, type PhongState } from './model.ts';
 export const FAMILY = [1, 2, 5, 10, 50, 100, 1000] as const;
 
 const LIN_Y = { domain: [0, 1.05] as [number, number], label: 'lobe value', ticks: [0, 0.25, 0.5, 0.75, 1] };
-const LOG_Y = { domain: [1e-6, 1.5] as [number, number], label: 'lobe value (log)', log: true };
+const SUP: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+/** 10⁻⁴ rather than 1.00×10^-4: short enough for a log axis. */
+const decade = (x: number): string => (x === 1 ? '1' : `10${String(Math.round(Math.log10(x))).replace(/./g, (c) => SUP[c] ?? c)}`);
+const LOG_Y = { domain: [1e-6, 1.5] as [number, number], label: 'lobe value (log)', log: true, format: decade };
 
 /**
  * Slides 64–66: the lobe against φ. Each curve is sampled around its own peak with a spacing
@@ -50,8 +53,9 @@ export class FalloffPlot {
     } else p.remove('fp16');
     p.hline('halfline', 0.5, { 'stroke-dasharray': '2 3' });
     if (half < 90) {
-      p.vline('halfmax', half, `half max ${formatNumber(half, 3)}°`);
-      p.vline('halfmin', -half);
+      // labelled on the left line, where the text has room up to the plot's right edge
+      p.vline('halfmax', half);
+      p.vline('halfmin', -half, `half max ±${formatNumber(half, 3)}°`);
     } else {
       p.remove('halfmax');
       p.remove('halfmin');

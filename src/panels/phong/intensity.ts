@@ -67,6 +67,6 @@ export class IntensityPlots {
         this.paths[i]![j]!.setAttribute('d', polarPath(pts.map(([a, p]) => [a, p[key]] as const), LEFT + CW * j + CW / 2, TOP + CH * i + CH - 6, scale, true));
       });
     });
-    this.scaleText.textContent = `radius ${CH - 12} px = ${+(full).toPrecision(3)} (k_a + k_d + k_s)${s.normalized ? '; normalised lobes may run off the cell' : ''}; dashed: l (orange), r (purple)`;
+    this.scaleText.textContent = `full height = k_a + k_d + k_s = ${+full.toPrecision(3)}${s.normalized ? ' (normalised lobes run off)' : ''}; dashed: l, r`;
   }
 }
