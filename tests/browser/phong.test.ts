@@ -9,7 +9,7 @@ import { SPHERE_FILL } from '../../src/panels/phong/scene.ts';
 import { withCommon } from '../../src/params/schema.ts';
 import { parseQuery } from '../../src/params/url.ts';
 import { compareGolden } from './golden.ts';
-import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+import { navigate, notices, openPage, readout, readView, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 const V: Vec3 = [0, 0, 1];
 const state = (q: string): PhongState => stateOf(parseQuery(q, withCommon(schema)).values);
@@ -252,6 +252,27 @@ describe('#/phong', () => {
     // the top of the curve reaches y = 1 (the plot's scale puts 1.05 at the top edge 12 px)
     expect(Math.min(...ys)).toBeLessThan(30);
     expect(p.errors).toEqual([]);
+  });
+
+  it('the viewer handle moves φ from the keyboard, and the address follows', async () => {
+    await navigate(p.page, '#/phong?phi=10&n=20');
+    await p.page.$eval('[data-plot="reflection"] .handle', (e) => (e as SVGElement).focus());
+    await p.page.keyboard.press('ArrowRight');
+    await p.page.waitForFunction(() => document.querySelector('[data-readout="phong"]')?.getAttribute('data-value') !== null && location.hash.includes('phi=12'), { polling: 'mutation' });
+    await waitReady(p.page);
+    expect(await readout(p.page, 'phong')).toBe(readouts(state('phi=12&n=20')).phong);
+  });
+
+  it('the matching button switches to Blinn-Phong with the exponent of the same half width', async () => {
+    await navigate(p.page, '#/phong?n=25');
+    const m = readouts(state('n=25')).blinnmatch;
+    await p.page.click('button.match');
+    await p.page.waitForFunction(() => location.hash.includes('model=blinn'), { polling: 100 });
+    await waitReady(p.page);
+    const n = Number(new URL((await p.page.url()).replace('#/phong?', '?')).searchParams.get('n'));
+    expect(n).toBe(Number(m.toPrecision(3)));
+    // n′ is rounded to 3 digits for the address: the half width moves by under 0.5 %
+    expect(Math.abs((await readout(p.page, 'halfmax')) / readouts(state('n=25')).halfmax - 1)).toBeLessThan(0.005);
   });
 
   it('has no console errors', () => {

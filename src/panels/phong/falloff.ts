@@ -40,7 +40,11 @@ export class FalloffPlot {
     if (s.model === 'phong') {
       const m = blinnMatchingExponent(s.n);
       p.line('other', curve(m, 'blinn'), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '6 4', 'data-n': m });
+      // where the two still differ: Blinn-Phong's tails are wider (on the log axis they dominate)
+      const w = Math.min(90, halfMaxAngleOf('phong', s.n));
+      p.line('difference', samplePeaked((x) => lobeOf('blinn', x, m) - lobeOf('phong', x, s.n), -span, span, { peak: 0, width: w }), { stroke: '#b35900', 'stroke-width': 1, 'stroke-opacity': 0.7 });
     } else {
+      p.remove('difference');
       p.line('other', curve(s.n, 'phong'), { stroke: '#7b2d8e', 'stroke-width': 1.5, 'stroke-dasharray': '6 4', 'data-n': s.n });
     }
     const main = curve(s.n);
