@@ -3,7 +3,7 @@ import { encodeColour } from '../../src/model/encode.ts';
 import { halfVector, roundHalf, specularLobe, specularLobeHalf } from '../../src/model/phong.ts';
 import { reflectVector } from '../../src/model/reflect.ts';
 import { dot, normalize, type Vec3 } from '../../src/model/vec.ts';
-import { lightDirView, normalizationOf, readouts, stateOf, type Model, type PhongState } from '../../src/panels/phong/model.ts';
+import { lightDirView, normalizationOf, readouts, stateOf, viewCentre, type Model, type PhongState } from '../../src/panels/phong/model.ts';
 import { schema } from '../../src/panels/phong/schema.ts';
 import { SPHERE_FILL } from '../../src/panels/phong/scene.ts';
 import { withCommon } from '../../src/params/schema.ts';
@@ -200,6 +200,45 @@ describe('#/phong', () => {
     expect(lit).toBeGreaterThan(5); // there is a highlight to compare
     expect(robustMax).toBeLessThanOrEqual(4);
     expect(powBad).toBeGreaterThan(5);
+  });
+
+  it('n = 10⁶ magnified 200×: robust is the model’s needle, pow steps, mediump pow is a flat disc', async () => {
+    const q = 'n=1e6&magnify=200&ka=0.1&kd=0.5&ks=0.3';
+    const s = state(q);
+    const frame = async (extra: string): Promise<Frame> => {
+      await navigate(p.page, `#/phong?${q}&${extra}`);
+      return readView(p.page, 'sphere');
+    };
+    const robust = await frame('lobe=robust'), pow = await frame('lobe=pow');
+    const halfRobust = await frame('lobe=robust&precision=mediump'), halfPow = await frame('lobe=pow&precision=mediump');
+    const [cx, cy] = viewCentre(s.theta, s.magnify);
+    const l = lightDirView(s.theta);
+    let modelHalf = 0, robustHalf = 0, powSteps = 0, flat = 0, robustHalfMax = 0, total = 0;
+    for (let y = 0; y < robust.height; y++) {
+      for (let x = 0; x < robust.width; x++) {
+        const half = Math.min(robust.width, robust.height) / 2;
+        const nx = cx + (x + 0.5 - robust.width / 2) / (half * SPHERE_FILL * s.magnify);
+        const ny = cy - (y + 0.5 - robust.height / 2) / (half * SPHERE_FILL * s.magnify);
+        const n = normalize([nx, ny, Math.sqrt(1 - nx * nx - ny * ny)]);
+        const base = s.ka + s.kd * dot(n, l);
+        const i = (y * robust.width + x) * 4;
+        total++;
+        if (specularLobe(lobeBase('phong', n, l), s.n) >= 0.5) modelHalf++;
+        if (robust.data[i]! / 255 - base >= 0.5 * s.ks) robustHalf++;
+        if (Math.abs(pow.data[i]! - robust.data[i]!) > 8) powSteps++;
+        if (Math.abs(halfPow.data[i]! / 255 - (base + s.ks)) * 255 <= 2) flat++;
+        robustHalfMax = Math.max(robustHalfMax, Math.abs(halfRobust.data[i]! - robust.data[i]!));
+      }
+    }
+    if (process.env.PHONG_REPORT) console.log('PHONG_REPORT', JSON.stringify({ modelHalf, robustHalf, powSteps, flat, total, robustHalfMax }));
+    // the needle: ~0.07° wide, here a disc of some 20 px across; its area at half height
+    expect(modelHalf).toBeGreaterThan(100);
+    expect(Math.abs(robustHalf / modelHalf - 1), `${robustHalf} vs ${modelHalf} pixels`).toBeLessThan(0.1);
+    // float's steps of 1 − c (6e-8, 6 % of the lobe at n = 10⁶: 5 levels of k_s = 0.3)
+    expect(powSteps).toBeGreaterThan(20);
+    // fp16 rounds every base in view to 1: flat at k_a + k_d n·l + k_s
+    expect(flat / total).toBeGreaterThan(0.99);
+    expect(robustHalfMax).toBeLessThanOrEqual(4);
   });
 
   it('a light below the horizon leaks no highlight (specular masked by n·l > 0)', async () => {

@@ -78,7 +78,7 @@ function mount(host: PanelHost): PanelInstance {
       precisionNote.textContent = s.precision === 'mediump'
         ? `mediump (fp16, 11 significant bits): ${robust ? robustNote : powNote}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504); the shader keeps n in float and rounds n · log c.` : ''}`
         : `highp (fp32): the lobe is evaluated ${robust ? 'robustly, from 1 − c = |a × b|² / (1 + c) and log1p' : 'as exp2(n · log2 c)'}${s.lobe === 'auto' ? ` (auto: robust from n = ${ROBUST_FROM})` : ''}. Plain pow steps by about n · 6·10⁻⁸ near the peak: ${formatNumber(s.n * 6e-8 * 100, 2)} % here.`;
-      viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.n > 3e4 ? ' At this n the highlight is narrower than a pixel of the view.' : ''}`;
+      viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
       scene.state = s;
       scene.gamma = values.gamma === true;
       await shaders;

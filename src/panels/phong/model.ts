@@ -18,6 +18,7 @@ export interface PhongState {
   lobe: 'auto' | 'pow' | 'robust';
   logy: boolean;
   zoom: boolean;
+  magnify: number;
 }
 
 export function stateOf(v: ParamValues): PhongState {
@@ -34,6 +35,7 @@ export function stateOf(v: ParamValues): PhongState {
     lobe: v.lobe === 'pow' || v.lobe === 'robust' ? v.lobe : 'auto',
     logy: v.logy === true,
     zoom: v.zoom === true,
+    magnify: typeof v.magnify === 'number' && v.magnify >= 1 ? v.magnify : 1,
   };
 }
 
@@ -104,6 +106,18 @@ export function planeDir(aDeg: number): Vec3 {
 /** Direction toward the light in view space for the sphere: θ from the view axis +z, toward +x. */
 export function lightDirView(thetaDeg: number): Vec3 {
   return [cosDeg(90 - thetaDeg), 0, cosDeg(thetaDeg)];
+}
+
+/**
+ * Where the sphere view is centred (view-space x, y on the unit sphere) when magnified M times:
+ * moving from the sphere's centre (M = 1) toward the highlight, the point whose normal bisects
+ * l and v = +z, (sin θ/2, 0), as (1 − 1/M²) of the way: continuous from M = 1, and within a
+ * third of a pixel of the highlight at M = 200.
+ */
+export function viewCentre(thetaDeg: number, magnify: number): [number, number] {
+  const m = Math.max(1, magnify);
+  const k = 1 - 1 / (m * m);
+  return [k * Math.sin((thetaDeg * Math.PI) / 360), 0];
 }
 
 /** The incidence angles of slide 74's intensity plots. */

@@ -3,7 +3,7 @@ import type { Program, ProgramCache } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { icosphere } from '../../mesh/mesh.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
-import { lightDirView, normalizationOf, useRobust, type PhongState } from './model.ts';
+import { lightDirView, normalizationOf, useRobust, viewCentre, type PhongState } from './model.ts';
 
 /** Fraction of the view's half-size the sphere's radius fills. */
 export const SPHERE_FILL = 0.9;
@@ -62,9 +62,12 @@ export class PhongScene implements ViewScene {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     p.use();
     const aspect = width / height;
-    const sx = aspect >= 1 ? SPHERE_FILL / aspect : SPHERE_FILL;
-    const sy = aspect >= 1 ? SPHERE_FILL : SPHERE_FILL * aspect;
-    p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, 0, 0, 0, 1]);
+    const m = Math.max(1, s.magnify);
+    const sx = (aspect >= 1 ? SPHERE_FILL / aspect : SPHERE_FILL) * m;
+    const sy = (aspect >= 1 ? SPHERE_FILL : SPHERE_FILL * aspect) * m;
+    const [cx, cy] = viewCentre(s.theta, m);
+    // orthographic, magnified m times about (cx, cy): v stays +z for every pixel
+    p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, -sx * cx, -sy * cy, 0, 1]);
     p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
     p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
     p.set('u_ka', [s.ka, s.ka, s.ka]);

@@ -11,6 +11,7 @@ export const schema: Schema = [
   { name: 'normalized', label: 'Energy-normalised lobe', type: 'boolean', default: false, help: 'scale the lobe by (n+2)/2π (Phong) or (n+8)/8π (Blinn-Phong)' },
   { name: 'precision', label: 'GPU precision', type: 'enum', options: ['highp', 'mediump'], default: 'highp', help: 'mediump rounds every step to a half float, as a phone GPU would' },
   { name: 'lobe', label: 'Lobe evaluation in the shader', type: 'enum', options: ['auto', 'pow', 'robust'], default: 'auto', help: 'pow: exp2(n·log2 c); robust: 1 − c from a cross product and log1p; auto: robust for n ≥ 4096' },
+  { name: 'magnify', label: 'Magnify the view on the highlight', type: 'number', unit: '×', min: 1, max: 1000, default: 1, scale: 'log', logMin: 1, help: 'zoom the sphere view onto the highlight: at n = 10⁶ it is smaller than a pixel' },
   { name: 'logy', label: 'Logarithmic y axis', type: 'boolean', default: false },
   { name: 'zoom', label: 'Zoom the falloff plot on the peak', type: 'boolean', default: false },
 ];
