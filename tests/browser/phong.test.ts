@@ -314,6 +314,32 @@ describe('#/phong', () => {
     expect(Math.abs((await readout(p.page, 'halfmax')) / readouts(state('n=25')).halfmax - 1)).toBeLessThan(0.005);
   });
 
+  it('compiles a program per model and lobe form, never per slider value; draws nothing while idle', async () => {
+    type Stats = { draws: number; compiles: number; live: Record<string, number> };
+    const fresh = await openPage('#/phong?n=10&model=phong'); // a fresh program cache
+    const page = fresh.page;
+    const stats = (): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: unknown } }).__shadingLab.stats)) as Stats);
+    await navigate(page, '#/phong?n=10&model=phong');
+    const a = await stats();
+    for (const q of ['n=20', 'n=300&ks=0.2', 'n=4000&phi=3', 'n=40&theta=10&ka=0.3']) await navigate(page, `#/phong?${q}`);
+    const b = await stats();
+    expect(b.compiles - a.compiles, 'n, φ, θ, k within one lobe form').toBe(0);
+    expect(b.draws).toBeGreaterThan(a.draws);
+    await navigate(page, '#/phong?n=5000');
+    const c = await stats();
+    expect(c.compiles - b.compiles, 'n crosses into the robust lobe: new defines').toBe(2);
+    await navigate(page, '#/phong?n=5000&model=blinn');
+    const d = await stats();
+    expect(d.compiles - c.compiles, 'another model: new defines').toBe(2);
+    await new Promise((r) => setTimeout(r, 400));
+    expect((await stats()).draws, 'nothing drawn while nothing changes').toBe(d.draws);
+    await navigate(page, '#/');
+    const e = await stats();
+    for (const [k, v] of Object.entries(e.live)) expect(v, `live ${k} after leaving the panel`).toBe(0);
+    expect(fresh.errors).toEqual([]);
+    await fresh.close();
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
   });
