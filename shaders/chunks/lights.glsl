@@ -1,7 +1,21 @@
 // The lecture's lighting model (slide 73, with OpenGL's per-light parts, slides 79–80):
-//   I = Σ_i att_i · spot_i · (I_a,i k_a + I_d,i k_d max(0, n·l_i) + I_s,i k_s lobe_i)
+//   I = emission + Σ_i att_i · spot_i · (I_a,i k_a + I_d,i k_d max(0, n·l_i) + I_s,i k_s lobe_i)
 // plus the global ambient light times k_a. The slide writes k_s for the ambient term; it is k_a.
 // Matches shade() in src/model/lighting.ts. Only the lights and terms the scene uses exist.
+
+// Which terms the view shows: the total, or one of them alone. The terms not shown are not
+// compiled at all (their USE_ defines are absent), so this selector only has to check the name.
+// Keep in step with TERMS_VARIANT in src/shaderlib/features.ts.
+#define TERMS_ALL 0
+#define TERMS_AMBIENT 1
+#define TERMS_DIFFUSE 2
+#define TERMS_SPECULAR 3
+#if defined(TERMS_MODEL)
+#if TERMS_MODEL != TERMS_ALL && TERMS_MODEL != TERMS_AMBIENT && TERMS_MODEL != TERMS_DIFFUSE && TERMS_MODEL != TERMS_SPECULAR
+#error unknown TERMS_MODEL
+#endif
+#endif
+
 #include <lambert>
 #if SPECULAR_MODEL == SPECULAR_PHONG
 #include <phong>
@@ -21,6 +35,9 @@ uniform vec3 u_kd;
 #if SPECULAR_MODEL != SPECULAR_NONE
 uniform vec3 u_ks;
 #endif
+#if defined(USE_EMISSION)
+uniform vec3 u_emission;       // light the surface gives off itself: no light needed
+#endif
 
 struct LightColour {
   vec3 ambient;
@@ -37,6 +54,16 @@ uniform vec3 u_pointLightPosView[NUM_POINT_LIGHTS];
 uniform LightColour u_pointLightColour[NUM_POINT_LIGHTS];
 #if defined(USE_ATTENUATION)
 uniform vec3 u_pointLightAtten[NUM_POINT_LIGHTS];  // (k_c, k_l, k_q)
+#endif
+#endif
+#if NUM_SPOT_LIGHTS > 0
+uniform vec3 u_spotLightPosView[NUM_SPOT_LIGHTS];
+uniform vec3 u_spotLightDirView[NUM_SPOT_LIGHTS];   // the spot's axis, from the light outward, unit
+uniform float u_spotLightCosCutoff[NUM_SPOT_LIGHTS]; // cos(cutoff), computed on the CPU; −2: no cone
+uniform float u_spotLightExponent[NUM_SPOT_LIGHTS];
+uniform LightColour u_spotLightColour[NUM_SPOT_LIGHTS];
+#if defined(USE_ATTENUATION)
+uniform vec3 u_spotLightAtten[NUM_SPOT_LIGHTS];   // (k_c, k_l, k_q)
 #endif
 #endif
 
@@ -62,6 +89,29 @@ vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightColour lc, float k) {
 float attenuationFactor(vec3 kclq, float r) {
   float d = kclq.x + r * (kclq.y + r * kclq.z);
   return d > 0.0 ? 1.0 / d : 1.0;
+}
+#endif
+
+#if NUM_SPOT_LIGHTS > 0
+// The spot's cone (slide 41, GL_SPOT_CUTOFF / GL_SPOT_EXPONENT): (cos α)^e inside, 0 outside,
+// α the angle between the axis and the direction from the light to the point.
+// Matches spotFactor() in src/model/lights.ts.
+float spotFactor(float cosAlpha, float cosCutoff, float e) {
+  if (cosAlpha < cosCutoff) return 0.0;   // outside the cone: no light at all
+  if (e == 0.0) return 1.0;               // exponent 0: uniform inside the cone
+  if (cosAlpha <= 0.0) return 0.0;
+  return exp2(e * log2(cosAlpha));
+}
+#endif
+
+#if defined(USE_SATURATION)
+// Saturation view: the framebuffer clamps every channel to 1. Where the sum goes beyond that,
+// show how far (magenta just above 1, yellow at 2 and more); elsewhere a grey level.
+// Matches saturationColour() in src/model/lighting.ts.
+vec3 saturationColour(vec3 c) {
+  float over = max(c.r, max(c.g, c.b));
+  if (over > 1.0) return mix(vec3(1.0, 0.0, 1.0), vec3(1.0, 1.0, 0.0), min(over - 1.0, 1.0));
+  return vec3((c.r + c.g + c.b) / 3.0);
 }
 #endif
 
@@ -96,6 +146,24 @@ vec3 shadeSurface(vec3 N, vec3 posView) {
 #endif
     c += lightTerm(N, V, L, u_pointLightColour[i], k);
   }
+#endif
+#if NUM_SPOT_LIGHTS > 0
+  for (int i = 0; i < NUM_SPOT_LIGHTS; i++) {
+    vec3 toLight = u_spotLightPosView[i] - posView;
+    float r = length(toLight);
+    vec3 L = r > 0.0 ? toLight / r : N;
+    float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]);
+#if defined(USE_ATTENUATION)
+    k *= attenuationFactor(u_spotLightAtten[i], r);
+#endif
+    c += lightTerm(N, V, L, u_spotLightColour[i], k);
+  }
+#endif
+#if defined(USE_EMISSION)
+  c += u_emission;
+#endif
+#if defined(USE_SATURATION)
+  c = saturationColour(c);
 #endif
   return c;
 }

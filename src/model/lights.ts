@@ -25,9 +25,27 @@ export function attenuation(r: number, a: number, b: number, c: number): number 
 export function spotFactor(cosAngle: number, cutoffDeg: number, exponent: number): number {
   if (cutoffDeg >= 180) return 1;
   const c = clamp(cosAngle, -1, 1);
-  const cosCut = cutoffDeg >= 90 ? 0 : Math.cos((cutoffDeg * Math.PI) / 180);
-  if (c < cosCut) return 0;
+  if (c < spotCosCutoff(cutoffDeg)) return 0;
   if (exponent === 0) return 1;
   if (c <= 0) return 0;
   return Math.exp(exponent * Math.log(c));
+}
+
+/**
+ * cos(cutoff) of a spot cone, as the renderer receives it (computed here in double, never in
+ * the shader). 90° and beyond give exactly 0 (a half-space); 180 means no cone: −2, below every
+ * cosine, so nothing is cut off.
+ */
+export function spotCosCutoff(cutoffDeg: number): number {
+  if (cutoffDeg >= 180) return -2;
+  if (cutoffDeg >= 90) return 0;
+  return Math.cos((cutoffDeg * Math.PI) / 180);
+}
+
+/**
+ * The exponent the renderer receives: with no cone (cutoff 180) OpenGL ignores the exponent and
+ * the light is uniform, so 0 is passed.
+ */
+export function spotExponentUsed(cutoffDeg: number, exponent: number): number {
+  return cutoffDeg >= 180 ? 0 : exponent;
 }

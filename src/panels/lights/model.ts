@@ -1,0 +1,340 @@
+import { MATERIAL_PRESETS, selectTerms, shade, type Light, type Material, type MaterialPresetName, type ShadeResult, type Terms } from '../../model/lighting.ts';
+import { add, cross, dot, length, normalize, scale, sub, type Vec3 } from '../../model/vec.ts';
+import type { ParamValue, ParamValues } from '../../params/schema.ts';
+import { LIGHT_FIELDS, lightPrefix, type LightType } from './schema.ts';
+
+/** One light as the user set it, in the space the `space` parameter names. */
+export interface LightParams {
+  index: number;
+  type: LightType;
+  pos: Vec3;
+  dir: Vec3;
+  color: Vec3;
+  ambient: number;
+  diffuse: number;
+  specular: number;
+  kc: number;
+  kl: number;
+  kq: number;
+  cutoff: number;
+  exponent: number;
+}
+
+export interface LightsState {
+  lights: LightParams[];
+  preset: string;
+  material: Material;
+  specular: 'phong' | 'blinn';
+  space: 'world' | 'camera';
+  eye: Vec3;
+  terms: Terms;
+  saturation: boolean;
+  probe: readonly [number, number];
+}
+
+/** The main camera: looks from `eye` at the sphere's centre (the origin), y up. */
+export const FOVY_DEG = 35;
+export const NEAR = 0.1;
+export const FAR = 100;
+/** The eye must stay outside the unit sphere: at least this far from its centre. */
+export const MIN_EYE_DISTANCE = 1.5;
+
+export interface Validated {
+  state: LightsState;
+  /** parameter values to write back (the nearest valid ones) */
+  fixes: Record<string, ParamValue>;
+  /** one message per fixed parameter, naming it, what was given and what is used */
+  notices: Array<{ key: string; message: string }>;
+}
+
+const v3 = (x: ParamValue): Vec3 => x as unknown as Vec3;
+const fmt = (v: readonly number[]): string => v.map((x) => String(x)).join(',');
+
+/** The panel's state from valid parameter values, with the combinations that cannot be used fixed. */
+export function stateOf(v: ParamValues): Validated {
+  const fixes: Record<string, ParamValue> = {};
+  const notices: Array<{ key: string; message: string }> = [];
+  const fix = (name: string, given: string, used: ParamValue, why: string): void => {
+    fixes[name] = used;
+    notices.push({ key: name, message: `${name} = “${given}” ${why}; using ${Array.isArray(used) ? fmt(used) : String(used)} instead.` });
+  };
+  const n = v.lights as number;
+  const lights: LightParams[] = [];
+  for (let k = 0; k < n; k++) {
+    const p = lightPrefix(k);
+    const get = (f: (typeof LIGHT_FIELDS)[number]): ParamValue => v[p + f]!;
+    const l: LightParams = {
+      index: k,
+      type: get('type') as LightType,
+      pos: v3(get('pos')),
+      dir: v3(get('dir')),
+      color: v3(get('color')),
+      ambient: get('ambient') as number,
+      diffuse: get('diffuse') as number,
+      specular: get('specular') as number,
+      kc: get('kc') as number,
+      kl: get('kl') as number,
+      kq: get('kq') as number,
+      cutoff: get('cutoff') as number,
+      exponent: get('exponent') as number,
+    };
+    if (l.cutoff > 90 && l.cutoff < 180) {
+      const used = l.cutoff < 135 ? 90 : 180;
+      fix(`${p}cutoff`, String(l.cutoff), used, 'is neither in 0..90 nor 180 (no cone)');
+      l.cutoff = used;
+    }
+    if (l.kc === 0 && l.kl === 0 && l.kq === 0) {
+      fix(`${p}kc`, '0', 1, `with ${p}kl = ${p}kq = 0 leaves no attenuation 1/(k_c + k_l r + k_q r²) defined`);
+      l.kc = 1;
+    }
+    if (l.type === 'directional' && length(l.pos) === 0) {
+      fix(`${p}pos`, '0,0,0', [0, 0, 1], 'gives a directional light no direction');
+      l.pos = [0, 0, 1];
+    }
+    if (l.type === 'spot' && length(l.dir) === 0) {
+      fix(`${p}dir`, '0,0,0', [0, 0, -1], 'gives the spot no axis');
+      l.dir = [0, 0, -1];
+    }
+    lights.push(l);
+  }
+  let eye = v3(v.eye);
+  const d = length(eye);
+  if (!(d >= MIN_EYE_DISTANCE)) {
+    const used: Vec3 = d > 0 ? (scale(eye, MIN_EYE_DISTANCE / d).map((x) => Number(x.toFixed(4))) as unknown as Vec3) : [0, 0, 5];
+    fix('eye', fmt(eye), used, `puts the eye inside or on the sphere (it must be ${MIN_EYE_DISTANCE} or more from its centre)`);
+    eye = used;
+  }
+  const preset = v.preset as string;
+  const pm = preset !== 'custom' ? MATERIAL_PRESETS[preset as MaterialPresetName] : undefined;
+  const material: Material = {
+    ka: pm ? pm.ka : v3(v.ka),
+    kd: pm ? pm.kd : v3(v.kd),
+    ks: pm ? pm.ks : v3(v.ks),
+    shininess: pm ? pm.shininess : (v.shininess as number),
+    emission: pm ? [0, 0, 0] : v3(v.emission),
+  };
+  const state: LightsState = {
+    lights,
+    preset,
+    material,
+    specular: v.model as 'phong' | 'blinn',
+    space: v.space as 'world' | 'camera',
+    eye,
+    terms: v.terms as Terms,
+    saturation: v.saturation === true,
+    probe: v.probe as unknown as readonly [number, number],
+  };
+  return { state, fixes, notices };
+}
+
+/** The material parameters a preset stands for (what the controls and the address show). */
+export function presetValues(name: MaterialPresetName): Record<string, ParamValue> {
+  const p = MATERIAL_PRESETS[name];
+  return { ka: [...p.ka], kd: [...p.kd], ks: [...p.ks], shininess: p.shininess, emission: [0, 0, 0] };
+}
+
+/** Whether the material parameters still equal the preset's (else the preset becomes custom). */
+export function matchesPreset(v: ParamValues, name: MaterialPresetName): boolean {
+  const want = presetValues(name);
+  return Object.entries(want).every(([k, x]) => JSON.stringify(v[k]) === JSON.stringify(x));
+}
+
+// ---- camera ----------------------------------------------------------------------------------
+
+/** A 4×4 matrix, column-major as GL wants it, in double. */
+export type Mat4 = readonly number[];
+
+export function lookAt(eye: Vec3, target: Vec3, upHint: Vec3 = [0, 1, 0]): Mat4 {
+  const f = normalize(sub(target, eye));
+  let up = upHint;
+  if (Math.abs(dot(f, normalize(up))) > 0.999) up = [0, 0, f[1] > 0 ? 1 : -1];
+  const s = normalize(cross(f, up));
+  const u = cross(s, f);
+  return [s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1];
+}
+
+export function perspective(fovyDeg: number, aspect: number, near: number, far: number): Mat4 {
+  const t = 1 / Math.tan((fovyDeg * Math.PI) / 360);
+  return [t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, (2 * far * near) / (near - far), 0];
+}
+
+export function transformPoint(m: Mat4, p: Vec3): Vec3 {
+  return [m[0]! * p[0] + m[4]! * p[1] + m[8]! * p[2] + m[12]!, m[1]! * p[0] + m[5]! * p[1] + m[9]! * p[2] + m[13]!, m[2]! * p[0] + m[6]! * p[1] + m[10]! * p[2] + m[14]!];
+}
+
+export function transformDir(m: Mat4, d: Vec3): Vec3 {
+  return [m[0]! * d[0] + m[4]! * d[1] + m[8]! * d[2], m[1]! * d[0] + m[5]! * d[1] + m[9]! * d[2], m[2]! * d[0] + m[6]! * d[1] + m[10]! * d[2]];
+}
+
+/** Inverse of a rigid transform (rotation + translation), such as a lookAt matrix. */
+export function invertRigid(m: Mat4): Mat4 {
+  const r = [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+  const t: Vec3 = [m[12]!, m[13]!, m[14]!];
+  // R^T, −R^T t
+  const rt = [r[0]!, r[3]!, r[6]!, r[1]!, r[4]!, r[7]!, r[2]!, r[5]!, r[8]!];
+  const tx = -(rt[0]! * t[0] + rt[3]! * t[1] + rt[6]! * t[2]);
+  const ty = -(rt[1]! * t[0] + rt[4]! * t[1] + rt[7]! * t[2]);
+  const tz = -(rt[2]! * t[0] + rt[5]! * t[1] + rt[8]! * t[2]);
+  return [rt[0]!, rt[1]!, rt[2]!, 0, rt[3]!, rt[4]!, rt[5]!, 0, rt[6]!, rt[7]!, rt[8]!, 0, tx, ty, tz, 1];
+}
+
+export function mulMat(a: Mat4, b: Mat4): Mat4 {
+  const o: number[] = new Array(16).fill(0);
+  for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) for (let k = 0; k < 4; k++) o[c * 4 + r] += a[k * 4 + r]! * b[c * 4 + k]!;
+  return o;
+}
+
+/** The upper 3×3 of a rigid view matrix: the normal matrix (inverse transpose = itself). */
+export function normalMatrix(m: Mat4): number[] {
+  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
+}
+
+export function mainView(s: LightsState): Mat4 {
+  return lookAt(s.eye, [0, 0, 0]);
+}
+
+// ---- lights in a space -----------------------------------------------------------------------
+
+/** A light placed in world space (what the outside view draws), from the user's parameters. */
+export interface PlacedLight extends LightParams {
+  /** world position (point, spot), world direction toward the light (directional) */
+  posWorld: Vec3;
+  /** world spot axis */
+  dirWorld: Vec3;
+}
+
+/**
+ * Slide 47: positions and directions go through the modelview matrix current when they are
+ * set. World space: set after the camera (gluLookAt), so they stay with the scene. Camera space:
+ * set with the identity, so they are eye coordinates and move with the eye.
+ */
+export function placeLights(s: LightsState): PlacedLight[] {
+  const toWorld = s.space === 'camera' ? invertRigid(mainView(s)) : null;
+  return s.lights.map((l) => ({
+    ...l,
+    posWorld: toWorld ? (l.type === 'directional' ? transformDir(toWorld, l.pos) : transformPoint(toWorld, l.pos)) : l.pos,
+    dirWorld: toWorld ? transformDir(toWorld, l.dir) : l.dir,
+  }));
+}
+
+/** The model's lights in the space of a camera with view matrix `view`. */
+export function modelLights(placed: readonly PlacedLight[], view: Mat4): Light[] {
+  return placed.map((l) => {
+    const zero: Vec3 = [0, 0, 0];
+    if (l.type === 'ambient') return { kind: 'ambient', ambient: l.color, diffuse: zero, specular: zero, position: zero, direction: zero, kc: 1, kl: 0, kq: 0, cutoff: 180, exponent: 0 };
+    return {
+      kind: l.type,
+      ambient: scale(l.color, l.ambient),
+      diffuse: scale(l.color, l.diffuse),
+      specular: scale(l.color, l.specular),
+      position: l.type === 'directional' ? zero : transformPoint(view, l.posWorld),
+      direction: l.type === 'directional' ? normalize(transformDir(view, l.posWorld)) : normalize(transformDir(view, l.dirWorld)),
+      kc: l.kc,
+      kl: l.kl,
+      kq: l.kq,
+      cutoff: l.cutoff,
+      exponent: l.exponent,
+    };
+  });
+}
+
+// ---- the probe -------------------------------------------------------------------------------
+
+export interface ProbeHit {
+  /** the shaded point, normal and eye vector in the main camera's view space */
+  p: Vec3;
+  n: Vec3;
+  v: Vec3;
+  result: ShadeResult;
+  /** what the view shows there (the selected terms), before clamping */
+  shown: Vec3;
+}
+
+/**
+ * Shade what the main view shows at pixel (x, y) (pixel indices, rows from the top) of a
+ * width × height view: the ray through the pixel centre meets the unit sphere, and the model
+ * shades that point. null where the ray misses the sphere.
+ */
+export function shadePixel(s: LightsState, width: number, height: number, x: number, y: number, lights: Light[] = modelLights(placeLights(s), mainView(s))): ProbeHit | null {
+  const view = mainView(s);
+  const t = Math.tan((FOVY_DEG * Math.PI) / 360);
+  const ndcX = ((x + 0.5) / width) * 2 - 1;
+  const ndcY = 1 - ((y + 0.5) / height) * 2;
+  const dir = normalize([ndcX * t * (width / height), ndcY * t, -1]);
+  const c = transformPoint(view, [0, 0, 0]);
+  // |o + t d − c|² = 1 with o = 0
+  const b = dot(dir, c);
+  const disc = b * b - (dot(c, c) - 1);
+  if (!(disc >= 0)) return null;
+  const tHit = b - Math.sqrt(disc);
+  if (!(tHit > 0)) return null;
+  const p = scale(dir, tHit);
+  const n = normalize(sub(p, c));
+  const v = normalize(scale(p, -1));
+  const result = shade(p, n, v, lights, s.material, { specular: s.specular, clampNdotL: true });
+  const shown = selectTerms(result, s.terms);
+  return { p, n, v, result, shown };
+}
+
+/** The probe's pixel in a width × height view. */
+export function probePixel(s: LightsState, width: number, height: number): [number, number] {
+  return [Math.min(width - 1, Math.floor(s.probe[0] * width)), Math.min(height - 1, Math.floor(s.probe[1] * height))];
+}
+
+// ---- what the shader needs -------------------------------------------------------------------
+
+export interface LightCounts {
+  directional: number;
+  point: number;
+  spot: number;
+}
+
+export function countLights(s: LightsState): LightCounts {
+  const c = { directional: 0, point: 0, spot: 0 };
+  for (const l of s.lights) if (l.type !== 'ambient') c[l.type]++;
+  return c;
+}
+
+const nonzero = (v: Vec3): boolean => v[0] !== 0 || v[1] !== 0 || v[2] !== 0;
+
+/**
+ * Which terms can contribute: the scene's shader is compiled for exactly these. A term whose
+ * material coefficient or whose lights' parts are all zero adds exactly 0 and is left out.
+ */
+export function usedTerms(s: LightsState): { ambient: boolean; diffuse: boolean; specular: boolean; attenuation: boolean; emission: boolean } {
+  const m = s.material;
+  const direct = s.lights.filter((l) => l.type !== 'ambient');
+  const anyAmbientLight = s.lights.some((l) => (l.type === 'ambient' ? nonzero(l.color) : l.ambient > 0 && nonzero(l.color)));
+  return {
+    ambient: nonzero(m.ka) && anyAmbientLight,
+    diffuse: nonzero(m.kd) && direct.some((l) => l.diffuse > 0 && nonzero(l.color)),
+    specular: nonzero(m.ks) && direct.some((l) => l.specular > 0 && nonzero(l.color)),
+    attenuation: direct.some((l) => (l.type === 'point' || l.type === 'spot') && !(l.kc === 1 && l.kl === 0 && l.kq === 0)),
+    emission: nonzero(m.emission),
+  };
+}
+
+/** The sum of the ambient lights' colours (the shader's u_ambientLight). */
+export function ambientSum(s: LightsState): Vec3 {
+  let a: Vec3 = [0, 0, 0];
+  for (const l of s.lights) if (l.type === 'ambient') a = add(a, l.color);
+  return a;
+}
+
+// ---- presets of slides 44–46 -----------------------------------------------------------------
+
+/** The three light-type slides as parameter sets (lights 0 and 1; everything else unchanged). */
+export const LIGHT_PRESETS: Record<'ambient' | 'directional' | 'point', { title: string; values: Record<string, ParamValue> }> = {
+  ambient: {
+    title: 'Ambient only (slide 44)',
+    values: { lights: 1, type: 'ambient', color: [1, 1, 1], space: 'world' },
+  },
+  directional: {
+    title: 'Directional + ambient (slide 45)',
+    values: { lights: 2, type: 'directional', pos: [1, 1, 1], color: [1, 1, 1], ambient: 0, diffuse: 1, specular: 1, l1_type: 'ambient', l1_color: [0.25, 0.25, 0.25], space: 'world' },
+  },
+  point: {
+    title: 'Point + ambient (slide 46)',
+    values: { lights: 2, type: 'point', pos: [1.2, 1.2, 1.8], color: [1, 1, 1], ambient: 0, diffuse: 1, specular: 1, kc: 1, kl: 0, kq: 0.05, l1_type: 'ambient', l1_color: [0.25, 0.25, 0.25], space: 'world' },
+  },
+};

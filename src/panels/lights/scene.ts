@@ -1,0 +1,109 @@
+import { GpuMesh } from '../../gl/mesh.ts';
+import type { Program, ProgramCache, UniformValue } from '../../gl/program.ts';
+import type { ViewScene } from '../../gl/view.ts';
+import { icosphere } from '../../mesh/mesh.ts';
+import { spotCosCutoff, spotExponentUsed } from '../../model/lights.ts';
+import type { Light } from '../../model/lighting.ts';
+import { surfaceDefines, type SurfaceFeatures } from '../../shaderlib/features.ts';
+import { ambientSum, countLights, FAR, FOVY_DEG, modelLights, NEAR, normalMatrix, perspective, placeLights, usedTerms, type LightsState, type Mat4 } from './model.ts';
+
+/** Icosphere level of the sphere: 20·4⁵ = 20 480 triangles. */
+export const SPHERE_LEVEL = 5;
+
+/** The features a state declares: the program is compiled for exactly these. */
+export function featuresOf(s: LightsState, gamma: boolean, saturation: boolean): SurfaceFeatures {
+  const u = usedTerms(s);
+  return {
+    diffuse: u.diffuse,
+    specular: u.specular ? s.specular : 'none',
+    shading: 'phong',
+    ambient: u.ambient,
+    lights: countLights(s),
+    attenuation: u.attenuation,
+    clampNdotL: true,
+    precision: 'highp',
+    gamma,
+    projection: 'perspective',
+    emission: u.emission,
+    terms: s.terms,
+    saturation,
+  };
+}
+
+/**
+ * The lit sphere seen by a camera (the main camera, or the outside observer), per-pixel
+ * lighting in that camera's view space. It records the uniforms it sets, for the code listing.
+ */
+export class LightsScene implements ViewScene {
+  private mesh: GpuMesh | null = null;
+  private programs: ProgramCache | null = null;
+  state: LightsState | null = null;
+  /** world → this camera's eye coordinates */
+  view: Mat4 | null = null;
+  fovy = FOVY_DEG;
+  gamma = false;
+  /** the saturation view applies to the main camera only */
+  saturation = false;
+  /** the program of the last frame and the uniforms it was given */
+  program: Program | null = null;
+  uniforms: Array<[string, UniformValue]> = [];
+
+  create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
+    this.programs = programs;
+    this.mesh = new GpuMesh(gl, icosphere(SPHERE_LEVEL));
+  }
+
+  render(gl: WebGL2RenderingContext, width: number, height: number): void {
+    const s = this.state, view = this.view;
+    if (!s || !view || !this.mesh || !this.programs) return;
+    const p = this.programs.get({ name: 'surface', vertex: 'programs/surface.vert', fragment: 'programs/surface.frag', defines: surfaceDefines(featuresOf(s, this.gamma, this.saturation)) });
+    this.program = p;
+    this.uniforms = [];
+    const set = (name: string, v: UniformValue): void => {
+      if (!p.has(name)) return; // a feature the scene does not use has no uniform
+      this.uniforms.push([name, v]);
+      p.set(name, v);
+    };
+    gl.clearColor(0.08, 0.08, 0.1, 1);
+    gl.clearDepth(1);
+    gl.enable(gl.DEPTH_TEST);
+    gl.enable(gl.CULL_FACE);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    p.use();
+    set('u_projection', perspective(this.fovy, width / height, NEAR, FAR));
+    set('u_modelView', view);
+    set('u_normalMatrix', normalMatrix(view));
+    const m = s.material;
+    set('u_ka', m.ka);
+    set('u_kd', m.kd);
+    set('u_ks', m.ks);
+    set('u_shininess', m.shininess);
+    set('u_emission', m.emission);
+    set('u_ambientLight', ambientSum(s));
+    const lights = modelLights(placeLights(s), view);
+    const idx = { directional: 0, point: 0, spot: 0 };
+    lights.forEach((l: Light, k) => {
+      if (l.kind === 'ambient') return;
+      const i = idx[l.kind]++;
+      const base = l.kind === 'directional' ? 'u_dirLight' : l.kind === 'point' ? 'u_pointLight' : 'u_spotLight';
+      if (l.kind === 'directional') set(`${base}DirView[${i}]`, l.direction);
+      else set(`${base}PosView[${i}]`, l.position);
+      set(`${base}Colour[${i}].ambient`, l.ambient);
+      set(`${base}Colour[${i}].diffuse`, l.diffuse);
+      set(`${base}Colour[${i}].specular`, l.specular);
+      if (l.kind !== 'directional') set(`${base}Atten[${i}]`, [l.kc, l.kl, l.kq]);
+      if (l.kind === 'spot') {
+        const src = s.lights[k]!;
+        set(`${base}DirView[${i}]`, l.direction);
+        set(`${base}CosCutoff[${i}]`, spotCosCutoff(src.cutoff));
+        set(`${base}Exponent[${i}]`, spotExponentUsed(src.cutoff, src.exponent));
+      }
+    });
+    this.mesh.draw();
+  }
+
+  dispose(): void {
+    this.mesh?.dispose();
+    this.mesh = null;
+  }
+}

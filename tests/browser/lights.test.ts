@@ -1,0 +1,279 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { toByte } from '../../src/model/encode.ts';
+import { saturationColour } from '../../src/model/lighting.ts';
+import { dot, type Vec3 } from '../../src/model/vec.ts';
+import { withCommon } from '../../src/params/schema.ts';
+import { parseQuery, splitQuery } from '../../src/params/url.ts';
+import { LIGHT_PRESETS, probePixel, shadePixel, stateOf, type LightsState } from '../../src/panels/lights/model.ts';
+import { schema } from '../../src/panels/lights/schema.ts';
+import { compareGolden } from './golden.ts';
+import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+
+const SCHEMA = withCommon(schema);
+
+/** The panel's state for a route, computed in Node the way the page computes it. */
+function stateFor(route: string): LightsState {
+  const q = route.includes('?') ? route.slice(route.indexOf('?') + 1) : '';
+  return stateOf(parseQuery(q, SCHEMA).values).state;
+}
+
+function px(f: Frame, x: number, y: number): Vec3 {
+  const i = (y * f.width + x) * 4;
+  return [f.data[i]!, f.data[i + 1]!, f.data[i + 2]!];
+}
+
+/**
+ * Compare a 24 × 24 grid of pixel centres with the model. Pixels near the silhouette are left out
+ * (the mesh is polygonal there), and so are pixels where `skip` says the value sits on a
+ * discontinuity (the saturation view's threshold).
+ */
+function compareGrid(f: Frame, s: LightsState, expected: (shown: Vec3) => Vec3, skip?: (shown: Vec3) => boolean): { count: number; maxErr: number; worst: string } {
+  let count = 0, maxErr = 0, worst = '';
+  for (let i = 0; i < 24; i++) {
+    for (let j = 0; j < 24; j++) {
+      const x = Math.floor((f.width * (i + 1)) / 25), y = Math.floor((f.height * (j + 1)) / 25);
+      const hit = shadePixel(s, f.width, f.height, x, y);
+      if (!hit || dot(hit.n, hit.v) < 0.3) continue; // near the rim
+      if (skip?.(hit.shown)) continue;
+      const e = expected(hit.shown);
+      const got = px(f, x, y);
+      count++;
+      for (let c = 0; c < 3; c++) {
+        const err = Math.abs(got[c]! / 255 - e[c]!);
+        if (err > maxErr) {
+          maxErr = err;
+          worst = `(${x},${y}) channel ${c}: got ${got[c]}, model ${(e[c]! * 255).toFixed(2)}`;
+        }
+      }
+    }
+  }
+  return { count, maxErr, worst };
+}
+
+const clamp01 = (c: Vec3): Vec3 => [Math.min(1, Math.max(0, c[0])), Math.min(1, Math.max(0, c[1])), Math.min(1, Math.max(0, c[2]))];
+
+function presetRoute(key: keyof typeof LIGHT_PRESETS): string {
+  const q = Object.entries(LIGHT_PRESETS[key].values)
+    .map(([k, v]) => `${k}=${Array.isArray(v) ? v.join(',') : String(v)}`)
+    .join('&');
+  return `#/lights?${q}`;
+}
+
+/** Brightest pixel's position (the highlight), over pixels with luminance ≥ 250 on average. */
+function highlight(f: Frame): [number, number] {
+  let sx = 0, sy = 0, n = 0, best = 0;
+  for (let i = 0; i < f.width * f.height; i++) best = Math.max(best, f.data[i * 4]! + f.data[i * 4 + 1]! + f.data[i * 4 + 2]!);
+  for (let y = 0; y < f.height; y++) {
+    for (let x = 0; x < f.width; x++) {
+      const i = (y * f.width + x) * 4;
+      if (f.data[i]! + f.data[i + 1]! + f.data[i + 2]! >= best - 6) {
+        sx += x;
+        sy += y;
+        n++;
+      }
+    }
+  }
+  return [sx / n, sy / n];
+}
+
+describe('#/lights', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/lights');
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  for (const key of ['ambient', 'directional', 'point'] as const) {
+    it(`matches the golden of the ${key} light-type preset (≤ 1 per channel, 0 pixels beyond)`, async () => {
+      await navigate(p.page, presetRoute(key));
+      const f = await readView(p.page, 'scene');
+      expect(f.width).toBe(360);
+      const r = await compareGolden(p.page, `lights-${key}`, f);
+      expect(r.badPixels, r.message).toBe(0);
+    });
+  }
+
+  it('the preset buttons set the same state as the preset routes', async () => {
+    await navigate(p.page, '#/lights?lights=5&type=spot&l1_type=point');
+    await p.page.click('button[data-preset="directional"]');
+    await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
+    const hash = await p.page.evaluate(() => location.hash);
+    const values = parseQuery(hash.slice(hash.indexOf('?') + 1), SCHEMA).values;
+    for (const [k, v] of Object.entries(LIGHT_PRESETS.directional.values)) expect(values[k], k).toEqual(v);
+  });
+
+  const probeRoutes = [
+    '#/lights',
+    '#/lights?probe=0.55,0.35',
+    '#/lights?lights=3&type=spot&pos=0,2.5,2.5&dir=0,-1,-1&cutoff=25&exponent=12&kc=0.5&kl=0.1&kq=0.05&l2_type=directional&l2_pos=-1,0.3,1&l2_color=0.2,0.3,1&probe=0.5,0.45',
+    '#/lights?preset=brass&space=camera&pos=1,1,2&probe=0.47,0.42&eye=2,1,4',
+    '#/lights?preset=jade&model=phong&kq=0.08&emission=0.1,0,0.05&probe=0.62,0.6',
+    '#/lights?lights=2&type=spot&cutoff=180&exponent=50&pos=0,0,3&dir=0,0,-1&probe=0.5,0.5',
+  ];
+
+  it('probe readouts equal the model at the probed pixel, and the pixel is the clamped total (≤ 1/255)', async () => {
+    for (const route of probeRoutes) {
+      await navigate(p.page, route);
+      const f = await readView(p.page, 'scene');
+      const s = stateFor(route);
+      const [x, y] = probePixel(s, f.width, f.height);
+      const hit = shadePixel(s, f.width, f.height, x, y)!;
+      expect(hit, route).not.toBeNull();
+      expect(await readout(p.page, 'hit')).toBe(1);
+      const l0 = hit.result.lights[0]!;
+      expect(await readout(p.page, 'distance'), route).toBeCloseTo(l0.distance, 12);
+      expect(await readout(p.page, 'attenuation'), route).toBeCloseTo(l0.attenuation, 12);
+      expect(await readout(p.page, 'spot'), route).toBeCloseTo(l0.spot, 12);
+      expect(await readout(p.page, 'ndotl'), route).toBeCloseTo(l0.nDotL, 12);
+      expect(await readout(p.page, 'rdotv'), route).toBeCloseTo(l0.rDotV, 12);
+      const total: Vec3 = [await readout(p.page, 'r'), await readout(p.page, 'g'), await readout(p.page, 'b')];
+      for (let c = 0; c < 3; c++) expect(total[c], `${route} total ${c}`).toBeCloseTo(hit.result.total[c]!, 12);
+      const got = px(f, x, y);
+      const want = clamp01(total);
+      for (let c = 0; c < 3; c++) expect(Math.abs(got[c]! - toByte(want[c]!)), `${route} pixel channel ${c}: ${got[c]} vs ${want[c]! * 255}`).toBeLessThanOrEqual(1);
+      const g = compareGrid(f, s, clamp01);
+      expect(g.count, route).toBeGreaterThanOrEqual(100);
+      expect(g.maxErr, `${route}: ${g.worst}`).toBeLessThanOrEqual(1 / 255);
+    }
+  });
+
+  it('the probed light’s spot factor is 0 beyond the cutoff and the readouts show it', async () => {
+    const route = '#/lights?lights=1&type=spot&pos=0,0,3&dir=0,0,-1&cutoff=5&exponent=0&probe=0.2,0.5';
+    await navigate(p.page, route);
+    expect(await readout(p.page, 'spot')).toBe(0);
+    const f = await readView(p.page, 'scene');
+    const [x, y] = probePixel(stateFor(route), f.width, f.height);
+    expect(px(f, x, y)).toEqual([0, 0, 0]);
+  });
+
+  it('a light in camera space moves the highlight with the eye; in world space it stays with the scene', async () => {
+    const eyes = ['0,0,5', '2.5,0,4.33'];
+    const spots: Record<string, Array<[number, number]>> = { camera: [], world: [] };
+    for (const space of ['camera', 'world'] as const) {
+      for (const eye of eyes) {
+        await navigate(p.page, `#/lights?space=${space}&eye=${eye}&pos=1,1,4&shininess=60`);
+        spots[space]!.push(highlight(await readView(p.page, 'scene')));
+      }
+    }
+    const d = (a: [number, number], b: [number, number]): number => Math.hypot(a[0] - b[0], a[1] - b[1]);
+    expect(d(spots.camera![0]!, spots.camera![1]!), JSON.stringify(spots)).toBeLessThan(1.5);
+    expect(d(spots.world![0]!, spots.world![1]!), JSON.stringify(spots)).toBeGreaterThan(20);
+  });
+
+  it('a diffuse-only material compiles no specular code; a scene with no spot light no spot code', async () => {
+    await navigate(p.page, '#/lights');
+    const full = await p.page.$eval('pre[data-shader="fragment"]', (e) => e.textContent ?? '');
+    expect(full).toContain('specularTerm');
+    expect(full).toContain('SPECULAR_MODEL SPECULAR_BLINN');
+    expect(full).not.toContain('u_spotLight');
+    await navigate(p.page, '#/lights?ks=0,0,0');
+    const diffuseOnly = await p.page.$eval('pre[data-shader="fragment"]', (e) => e.textContent ?? '');
+    for (const absent of ['specularTerm', 'specularLobe', 'u_ks', 'u_shininess', 'reflect(', 'pow(', 'exp2(']) expect(diffuseOnly, absent).not.toContain(absent);
+    expect(diffuseOnly).toContain('lambertTerm');
+    await navigate(p.page, '#/lights?type=spot&cutoff=30');
+    const withSpot = await p.page.$eval('pre[data-shader="fragment"]', (e) => e.textContent ?? '');
+    expect(withSpot).toContain('u_spotLightCosCutoff');
+    expect(withSpot).toContain('#define NUM_SPOT_LIGHTS 1');
+  });
+
+  it('shows one term at a time, and marks clamped pixels in false colour, as the model says', async () => {
+    for (const terms of ['ambient', 'diffuse', 'specular'] as const) {
+      const route = `#/lights?terms=${terms}&l1_color=0.6,0.6,0.6&probe=0.55,0.4`;
+      await navigate(p.page, route);
+      const f = await readView(p.page, 'scene');
+      const g = compareGrid(f, stateFor(route), clamp01);
+      expect(g.count).toBeGreaterThanOrEqual(100);
+      expect(g.maxErr, `${terms}: ${g.worst}`).toBeLessThanOrEqual(1 / 255);
+    }
+    const route = '#/lights?saturation=1&color=1,1,1&kd=1,0.8,0.6&ks=1,1,1&l1_color=0.5,0.5,0.5';
+    await navigate(p.page, route);
+    const f = await readView(p.page, 'scene');
+    const s = stateFor(route);
+    const near = (c: Vec3): boolean => Math.abs(Math.max(...c) - 1) < 0.01;
+    const g = compareGrid(f, s, (c) => clamp01(saturationColour(c)), near);
+    expect(g.count).toBeGreaterThanOrEqual(100);
+    expect(g.maxErr, g.worst).toBeLessThanOrEqual(1 / 255);
+    // the marks are really there: some grid pixels are saturated in this scene
+    let marked = 0;
+    for (let y = 0; y < f.height; y += 4) {
+      for (let x = 0; x < f.width; x += 4) {
+        const c = px(f, x, y);
+        if (c[0] === 255 && (c[1] !== 255 || c[2] !== 255)) marked++; // (1, t, 1 − t): not grey
+      }
+    }
+    expect(marked).toBeGreaterThan(10);
+  });
+
+  it('dragging or keying a number in the GL code changes the parameter', async () => {
+    await navigate(p.page, '#/lights?shininess=32');
+    const before = await readout(p.page, 'b');
+    await p.page.focus('[data-code="opengl"] [data-bind="shininess."]');
+    await p.page.keyboard.press('ArrowUp');
+    await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
+    let hash = await p.page.evaluate(() => location.hash);
+    const after = Number(new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('shininess'));
+    expect(after).toBeGreaterThan(32);
+    expect(await p.page.$eval('[data-bind="shininess."]', (e) => Number(e.textContent))).toBeCloseTo(after, 3);
+    expect(await readout(p.page, 'b')).not.toBe(before);
+    // a drag to the right on the light's x position
+    const box = (await (await p.page.$('[data-code="opengl"] [data-bind="pos.0"]'))!.boundingBox())!;
+    await p.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await p.page.mouse.down();
+    await p.page.mouse.move(box.x + box.width / 2 + 40, box.y + box.height / 2, { steps: 4 });
+    await p.page.mouse.up();
+    await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
+    hash = await p.page.evaluate(() => location.hash);
+    const pos = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('pos')!.split(',').map(Number);
+    expect(pos[0]).toBeGreaterThan(2);
+    expect(pos.slice(1)).toEqual([2, 3]);
+  });
+
+  it('clicking the view moves the probe there', async () => {
+    await navigate(p.page, '#/lights');
+    const canvas = (await p.page.$('canvas[data-view="scene"]'))!;
+    const box = (await canvas.boundingBox())!;
+    await canvas.click({ offset: { x: box.width * 0.3, y: box.height * 0.6 } }); // scrolls it into view first
+    await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
+    const hash = await p.page.evaluate(() => location.hash);
+    const probe = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('probe')!.split(',').map(Number);
+    expect(probe[0]).toBeCloseTo(0.3, 2);
+    expect(probe[1]).toBeCloseTo(0.6, 2);
+  });
+
+  it('a material preset sets the material controls; changing one makes it custom', async () => {
+    await navigate(p.page, '#/lights?preset=ruby');
+    let hash = await p.page.evaluate(() => location.hash);
+    expect(hash).toContain('preset=ruby');
+    expect(hash).toContain('kd=0.61424,0.04136,0.04136');
+    await navigate(p.page, `${hash.replace('kd=0.61424,0.04136,0.04136', 'kd=0.5,0.04136,0.04136')}`);
+    await p.page.waitForFunction(() => location.hash.includes('preset') === false && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
+    hash = await p.page.evaluate(() => location.hash);
+    expect(hash).toContain('kd=0.5,0.04136,0.04136');
+  });
+
+  it('has no console errors', () => {
+    expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/lights with bad addresses', () => {
+  for (const [route, param] of [
+    ['#/lights?cutoff=120&type=spot', 'cutoff'],
+    ['#/lights?kc=0&kl=0&kq=0', 'kc'],
+    ['#/lights?lights=9', 'lights'],
+    ['#/lights?l3_type=laser&lights=4', 'l3_type'],
+    ['#/lights?eye=0,0,0.2', 'eye'],
+    ['#/lights?type=directional&pos=0,0,0', 'pos'],
+  ] as const) {
+    it(`${route} gives a notice naming ${param} and a working panel`, async () => {
+      const p = await openPage(route);
+      const ns = await notices(p.page);
+      expect(ns.some((n) => n.includes(param)), ns.join(' | ')).toBe(true);
+      expect(Number.isFinite(await readout(p.page, 'r'))).toBe(true);
+      expect(p.errors).toEqual([]);
+      await p.close();
+    });
+  }
+});
