@@ -109,10 +109,10 @@ describe('material presets', () => {
     }
     for (const need of ['brass', 'chrome', 'jade', 'pearl', 'ruby', 'black_rubber']) expect(PRESET_NAMES).toContain(need);
   });
-  it('a preset in the address is the material the panel uses, emission 0', () => {
-    const s = state('preset=pearl&kd=0.1,0.1,0.1').state;
+  it('a preset in the address is the material the panel uses; emission stays the user’s', () => {
+    const s = state('preset=pearl&kd=0.1,0.1,0.1&emission=0.1,0,0').state;
     expect(s.material.kd).toEqual(MATERIAL_PRESETS.pearl.kd);
-    expect(s.material.emission).toEqual([0, 0, 0]);
+    expect(s.material.emission).toEqual([0.1, 0, 0]);
     expect(state('kd=0.1,0.2,0.3').state.material.kd).toEqual([0.1, 0.2, 0.3]);
   });
 });

@@ -119,7 +119,10 @@ function mount(host: PanelHost): PanelInstance {
     b.addEventListener('click', () => host.set(p.values));
     presetBox.append(b);
   }
-  host.side.append(h('h3', { text: 'Light types (slides 44–46)' }), presetBox);
+  const rg = h('button', { type: 'button', 'data-preset': 'red-green', text: 'Red light × green surface (slide 79)' });
+  rg.addEventListener('click', () => host.set({ lights: 1, type: 'directional', pos: [0.5, 0.5, 1], color: [1, 0, 0], ambient: 0.2, preset: 'custom', ka: [0, 1, 0], kd: [0, 1, 0], ks: [0, 1, 0], emission: [0, 0, 0] }));
+  presetBox.append(rg);
+  host.figures.prepend(h('div', { class: 'preset-bar' }, h('span', { class: 'preset-title', text: 'Light types (slides 44–46):' }), presetBox));
 
   const num = (x: number): string => formatNumber(x, 4);
   const perLight: Array<{ row: HTMLElement; distance: DistanceReadout; attenuation: Readout; spot: Readout; ndotl: Readout; rdotv: Readout; ndoth: Readout }> = [];
@@ -146,11 +149,11 @@ function mount(host: PanelHost): PanelInstance {
   termNames.forEach((t, i) => termTable.append(h('tr', {}, h('th', { text: t }), ...termReadouts[i]!.map((r) => h('td', {}, r.element)))));
   termTable.append(h('tr', { class: 'total-row' }, h('th', { text: 'total' }), ...total.map((r) => h('td', {}, r.element))));
   const clampNote = h('p', { class: 'note' });
-  host.side.append(h('h3', { text: 'The probe' }), h('p', {}, hit.element), probeTable, termTable, clampNote);
+  host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h3', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
 
   const shaderSummary = h('summary');
   const shaderPre = h('pre', { class: 'gl-code', 'data-shader': 'fragment' });
-  host.side.append(h('details', { class: 'shader-source' }, shaderSummary, shaderPre));
+  host.figures.append(h('details', { class: 'shader-source' }, shaderSummary, shaderPre));
   host.side.append(h('p', { class: 'note', text: 'Red light (1,0,0) on a green surface (0,1,0) is black: light and material multiply channel by channel (slide 79). Try light colour 1,0,0 with the emerald preset.' }));
   let shownKey = '';
 
@@ -241,13 +244,14 @@ function mount(host: PanelHost): PanelInstance {
         const ls = ph.result.lights[spot.index]!;
         const axis = spotAxisView(spot.index, s);
         const alpha = (Math.acos(Math.max(-1, Math.min(1, -dot(ls.l, axis)))) * 180) / Math.PI;
-        spotPlot.vline('probe', alpha, `probe α = ${formatNumber(alpha, 3)}°`);
+        spotPlot.vline('probe', alpha, '', { stroke: '#b35900' });
         spotPlot.point('at', alpha, ls.spot, '', { fill: '#b35900', r: 5 });
       } else {
         spotPlot.remove('probe');
         spotPlot.remove('at');
       }
-      spotCaption.textContent = spot ? `Light ${spot.index}: cos^${spot.exponent} α inside the ${spot.cutoff >= 180 ? 'whole sphere (cutoff 180: no cone)' : `cone of ${spot.cutoff}°`}, 0 beyond.` : 'No spot light in the scene: this is a point light’s factor (1 everywhere). Set a light’s type to spot.';
+      const probeAlpha = spot && ph ? ` The dot is the probe point, α = ${formatNumber((Math.acos(Math.max(-1, Math.min(1, -dot(ph.result.lights[spot.index]!.l, spotAxisView(spot.index, s))))) * 180) / Math.PI, 3)}°.` : '';
+      spotCaption.textContent = spot ? `Light ${spot.index}: cos^${spot.exponent} α inside the ${spot.cutoff >= 180 ? 'whole sphere (cutoff 180: no cone)' : `cone of ${spot.cutoff}°`}, 0 beyond.${probeAlpha}` : 'No spot light in the scene: this is a point light’s factor (1 everywhere). Set a light’s type to spot.';
 
       code.update(s, host.values(), scene.uniforms);
       const prog = scene.program;

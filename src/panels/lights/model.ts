@@ -111,7 +111,7 @@ export function stateOf(v: ParamValues): Validated {
     kd: pm ? pm.kd : v3(v.kd),
     ks: pm ? pm.ks : v3(v.ks),
     shininess: pm ? pm.shininess : (v.shininess as number),
-    emission: pm ? [0, 0, 0] : v3(v.emission),
+    emission: v3(v.emission), // the table has no emission: it stays the user's
   };
   const state: LightsState = {
     lights,
@@ -127,10 +127,10 @@ export function stateOf(v: ParamValues): Validated {
   return { state, fixes, notices };
 }
 
-/** The material parameters a preset stands for (what the controls and the address show). */
+/** The material parameters a preset stands for (what the controls and the address show); emission is not one. */
 export function presetValues(name: MaterialPresetName): Record<string, ParamValue> {
   const p = MATERIAL_PRESETS[name];
-  return { ka: [...p.ka], kd: [...p.kd], ks: [...p.ks], shininess: p.shininess, emission: [0, 0, 0] };
+  return { ka: [...p.ka], kd: [...p.kd], ks: [...p.ks], shininess: p.shininess };
 }
 
 /** Whether the material parameters still equal the preset's (else the preset becomes custom). */

@@ -64,7 +64,7 @@ export const schema: Schema = [
   { name: 'shininess', label: 'Shininess n_shiny', type: 'number', min: 0, max: 128, default: 32, step: 0.1, help: 'GL_SHININESS, 0..128' },
   { name: 'emission', label: 'Material emission', type: 'colour', default: [0, 0, 0], help: 'GL_EMISSION: light the surface gives off itself' },
   { name: 'model', label: 'Specular model', type: 'enum', options: ['blinn', 'phong'], default: 'blinn', help: 'blinn: (n·h)^n as OpenGL’s fixed pipeline; phong: (r·v)^n as slide 68' },
-  { name: 'space', label: 'Lights live in', type: 'enum', options: ['world', 'camera'], default: 'world', help: 'world: fixed to the scene; camera: attached to the eye (a headlight)' },
+  { name: 'space', label: 'Lights live in', type: 'enum', options: ['world', 'camera'], default: 'world', help: 'world: fixed to the scene; camera: eye coordinates (the eye at 0,0,0 looking down −z), attached to the eye: pos 0,0,0 is a headlight' },
   { name: 'eye', label: 'Eye position (world)', type: 'vector', size: 3, min: -20, max: 20, default: [0, 0, 5], help: 'the camera looks from here at the sphere’s centre; drag the view to orbit' },
   { name: 'terms', label: 'Show terms', type: 'enum', options: ['all', 'ambient', 'diffuse', 'specular'], default: 'all' },
   { name: 'saturation', label: 'Mark clamped pixels (false colour)', type: 'boolean', default: false, help: 'magenta to yellow where the sum exceeds 1 and the framebuffer clamps it' },
