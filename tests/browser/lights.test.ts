@@ -253,8 +253,51 @@ describe('#/lights', () => {
     expect(hash).toContain('kd=0.5,0.04136,0.04136');
   });
 
+  it('dragging the view orbits the eye; the distance to the sphere stays', async () => {
+    await navigate(p.page, '#/lights');
+    const canvas = (await p.page.$('canvas[data-view="scene"]'))!;
+    await canvas.scrollIntoView();
+    const box = (await canvas.boundingBox())!;
+    await p.page.mouse.move(box.x + 180, box.y + 180);
+    await p.page.mouse.down();
+    await p.page.mouse.move(box.x + 240, box.y + 180, { steps: 6 });
+    await p.page.mouse.up();
+    await p.page.waitForFunction(() => location.hash.includes('eye=') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
+    const hash = await p.page.evaluate(() => location.hash);
+    const eye = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('eye')!.split(',').map(Number);
+    expect(Math.hypot(eye[0]!, eye[1]!, eye[2]!)).toBeCloseTo(5, 2);
+    expect(Math.abs(eye[0]!)).toBeGreaterThan(0.5);
+    expect(new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('probe')).toBeUndefined(); // a drag is not a click
+  });
+
+  it('red light on a green surface is black (slide 79)', async () => {
+    await navigate(p.page, '#/lights?probe=0.5,0.5');
+    await p.page.click('button[data-preset="red-green"]');
+    await p.page.waitForFunction(() => location.hash.includes('ka=0,1,0') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
+    for (const c of ['r', 'g', 'b']) expect(await readout(p.page, c)).toBe(0);
+    expect(await readout(p.page, 'ndotl')).toBeGreaterThan(0.5); // lit, and still black
+    const f = await readView(p.page, 'scene');
+    expect(px(f, 180, 180)).toEqual([0, 0, 0]);
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/lights teardown', () => {
+  it('leaves no GL objects alive after the panel closes', async () => {
+    const p = await openPage('#/lights?lights=4&l2_type=spot&l3_type=directional');
+    type Stats = { live: Record<string, number> };
+    const live = (): Promise<Record<string, number>> => p.page.evaluate(() => ((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats.live));
+    const open = await live();
+    expect(open.program).toBeGreaterThan(0);
+    expect(open.buffer).toBeGreaterThan(0);
+    await navigate(p.page, '#/');
+    const closed = await live();
+    expect(closed).toEqual(Object.fromEntries(Object.keys(closed).map((k) => [k, 0])));
+    expect(p.errors).toEqual([]);
+    await p.close();
   });
 });
 
