@@ -280,6 +280,20 @@ describe('#/lights', () => {
     expect(px(f, 180, 180)).toEqual([0, 0, 0]);
   });
 
+  it('compiles and draws every light type with every terms view (and the saturation view)', async () => {
+    for (const type of ['ambient', 'directional', 'point', 'spot']) {
+      for (const terms of ['all', 'ambient', 'diffuse', 'specular']) {
+        const route = `#/lights?lights=1&type=${type}&terms=${terms}&ambient=0.3&kq=0.05&cutoff=40&exponent=4&pos=1,1,3&dir=-1,-1,-3&probe=0.45,0.45${terms === 'all' ? '&saturation=1' : ''}`;
+        await navigate(p.page, route);
+        const f = await readView(p.page, 'scene');
+        const g = compareGrid(f, stateFor(route), terms === 'all' ? (c) => clamp01(saturationColour(c)) : clamp01, (c) => terms === 'all' && Math.abs(Math.max(...c) - 1) < 0.01);
+        expect(g.count, route).toBeGreaterThanOrEqual(100);
+        expect(g.maxErr, `${route}: ${g.worst}`).toBeLessThanOrEqual(1 / 255);
+      }
+    }
+    expect((await notices(p.page)).filter((n) => /shader|compile/i.test(n))).toEqual([]);
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
   });

@@ -90,6 +90,8 @@ export class CodeListing {
         L.push([`glEnable(${gl});`]);
       }
     };
+    L.push(['// scaled(c, s) stands for { s·c[0], s·c[1], s·c[2], 1 }: a light’s parts are its colour × a weight']);
+    L.push(['GLfloat black[] = { 0, 0, 0, 1 };']);
     L.push(['glEnable(GL_LIGHTING);']);
     L.push(['glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);   // the lab’s ambient light comes from its lights']);
     L.push(['glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);   // v per point, not (0,0,1)']);
