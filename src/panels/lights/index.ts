@@ -11,7 +11,7 @@ import { formatNumber } from '../../ui/format.ts';
 import type { Readout } from '../../ui/readout.ts';
 import { CodeListing } from './code.ts';
 import './lights.css';
-import { LIGHT_PRESETS, mainView, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
+import { LIGHT_PRESETS, mainView, modelLights, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
 import { LightsScene } from './scene.ts';
 import { LIGHT_FIELDS, lightPrefix, MAX_LIGHTS, schema } from './schema.ts';
@@ -219,7 +219,8 @@ function mount(host: PanelHost): PanelInstance {
       clampNote.textContent = !ph ? '' : over > 1 ? `The total exceeds 1 (largest channel ${formatNumber(over, 4)}): the framebuffer clamps it to 1, and detail there is lost. Turn on “Mark clamped pixels” to see where.` : 'The total is within 0..1: the pixel shows it as computed.';
       const firstDirect = s.lights.find((l) => l.type !== 'ambient');
       const lvec = ph && firstDirect ? ph.result.lights[firstDirect.index]!.l : null;
-      drawProbe(probeLayer, ph ? { p: ph.p, n: ph.n, v: ph.v, l: lvec } : null, px, view.canvas.clientWidth || W, view.canvas.clientHeight || H);
+      const inView = modelLights(placed, scene.view).map((l, index) => ({ index, position: l.kind === 'point' || l.kind === 'spot' ? l.position : null }));
+      drawProbe(probeLayer, ph ? { p: ph.p, n: ph.n, v: ph.v, l: lvec } : null, px, view.canvas.clientWidth || W, view.canvas.clientHeight || H, inView);
       drawOutside(gizmoLayer, s, placed, outsideScene.view, outside.canvas.clientWidth || W, outside.canvas.clientHeight || H);
 
       // falloff plots: the first point or spot light, the first spot light

@@ -99,11 +99,23 @@ function arrowDefs(): SVGElement {
   return svg('defs', {}, svg('marker', { id: 'gizmo-arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: 'auto-start-reverse' }, svg('path', { d: 'M0,0 L10,5 L0,10 z', fill: 'context-stroke' })));
 }
 
-/** The probe's vectors n, l, v, r, h drawn at the probed point of the main view. */
-export function drawProbe(layer: SVGSVGElement, hit: { p: Vec3; n: Vec3; v: Vec3; l: Vec3 | null } | null, px: [number, number], width: number, height: number): void {
+/**
+ * The probe's vectors n, l, v, r, h drawn at the probed point of the main view, and the point
+ * and spot lights that are in front of the camera as labelled dots.
+ */
+export function drawProbe(layer: SVGSVGElement, hit: { p: Vec3; n: Vec3; v: Vec3; l: Vec3 | null } | null, px: [number, number], width: number, height: number, lightsView: ReadonlyArray<{ index: number; position: Vec3 | null }> = []): void {
   const items: SVGElement[] = [svg('circle', { cx: px[0] + 0.5, cy: px[1] + 0.5, r: 6, fill: 'none', stroke: '#ff3b8d', 'stroke-width': 2 })];
+  const proj = perspective(FOVY_DEG, width / height, 0.1, 100);
+  for (const l of lightsView) {
+    if (!l.position) continue;
+    const at = toScreen(proj, l.position, width, height);
+    if (!at || at[0] < 0 || at[1] < 0 || at[0] > width || at[1] > height) continue;
+    const col = COLOURS[l.index % COLOURS.length]!;
+    items.push(svg('circle', { cx: at[0].toFixed(1), cy: at[1].toFixed(1), r: 5, fill: col, stroke: '#000' }));
+    const t = label(at, `L${l.index}`, col);
+    if (t) items.push(t);
+  }
   if (hit) {
-    const proj = perspective(FOVY_DEG, width / height, 0.1, 100);
     const from = toScreen(proj, hit.p, width, height);
     const arrow = (d: Vec3, text: string, colour: string): void => {
       const to = toScreen(proj, add(hit.p, scale(d, 0.45)), width, height);
