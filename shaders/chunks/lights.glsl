@@ -3,17 +3,19 @@
 // plus the global ambient light times k_a. The slide writes k_s for the ambient term; it is k_a.
 // Matches shade() in src/model/lighting.ts. Only the lights and terms the scene uses exist.
 
-// Which terms the view shows: the total, or one of them alone. The terms not shown are not
-// compiled at all (their USE_ defines are absent), so this selector only has to check the name.
+// Which terms the view shows: the total, or one of them alone. A scene that shows one term
+// usually leaves the others' USE_ defines out as well (surfaceDefines does), so they are not
+// compiled; the checks below keep the selection right even when it does not.
 // Keep in step with TERMS_VARIANT in src/shaderlib/features.ts.
 #define TERMS_ALL 0
 #define TERMS_AMBIENT 1
 #define TERMS_DIFFUSE 2
 #define TERMS_SPECULAR 3
-#if defined(TERMS_MODEL)
+#if !defined(TERMS_MODEL)
+#define TERMS_MODEL TERMS_ALL
+#endif
 #if TERMS_MODEL != TERMS_ALL && TERMS_MODEL != TERMS_AMBIENT && TERMS_MODEL != TERMS_DIFFUSE && TERMS_MODEL != TERMS_SPECULAR
 #error unknown TERMS_MODEL
-#endif
 #endif
 
 #include <lambert>
@@ -71,13 +73,13 @@ uniform vec3 u_spotLightAtten[NUM_SPOT_LIGHTS];   // (k_c, k_l, k_q)
 vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightColour lc, float k) {
   vec3 c = vec3(0.0);
   float NoL = FP(dot(N, L));
-#if defined(USE_AMBIENT)
+#if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
   c += lc.ambient * u_ka;
 #endif
-#if USE_DIFFUSE
+#if USE_DIFFUSE && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_DIFFUSE)
   c += lc.diffuse * u_kd * lambertTerm(NoL);
 #endif
-#if SPECULAR_MODEL != SPECULAR_NONE
+#if SPECULAR_MODEL != SPECULAR_NONE && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_SPECULAR)
   // masked by n·l > 0: a light below the horizon must not leak a highlight
   if (NoL > 0.0) c += lc.specular * u_ks * specularTerm(N, V, L);
 #endif
@@ -127,7 +129,7 @@ vec3 shadeSurface(vec3 N, vec3 posView) {
   vec3 V = vec3(0.0);
 #endif
   vec3 c = vec3(0.0);
-#if defined(USE_AMBIENT)
+#if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
   c += u_ambientLight * u_ka;
 #endif
 #if NUM_DIR_LIGHTS > 0
@@ -159,8 +161,8 @@ vec3 shadeSurface(vec3 N, vec3 posView) {
     c += lightTerm(N, V, L, u_spotLightColour[i], k);
   }
 #endif
-#if defined(USE_EMISSION)
-  c += u_emission;
+#if defined(USE_EMISSION) && TERMS_MODEL == TERMS_ALL
+  c += u_emission;   // emission belongs to no term: it shows only in the total
 #endif
 #if defined(USE_SATURATION)
   c = saturationColour(c);

@@ -228,6 +228,16 @@ describe('the compiled source holds only what the scene uses', () => {
     const src = frag('type=spot&cutoff=30&emission=0.1,0,0&saturation=1');
     for (const present of ['u_spotLightCosCutoff', 'spotFactor(', 'u_emission', 'saturationColour(', '#define NUM_SPOT_LIGHTS 1', '#define USE_EMISSION 1']) expect(src, present).toContain(present);
   });
+  it('TERMS_MODEL alone selects the term, even with every feature defined', () => {
+    const defines = { ...surfaceDefines({ ...BASE, emission: true }), TERMS_MODEL: 'TERMS_DIFFUSE' };
+    const src = assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines, lookup }).source;
+    const body = src.slice(src.indexOf('vec3 lightTerm('));
+    expect(body).toContain('lc.diffuse * u_kd');
+    for (const absent of ['lc.ambient * u_ka', 'lc.specular * u_ks', 'u_ambientLight * u_ka', 'c += u_emission']) expect(body, absent).not.toContain(absent);
+    // without TERMS_MODEL every term is there, as before
+    const all = assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines: surfaceDefines({ ...BASE, emission: true }), lookup }).source;
+    for (const present of ['lc.ambient * u_ka', 'lc.diffuse * u_kd', 'lc.specular * u_ks', 'c += u_emission']) expect(all, present).toContain(present);
+  });
   it('an unknown TERMS_MODEL is a compile error, not a silent default', () => {
     expect(() => assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines: { ...surfaceDefines(BASE), TERMS_MODEL: 7 }, lookup })).toThrow(/TERMS_MODEL/);
   });
