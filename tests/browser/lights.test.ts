@@ -270,6 +270,20 @@ describe('#/lights', () => {
     expect(new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('probe')).toBeUndefined(); // a drag is not a click
   });
 
+  it('the view is keyboard operable: arrows orbit the eye, Shift+arrows move the probe', async () => {
+    await navigate(p.page, '#/lights?probe=0.5,0.5');
+    await p.page.focus('canvas[data-view="scene"]');
+    await p.page.keyboard.down('Shift');
+    await p.page.keyboard.press('ArrowRight');
+    await p.page.keyboard.up('Shift');
+    await p.page.waitForFunction(() => location.hash.includes('probe=0.52,0.5') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
+    await p.page.keyboard.press('ArrowLeft');
+    await p.page.waitForFunction(() => location.hash.includes('eye=') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
+    const hash = await p.page.evaluate(() => location.hash);
+    const eye = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('eye')!.split(',').map(Number);
+    expect(eye[0]).toBeCloseTo(-5 * Math.sin(Math.PI / 36), 2);
+  });
+
   it('red light on a green surface is black (slide 79)', async () => {
     await navigate(p.page, '#/lights?probe=0.5,0.5');
     await p.page.click('button[data-preset="red-green"]');

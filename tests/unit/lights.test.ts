@@ -137,6 +137,25 @@ describe('the lights schema', () => {
   });
 });
 
+describe('light-type presets (slides 44–46)', () => {
+  it('name only real parameters with valid values, and each light type they stand for', async () => {
+    const { LIGHT_PRESETS } = await import('../../src/panels/lights/model.ts');
+    const { coerce, formatValue } = await import('../../src/params/url.ts');
+    for (const [key, p] of Object.entries(LIGHT_PRESETS)) {
+      for (const [name, v] of Object.entries(p.values)) {
+        const spec = SCHEMA.find((q) => q.name === name);
+        expect(spec, `${key}: ${name}`).toBeDefined();
+        expect(coerce(spec!, formatValue(spec!, v)).notice, `${key}: ${name}`).toBeUndefined();
+      }
+      expect(p.values.type).toBe(key);
+    }
+    // directional and point come with an ambient light, as on the slides
+    expect(LIGHT_PRESETS.directional.values.l1_type).toBe('ambient');
+    expect(LIGHT_PRESETS.point.values.l1_type).toBe('ambient');
+    expect(LIGHT_PRESETS.ambient.values.lights).toBe(1);
+  });
+});
+
 describe('world and camera space (slide 47)', () => {
   it('a camera-space light is the same eye-space light for every eye; a world-space one is not', () => {
     const eyeSpace = (q: string): Vec3 => {
