@@ -1,0 +1,10 @@
+// One constant colour per pixel: what touching every covered pixel once costs.
+#include <common>
+
+uniform vec3 u_colour;
+
+out vec4 o_colour;
+
+void main() {
+  o_colour = vec4(u_colour, 1.0);
+}

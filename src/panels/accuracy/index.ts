@@ -1,0 +1,241 @@
+import './accuracy.css';
+import { loadChunks } from '../../gl/sources.ts';
+import { Plot } from '../../plot/plot.ts';
+import type { ParamValues } from '../../params/schema.ts';
+import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
+import { h } from '../../ui/dom.ts';
+import { formatNumber } from '../../ui/format.ts';
+import { readoutList } from '../../ui/readout.ts';
+import { paretoFront } from './metrics.ts';
+import { MESH_IDS, METHODS, meshSpec, stateOf, type AccuracyState, type Method } from './model.ts';
+import { AccuracyScene, type Measurement, type Sweep } from './scene.ts';
+import { schema } from './schema.ts';
+import { ErrorImage } from './view.ts';
+
+const COLOURS: Record<Method, string> = { flat: '#c0392b', gouraud: '#b35900', phong: '#0b5cad' };
+const METRIC_LABEL = { rmse: 'RMSE', max: 'max error', p99: '99th percentile error' } as const;
+/** Samples per point, and draws per CPU sample. Medians of few samples: the plot is for shape. */
+export const REPEATS = 5;
+export const BATCH = 2;
+
+export function errorOf(p: Measurement, metric: AccuracyState['metric']): number {
+  return metric === 'rmse' ? p.rmse : metric === 'max' ? p.maxerr : p.p99;
+}
+
+function shortCount(t: number): string {
+  return t >= 1000 ? `${formatNumber(t / 1000, 2)}k` : String(t);
+}
+
+/** Decade tick labels: 0.01 … 100 as decimals, smaller and larger as powers of ten. */
+function decade(x: number): string {
+  const k = Math.round(Math.log10(x));
+  return k >= -2 && k <= 3 ? String(Number(x.toPrecision(1))) : `1e${k}`;
+}
+
+function decadeDomain(values: number[], floor: number): [number, number] {
+  const v = values.map((x) => Math.max(x, floor));
+  const lo = Math.pow(10, Math.floor(Math.log10(Math.min(...v))));
+  const hi = Math.pow(10, Math.ceil(Math.log10(Math.max(...v) * 1.0001)));
+  return [lo, hi > lo ? hi : lo * 10];
+}
+
+function mount(host: PanelHost): PanelInstance {
+  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag', 'programs/exact-sphere.vert', 'programs/exact-sphere.frag']);
+
+  const plot = new Plot({
+    name: 'error-time',
+    title: 'Error against draw time, one curve per shading method',
+    width: 560,
+    height: 380,
+    x: { domain: [0.01, 100], label: 'draw time (ms, log)', log: true, format: decade },
+    y: { domain: [1e-4, 1], label: 'error (log)', log: true, format: decade },
+  });
+  const plotCaption = h('figcaption');
+  const legend = h('p', { class: 'legend' });
+  for (const m of METHODS) legend.append(h('span', { class: 'legend-item', style: `color:${COLOURS[m]}`, text: `● ${m}` }), ' ');
+  legend.append(h('span', { class: 'legend-item', text: '○ icosphere · ● UV sphere · wide band: the Pareto front' }));
+  host.figures.append(h('figure', { class: 'plot-figure' }, plot.element, legend, plotCaption));
+
+  const view = host.view('shaded', 'Selected shading method and tessellation');
+  const viewCaption = h('figcaption');
+  view.element.append(viewCaption);
+  const scene = new AccuracyScene();
+  view.setScene(scene);
+
+  const errorImage = new ErrorImage();
+  host.figures.append(errorImage.element);
+
+  const rmse = host.readout('rmse', 'RMSE of the selected point', (x) => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`);
+  const maxerr = host.readout('maxerr', 'Largest interior error of the selected point', (x) => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`);
+  const ms = host.readout('ms', 'Median draw time of the selected point', (x) => `${formatNumber(x)} ms`);
+  const tris = host.readout('triangles', 'Triangles of the selected point', (x) => String(x));
+  const p99 = host.readout('p99', '99th percentile error', (x) => formatNumber(x));
+  const hl = host.readout('highlight', 'Largest error in the highlight', (x) => formatNumber(x));
+  const sil = host.readout('silhouette', 'Silhouette difference', (x) => `${x} px`);
+  host.side.append(readoutList([['RMSE', rmse], ['max error', maxerr], ['draw time (median)', ms], ['triangles', tris], ['99th percentile', p99], ['highlight peak error', hl], ['silhouette area', sil]]));
+  const status = h('p', { class: 'note', 'data-status': '' });
+  host.side.append(status);
+  host.side.append(
+    h('p', {
+      class: 'note',
+      text: 'The reference is not a mesh: each pixel intersects its view ray with the true sphere and lights the exact normal. Errors are measured where both cover the pixel; the silhouette difference is counted apart, and so is the highlight (where the reference highlight is above 1 % of its peak).',
+    }),
+  );
+
+  const table = h('table', { class: 'accuracy-table', 'data-table': 'points' });
+  const tableBox = h('div', { class: 'table-box' }, table);
+  host.root.append(tableBox);
+
+  let sweep: Sweep | null = null;
+  let sweepKey = '';
+  let generation = 0;
+
+  const select = (method: Method, mesh: string): void => host.set({ method, mesh });
+
+  function drawTable(sw: Sweep, s: AccuracyState): void {
+    const head = h('tr', {}, ...['method', 'mesh', 'triangles', 'time median (ms)', 'time IQR (ms)', 'RMSE', 'max', 'p99', 'highlight peak', 'silhouette (px)'].map((t) => h('th', { scope: 'col', text: t })));
+    const rows = sw.points.map((p) => {
+      const tr = h(
+        'tr',
+        { 'data-method': p.method, 'data-mesh': p.mesh, class: p.method === s.method && p.mesh === s.mesh ? 'selected' : '', tabindex: 0 },
+        h('td', { text: p.method }),
+        h('td', { text: p.mesh }),
+        h('td', { text: String(p.triangles) }),
+        h('td', { text: formatNumber(p.ms) }),
+        h('td', { text: formatNumber(p.msIqr) }),
+        h('td', { text: formatNumber(p.rmse) }),
+        h('td', { text: formatNumber(p.maxerr) }),
+        h('td', { text: formatNumber(p.p99) }),
+        h('td', { text: formatNumber(p.highlightMax) }),
+        h('td', { text: String(p.silhouette) }),
+      );
+      const pick = (): void => select(p.method, p.mesh);
+      tr.addEventListener('click', pick);
+      tr.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter' || e.key === ' ') {
+          e.preventDefault();
+          pick();
+        }
+      });
+      return tr;
+    });
+    table.replaceChildren(h('caption', { text: `Every point at ${sw.size} × ${sw.size} px. Click a row or a point to select it.` }), head, ...rows);
+  }
+
+  function drawPlot(sw: Sweep, s: AccuracyState): void {
+    const err = (p: Measurement): number => Math.max(errorOf(p, s.metric), 1e-5);
+    const t = (p: Measurement): number => Math.max(p.ms, 1e-3);
+    plot.setAxis('x', { domain: decadeDomain(sw.points.map(t), 1e-3), label: `draw time at ${sw.size}² px (ms, log; ${sw.source === 'gpu-timer' ? 'GPU timer' : 'CPU time to a 1-pixel readPixels'})`, log: true, format: decade });
+    plot.setAxis('y', { domain: decadeDomain(sw.points.map(err), 1e-5), label: `${METRIC_LABEL[s.metric]} (log)`, log: true, format: decade });
+    for (const id of [...plot.element.querySelectorAll('[data-layer]')].map((e) => e.getAttribute('data-layer')!)) plot.remove(id);
+    const front = paretoFront(sw.points.map((p) => ({ ms: t(p), err: err(p) })));
+    plot.line('pareto', front.map((i) => [t(sw.points[i]!), err(sw.points[i]!)] as const), { stroke: '#2e8b57', 'stroke-width': 9, 'stroke-opacity': 0.25, 'stroke-linejoin': 'round' });
+    for (const m of METHODS) {
+      const pts = sw.points.filter((p) => p.method === m).sort((a, b) => a.triangles - b.triangles);
+      plot.line(`curve-${m}`, pts.map((p) => [t(p), err(p)] as const), { stroke: COLOURS[m], 'stroke-width': 1.5 });
+    }
+    sw.points.forEach((p, i) => {
+      const id = `pt-${p.method}-${p.mesh}`;
+      const ico = meshSpec(p.mesh).kind === 'ico';
+      const selected = p.method === s.method && p.mesh === s.mesh;
+      plot.point(id, t(p), err(p), p.method === 'phong' ? shortCount(p.triangles) : '', { fill: ico ? '#fff' : COLOURS[p.method], stroke: COLOURS[p.method], 'stroke-width': 2, r: selected ? 7 : 4 });
+      const g = plot.element.querySelector(`[data-layer="${id}"]`);
+      if (!g) return;
+      g.setAttribute('data-point', `${p.method}:${p.mesh}`);
+      g.setAttribute('data-pareto', front.includes(i) ? '1' : '0');
+      g.setAttribute('tabindex', '0');
+      g.setAttribute('role', 'button');
+      g.setAttribute('aria-label', `${p.method} shading, ${p.mesh}, ${p.triangles} triangles: ${formatNumber(p.ms)} ms, ${METRIC_LABEL[s.metric]} ${formatNumber(errorOf(p, s.metric))}`);
+      (g as SVGElement).style.cursor = 'pointer';
+      g.addEventListener('click', () => select(p.method, p.mesh));
+      g.addEventListener('keydown', (e) => {
+        if ((e as KeyboardEvent).key === 'Enter' || (e as KeyboardEvent).key === ' ') {
+          e.preventDefault();
+          select(p.method, p.mesh);
+        }
+      });
+    });
+    const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh);
+    if (sel) plot.point('selected-ring', t(sel), err(sel), '', { fill: 'none', stroke: '#111', 'stroke-width': 2, r: 11 });
+    const best = front.map((i) => sw.points[i]!);
+    plotCaption.textContent = `Lower left is better. Pareto front (no point is both faster and more accurate): ${best.map((p) => `${p.method} ${p.mesh}`).join(', ')}.`;
+  }
+
+  /**
+   * The host may call update() again while a sweep is still running (a resize, a new value).
+   * Runs are chained, a superseded sweep is abandoned, and every call resolves only once the
+   * latest state is on screen, so data-ready never shows an older frame.
+   */
+  let chain: Promise<void> = Promise.resolve();
+  let requestedKey = '';
+  const keyOf = (s: AccuracyState): string => `${s.model}|${s.n}|${s.light}|${s.size}`;
+  const update = async (values: ParamValues): Promise<void> => {
+    const key = keyOf(stateOf(values));
+    if (key !== requestedKey) {
+      generation++; // abandon a sweep of an older state
+      requestedKey = key;
+    }
+    const next = chain.then(() => run(values));
+    chain = next.catch(() => undefined);
+    await next;
+    let p: Promise<void>;
+    do {
+      p = chain;
+      await p;
+    } while (p !== chain);
+  };
+
+  async function run(values: ParamValues): Promise<void> {
+      const s = stateOf(values);
+      scene.state = { model: s.model, n: s.n, light: s.light };
+      scene.selected = { method: s.method, mesh: s.mesh };
+      await shaders;
+      const key = keyOf(s);
+      if (!view.available || !view.draw()) {
+        status.textContent = 'Nothing can be measured without WebGL2.';
+        return;
+      }
+      if (key !== sweepKey || !sweep) {
+        const gen = generation;
+        const result = await scene.measure(s.size, MESH_IDS, METHODS, {
+          repeats: REPEATS,
+          batch: BATCH,
+          onProgress: (done, total) => {
+            status.textContent = `Measuring ${done + 1} of ${total}…`;
+            return gen === generation;
+          },
+        });
+        if (!result || gen !== generation) return; // a newer state is being measured
+        sweep = result;
+        sweepKey = key;
+      }
+      const sw = sweep;
+      status.textContent =
+        (sw.source === 'gpu-timer' ? 'Times: GPU time of one draw (EXT_disjoint_timer_query_webgl2), disjoint frames discarded.' : 'Times: CPU time around a batch of draws ended by a 1-pixel readPixels (this browser has no GPU timer), so they include driver overhead.') +
+        (sw.float ? ' Errors from a 32-bit float readback.' : ' Errors from an 8-bit readback (no EXT_color_buffer_float): steps below 1/255 are not resolved.') +
+        ` ${REPEATS} samples per point; medians.`;
+      const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh)!;
+      rmse.set(sel.rmse);
+      maxerr.set(sel.maxerr);
+      ms.set(sel.ms);
+      tris.set(sel.triangles);
+      p99.set(sel.p99);
+      hl.set(sel.highlightMax);
+      sil.set(sel.silhouette);
+      errorImage.show(sel.image, sw.size, sel.maxerr, `${sel.method} shading, ${sel.mesh} (${sel.triangles} triangles)`);
+      drawTable(sw, s);
+      drawPlot(sw, s);
+      viewCaption.textContent = `${sel.method} shading of ${sel.mesh}, ${sel.triangles} triangles (${s.model} lighting${s.model === 'lambert' ? '' : `, n = ${s.n}`}).`;
+      view.draw();
+  }
+
+  return {
+    update,
+    dispose() {
+      generation++;
+    },
+  };
+}
+
+const panel: PanelModule = { schema, mount };
+export default panel;

@@ -1,0 +1,77 @@
+/**
+ * Error of a rendered image against the reference. Both are RGBA, rows bottom to top; a pixel
+ * is covered where its alpha is above 1/2. The interior is what both cover: errors there say
+ * how well the shading approximates the sphere's light. The silhouette (covered by one only) is
+ * an area in pixels; the highlight (reference specular above 1 % of its peak) is reported apart.
+ */
+export interface ErrorStats {
+  /** interior pixels */
+  interior: number;
+  rmse: number;
+  maxerr: number;
+  p99: number;
+  /** largest interior error inside the highlight region (0 without a highlight) */
+  highlightMax: number;
+  /** pixels covered by exactly one of the two */
+  silhouette: number;
+  /** per-pixel error (largest of r, g, b), NaN outside the interior; rows bottom to top */
+  image: Float32Array;
+}
+
+export function compareImages(mesh: Float32Array, ref: Float32Array, width: number, height: number, highlight: Uint8Array | null): ErrorStats {
+  const n = width * height;
+  const image = new Float32Array(n).fill(NaN);
+  const errs: number[] = [];
+  let sum2 = 0, maxerr = 0, highlightMax = 0, silhouette = 0;
+  for (let k = 0; k < n; k++) {
+    const a = mesh[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
+    if (a !== b) silhouette++;
+    if (!(a && b)) continue;
+    let e = 0;
+    for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(mesh[4 * k + c]! - ref[4 * k + c]!));
+    image[k] = e;
+    errs.push(e);
+    sum2 += e * e;
+    if (e > maxerr) maxerr = e;
+    if (highlight && highlight[k] && e > highlightMax) highlightMax = e;
+  }
+  return { interior: errs.length, rmse: errs.length ? Math.sqrt(sum2 / errs.length) : 0, maxerr, p99: percentile(errs, 0.99), highlightMax, silhouette, image };
+}
+
+/** The p-quantile (nearest rank) of the values; 0 for none. */
+export function percentile(values: readonly number[], p: number): number {
+  if (!values.length) return 0;
+  const s = Float64Array.from(values).sort();
+  return s[Math.min(s.length - 1, Math.max(0, Math.ceil(p * s.length) - 1))]!;
+}
+
+export interface ParetoPoint {
+  ms: number;
+  err: number;
+}
+
+/** Indices of the points no other point beats on both time and error (ties keep both). */
+export function paretoFront(points: readonly ParetoPoint[]): number[] {
+  const out: number[] = [];
+  points.forEach((p, i) => {
+    const dominated = points.some((q, j) => j !== i && q.ms <= p.ms && q.err <= p.err && (q.ms < p.ms || q.err < p.err));
+    if (!dominated) out.push(i);
+  });
+  return out.sort((a, b) => points[a]!.ms - points[b]!.ms);
+}
+
+/** A false-colour ramp for error images: black (0) through blue, magenta, orange to yellow (≥ max). */
+export function falseColour(t: number): [number, number, number] {
+  const stops: Array<[number, number, number]> = [
+    [0, 0, 0],
+    [30, 40, 160],
+    [170, 40, 150],
+    [240, 120, 30],
+    [255, 240, 80],
+  ];
+  const x = Math.max(0, Math.min(1, t)) * (stops.length - 1);
+  const i = Math.min(stops.length - 2, Math.floor(x));
+  const f = x - i;
+  const a = stops[i]!, b = stops[i + 1]!;
+  return [Math.round(a[0] + (b[0] - a[0]) * f), Math.round(a[1] + (b[1] - a[1]) * f), Math.round(a[2] + (b[2] - a[2]) * f)];
+}

@@ -1,0 +1,197 @@
+import { GpuMesh } from '../../gl/mesh.ts';
+import type { Program, ProgramCache } from '../../gl/program.ts';
+import { track } from '../../gl/stats.ts';
+import { Target } from '../../gl/target.ts';
+import { DrawTimer, summarize, type TimeSource } from '../../gl/timer.ts';
+import type { ViewScene } from '../../gl/view.ts';
+import { surfaceDefines } from '../../shaderlib/features.ts';
+import type { Defines } from '../../shaderlib/assemble.ts';
+import { faceted } from './faceted.ts';
+import { compareImages, type ErrorStats } from './metrics.ts';
+import { KD, KS, lightDirView, meshData, meshSpec, orthoScale, projection, referenceImage, triangles, type LightingModel, type Method } from './model.ts';
+
+export interface SceneState {
+  model: LightingModel;
+  n: number;
+  light: number;
+}
+
+export interface Measurement extends Omit<ErrorStats, 'image'> {
+  method: Method;
+  mesh: string;
+  triangles: number;
+  ms: number;
+  msIqr: number;
+  msMin: number;
+  msMax: number;
+  image: Float32Array;
+}
+
+export interface Sweep {
+  size: number;
+  source: TimeSource;
+  /** the readback was RGBA32F (false: 8-bit, errors below 1/255 unresolved) */
+  float: boolean;
+  points: Measurement[];
+}
+
+export function defines(model: LightingModel, shading: Method): Defines {
+  return surfaceDefines({
+    diffuse: true,
+    specular: model === 'lambert' ? 'none' : model,
+    shading,
+    ambient: false,
+    lights: { directional: 1, point: 0, spot: 0 },
+    attenuation: false,
+    clampNdotL: true,
+    precision: 'highp',
+    gamma: false,
+    projection: 'orthographic',
+  });
+}
+
+/**
+ * The measured scene's GL side: meshes (indexed with analytic normals for Gouraud and Phong,
+ * de-indexed with facet normals for flat), the surface and exact-sphere programs, an offscreen
+ * float target. render() shows the selected point in the view; measure() runs the sweep.
+ */
+export class AccuracyScene implements ViewScene {
+  private gl: WebGL2RenderingContext | null = null;
+  private programs: ProgramCache | null = null;
+  private meshes = new Map<string, GpuMesh>();
+  private target: Target | null = null;
+  private emptyVao: WebGLVertexArrayObject | null = null;
+  state: SceneState = { model: 'phong', n: 32, light: 30 };
+  selected: { method: Method; mesh: string } = { method: 'phong', mesh: 'uv64' };
+
+  create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
+    this.gl = gl;
+    this.programs = programs;
+    this.emptyVao = gl.createVertexArray();
+    track('vertexArray', 1);
+  }
+
+  private mesh(id: string, flat: boolean): GpuMesh {
+    const key = `${id}:${flat ? 'facets' : 'smooth'}`;
+    let m = this.meshes.get(key);
+    if (!m) {
+      const data = meshData(meshSpec(id));
+      m = new GpuMesh(this.gl!, flat ? faceted(data) : data);
+      this.meshes.set(key, m);
+    }
+    return m;
+  }
+
+  private lit(p: Program, width: number, height: number): void {
+    const s = this.state;
+    p.set('u_projection', projection(width, height));
+    p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    p.set('u_kd', [KD, KD, KD]);
+    p.set('u_ks', [KS, KS, KS]);
+    p.set('u_shininess', s.n);
+    p.set('u_dirLightDirView[0]', lightDirView(s.light));
+    p.set('u_dirLightColour[0].diffuse', [1, 1, 1]);
+    p.set('u_dirLightColour[0].specular', [1, 1, 1]);
+  }
+
+  private begin(gl: WebGL2RenderingContext): void {
+    gl.clearColor(0, 0, 0, 0);
+    gl.clearDepth(1);
+    gl.enable(gl.DEPTH_TEST);
+    gl.enable(gl.CULL_FACE);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  }
+
+  /** One frame of a method and mesh into the bound framebuffer. */
+  drawMethod(method: Method, meshId: string, width: number, height: number): void {
+    const gl = this.gl!;
+    const p = this.programs!.get({ name: 'surface', vertex: 'programs/surface.vert', fragment: 'programs/surface.frag', defines: defines(this.state.model, method) });
+    this.begin(gl);
+    p.use();
+    this.lit(p, width, height);
+    this.mesh(meshId, method === 'flat').draw();
+  }
+
+  /** The exact sphere into the bound framebuffer. */
+  drawReference(width: number, height: number): void {
+    const gl = this.gl!;
+    const p = this.programs!.get({ name: 'exact-sphere', vertex: 'programs/exact-sphere.vert', fragment: 'programs/exact-sphere.frag', defines: defines(this.state.model, 'phong') });
+    this.begin(gl);
+    gl.disable(gl.DEPTH_TEST);
+    p.use();
+    this.lit(p, width, height);
+    const [sx, sy] = orthoScale(width, height);
+    p.set('u_viewport', [width, height]);
+    p.set('u_ndcToView', [1 / sx, 1 / sy]);
+    gl.bindVertexArray(this.emptyVao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+  }
+
+  render(gl: WebGL2RenderingContext, width: number, height: number): void {
+    if (!this.programs) return;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.drawMethod(this.selected.method, this.selected.mesh, width, height);
+  }
+
+  private targetOf(size: number): Target {
+    if (!this.target || this.target.width !== size) {
+      this.target?.dispose();
+      this.target = new Target(this.gl!, size, size);
+    }
+    return this.target;
+  }
+
+  /** Render the reference or a method offscreen and read it back as floats. */
+  readFloat(size: number, what: 'reference' | { method: Method; mesh: string }): Float32Array {
+    const t = this.targetOf(size);
+    t.bind();
+    if (what === 'reference') this.drawReference(size, size);
+    else this.drawMethod(what.method, what.mesh, size, size);
+    const px = t.read();
+    t.unbind();
+    return px;
+  }
+
+  /**
+   * Every method at every tessellation: error against the exact sphere, and draw time.
+   * `onProgress` may return false to abandon the sweep (the state changed meanwhile).
+   */
+  async measure(size: number, meshes: readonly string[], methods: readonly Method[], o: { repeats: number; batch: number; onProgress?: (done: number, total: number) => boolean }): Promise<Sweep | null> {
+    const gl = this.gl!;
+    const ref = this.readFloat(size, 'reference');
+    const cpuRef = referenceImage(size, size, { model: this.state.model, n: this.state.n, l: lightDirView(this.state.light) });
+    const timer = new DrawTimer(gl);
+    const t = this.targetOf(size);
+    const points: Measurement[] = [];
+    const total = meshes.length * methods.length;
+    for (const mesh of meshes) {
+      for (const method of methods) {
+        if (o.onProgress && !o.onProgress(points.length, total)) return null;
+        await new Promise((r) => setTimeout(r, 0)); // let the page breathe between points
+        if (gl.isContextLost()) return null;
+        const img = this.readFloat(size, { method, mesh });
+        const e = compareImages(img, ref, size, size, cpuRef.highlight);
+        t.bind();
+        const timing = await timer.time(() => this.drawMethod(method, mesh, size, size), { repeats: o.repeats, batch: o.batch, warmup: 1 });
+        t.unbind();
+        const s = summarize(timing.samples);
+        points.push({ ...e, method, mesh, triangles: triangles(meshSpec(mesh)), ms: s.median, msIqr: s.iqr, msMin: s.min, msMax: s.max });
+      }
+    }
+    return { size, source: timer.source, float: t.float, points };
+  }
+
+  dispose(): void {
+    for (const m of this.meshes.values()) m.dispose();
+    this.meshes.clear();
+    this.target?.dispose();
+    this.target = null;
+    if (this.emptyVao && this.gl) {
+      this.gl.deleteVertexArray(this.emptyVao);
+      track('vertexArray', -1);
+    }
+    this.emptyVao = null;
+  }
+}

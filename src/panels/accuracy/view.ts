@@ -1,0 +1,60 @@
+import { h, svg } from '../../ui/dom.ts';
+import { formatNumber } from '../../ui/format.ts';
+import { falseColour } from './metrics.ts';
+
+/**
+ * The error image of one point in false colour, with its scale: black is no error, yellow the
+ * point's largest interior error. Pixels outside the interior (background, silhouette) are grey.
+ */
+export class ErrorImage {
+  readonly element: HTMLElement;
+  private canvas: HTMLCanvasElement;
+  private scaleTop: SVGTextElement;
+  private caption: HTMLElement;
+
+  constructor() {
+    this.canvas = h('canvas', { 'data-plot': 'error-image', role: 'img', 'aria-label': 'Error image of the selected point in false colour', class: 'error-image' });
+    const gradId = `ramp-${Math.random().toString(36).slice(2, 8)}`;
+    const grad = svg('linearGradient', { id: gradId, x1: 0, y1: 1, x2: 0, y2: 0 });
+    for (let k = 0; k <= 8; k++) {
+      const [r, g, b] = falseColour(k / 8);
+      grad.append(svg('stop', { offset: k / 8, 'stop-color': `rgb(${r},${g},${b})` }));
+    }
+    this.scaleTop = svg('text', { x: 26, y: 14 }, '');
+    const scale = svg(
+      'svg',
+      { 'data-plot': 'error-scale', class: 'plot', viewBox: '0 0 90 260', width: 90, height: 260, role: 'img', 'aria-label': 'Colour scale of the error image' },
+      svg('defs', {}, grad),
+      svg('rect', { x: 4, y: 8, width: 18, height: 240, fill: `url(#${gradId})`, stroke: '#555' }),
+      this.scaleTop,
+      svg('text', { x: 26, y: 252 }, '0'),
+      svg('rect', { x: 4, y: 252 - 0, width: 0, height: 0 }),
+    );
+    this.caption = h('figcaption');
+    this.element = h('figure', { class: 'plot-figure error-figure' }, h('div', { class: 'error-row' }, this.canvas, scale), this.caption);
+  }
+
+  show(image: Float32Array, size: number, maxerr: number, label: string): void {
+    const c = this.canvas;
+    c.width = size;
+    c.height = size;
+    const ctx = c.getContext('2d');
+    if (!ctx) return;
+    const out = ctx.createImageData(size, size);
+    const top = maxerr > 0 ? maxerr : 1;
+    for (let y = 0; y < size; y++) {
+      for (let x = 0; x < size; x++) {
+        const e = image[(size - 1 - y) * size + x]!; // GL rows are bottom to top
+        const k = (y * size + x) * 4;
+        const [r, g, b] = Number.isNaN(e) ? [96, 96, 96] : falseColour(e / top);
+        out.data[k] = r;
+        out.data[k + 1] = g;
+        out.data[k + 2] = b;
+        out.data[k + 3] = 255;
+      }
+    }
+    ctx.putImageData(out, 0, 0);
+    this.scaleTop.textContent = `${formatNumber(maxerr)} (${formatNumber(maxerr * 255, 3)}/255)`;
+    this.caption.textContent = `${label}: |mesh − exact sphere|, largest of r, g, b. Grey: outside the interior (background, or covered by only one of the two: the silhouette).`;
+  }
+}
