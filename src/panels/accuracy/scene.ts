@@ -135,20 +135,32 @@ export class AccuracyScene implements ViewScene {
     this.drawMethod(this.selected.method, this.selected.mesh, width, height);
   }
 
-  private targetOf(size: number): Target {
-    if (!this.target || this.target.width !== size) {
+  /** The benchmark's floor: the same triangles with a constant colour. */
+  drawFill(meshId: string, width: number, height: number): void {
+    const gl = this.gl!;
+    const p = this.programs!.get({ name: 'fill', vertex: 'programs/fill.vert', fragment: 'programs/fill.frag', defines: {} });
+    this.begin(gl);
+    p.use();
+    p.set('u_projection', projection(width, height));
+    p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    p.set('u_colour', [KD, KD, KD]);
+    this.mesh(meshId, false).draw();
+  }
+
+  private targetOf(width: number, height: number): Target {
+    if (!this.target || this.target.width !== width || this.target.height !== height) {
       this.target?.dispose();
-      this.target = new Target(this.gl!, size, size);
+      this.target = new Target(this.gl!, width, height);
     }
     return this.target;
   }
 
-  /** Render the reference or a method offscreen and read it back as floats. */
-  readFloat(size: number, what: 'reference' | { method: Method; mesh: string }): Float32Array {
-    const t = this.targetOf(size);
+  /** Render the reference or a method offscreen and read it back as floats (rows bottom to top). */
+  readFloat(width: number, height: number, what: 'reference' | { method: Method; mesh: string }): Float32Array {
+    const t = this.targetOf(width, height);
     t.bind();
-    if (what === 'reference') this.drawReference(size, size);
-    else this.drawMethod(what.method, what.mesh, size, size);
+    if (what === 'reference') this.drawReference(width, height);
+    else this.drawMethod(what.method, what.mesh, width, height);
     const px = t.read();
     t.unbind();
     return px;
@@ -160,10 +172,10 @@ export class AccuracyScene implements ViewScene {
    */
   async measure(size: number, meshes: readonly string[], methods: readonly Method[], o: { repeats: number; batch: number; onProgress?: (done: number, total: number) => boolean }): Promise<Sweep | null> {
     const gl = this.gl!;
-    const ref = this.readFloat(size, 'reference');
+    const ref = this.readFloat(size, size, 'reference');
     const cpuRef = referenceImage(size, size, { model: this.state.model, n: this.state.n, l: lightDirView(this.state.light) });
     const timer = new DrawTimer(gl);
-    const t = this.targetOf(size);
+    const t = this.targetOf(size, size);
     const points: Measurement[] = [];
     const total = meshes.length * methods.length;
     for (const mesh of meshes) {
@@ -171,7 +183,7 @@ export class AccuracyScene implements ViewScene {
         if (o.onProgress && !o.onProgress(points.length, total)) return null;
         await new Promise((r) => setTimeout(r, 0)); // let the page breathe between points
         if (gl.isContextLost()) return null;
-        const img = this.readFloat(size, { method, mesh });
+        const img = this.readFloat(size, size, { method, mesh });
         const e = compareImages(img, ref, size, size, cpuRef.highlight);
         t.bind();
         const timing = await timer.time(() => this.drawMethod(method, mesh, size, size), { repeats: o.repeats, batch: o.batch, warmup: 1 });

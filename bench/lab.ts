@@ -1,0 +1,32 @@
+/** The lab's renderer on the benchmark scene: the accuracy panel's scene, no panel around it. */
+import { ProgramCache } from '../src/gl/program.ts';
+import { loadChunks } from '../src/gl/sources.ts';
+import { AccuracyScene } from '../src/panels/accuracy/scene.ts';
+import { meshSpec, triangles } from '../src/panels/accuracy/model.ts';
+import { benchCanvas, configFromQuery, expose, LIGHT_ANGLE, SHININESS } from './common.ts';
+
+const cfg = configFromQuery(location.search);
+const canvas = benchCanvas(cfg);
+const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false })!;
+await loadChunks(cfg.method === 'fill' ? ['programs/fill.vert', 'programs/fill.frag'] : ['programs/surface.vert', 'programs/surface.frag']);
+const scene = new AccuracyScene();
+scene.create(gl, new ProgramCache(gl));
+scene.state = { model: cfg.scene === 'diffuse' ? 'lambert' : 'phong', n: SHININESS, light: LIGHT_ANGLE };
+const mesh = `uv${cfg.seg}`;
+const { width: w, height: h } = cfg;
+const frame = (): void => {
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.viewport(0, 0, w, h);
+  if (cfg.method === 'fill') scene.drawFill(mesh, w, h);
+  else scene.drawMethod(cfg.method, mesh, w, h);
+};
+frame();
+expose(
+  {
+    gl,
+    triangles: triangles(meshSpec(mesh)),
+    frame,
+    readFloat: () => (cfg.method === 'fill' ? null : scene.readFloat(w, h, { method: cfg.method as 'flat' | 'gouraud' | 'phong', mesh })),
+  },
+  cfg,
+);

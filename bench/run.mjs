@@ -1,0 +1,251 @@
+#!/usr/bin/env node
+/**
+ * `npm run bench`: the lab's renderer, three.js and a trivial fill on the same scene, side by
+ * side in one headless Chromium (SwiftShader). Writes bench/results.json and prints a table.
+ *   --quick   one repeat of each (and one navigation for the first frame)
+ *   --smoke   --quick at one small size, for the test suite; writes only where --out says
+ *   --out P   where to write the results (default bench/results.json)
+ * A benchmark, not a test: nothing here asserts a time.
+ */
+import { accessSync, constants, createReadStream, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { tmpdir } from 'node:os';
+import { extname, join, normalize, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+const ROOT = resolve(fileURLToPath(new URL('..', import.meta.url)));
+
+export function parseArgs(argv) {
+  const o = { quick: false, smoke: false, out: resolve(ROOT, 'bench/results.json') };
+  for (let i = 0; i < argv.length; i++) {
+    if (argv[i] === '--quick') o.quick = true;
+    else if (argv[i] === '--smoke') o.smoke = o.quick = true;
+    else if (argv[i] === '--out') o.out = resolve(argv[++i]);
+  }
+  return o;
+}
+
+function findBrowser() {
+  for (const p of [process.env.PUPPETEER_EXECUTABLE_PATH, '/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome']) {
+    if (!p) continue;
+    try {
+      accessSync(p, constants.X_OK);
+      return p;
+    } catch {
+      // next
+    }
+  }
+  return undefined;
+}
+
+const ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars', '--force-color-profile=srgb'];
+
+/** Build the site and the bench pages into one temporary folder; the manifest gives the JS each page needs. */
+async function buildPages(outDir) {
+  const { build } = await import('vite');
+  await build({
+    root: ROOT,
+    configFile: false,
+    base: './',
+    logLevel: 'warn',
+    build: {
+      outDir,
+      emptyOutDir: true,
+      target: 'es2022',
+      manifest: true,
+      chunkSizeWarningLimit: 4000,
+      assetsInlineLimit: 0,
+      modulePreload: { polyfill: false },
+      rollupOptions: { input: { site: resolve(ROOT, 'index.html'), lab: resolve(ROOT, 'bench/lab.html'), three: resolve(ROOT, 'bench/three.html'), threeMin: resolve(ROOT, 'bench/three-min.html') } },
+    },
+  });
+  return JSON.parse(readFileSync(join(outDir, '.vite/manifest.json'), 'utf8'));
+}
+
+/** gzip bytes of a manifest entry's JavaScript: the file and its static imports, plus the dynamic ones `extra` accepts. */
+export function jsBytes(manifest, dir, keys, extra = () => false) {
+  const seen = new Set();
+  const visit = (k) => {
+    const e = manifest[k];
+    if (!e || seen.has(k)) return;
+    seen.add(k);
+    for (const i of e.imports ?? []) visit(i);
+    for (const i of e.dynamicImports ?? []) if (extra(i)) visit(i);
+  };
+  keys.forEach(visit);
+  let gz = 0, raw = 0;
+  for (const k of seen) {
+    const f = manifest[k].file;
+    if (!f.endsWith('.js')) continue;
+    const b = readFileSync(join(dir, f));
+    raw += b.length;
+    gz += gzipSync(b, { level: 9 }).length;
+  }
+  return { gzip: gz, raw, files: seen.size };
+}
+
+function serve(root) {
+  const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
+  const server = createServer((req, res) => {
+    const url = new URL(req.url ?? '/', 'http://127.0.0.1');
+    const file = join(root, normalize(decodeURIComponent(url.pathname)).replace(/^(\.\.[/\\])+/, ''));
+    try {
+      if (!file.startsWith(root) || !statSync(file).isFile()) throw new Error('404');
+    } catch {
+      res.writeHead(404).end();
+      return;
+    }
+    res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    createReadStream(file).pipe(res);
+  });
+  return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `http://127.0.0.1:${server.address().port}`, close: () => new Promise((c) => server.close(() => c())) })));
+}
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? (s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : 0;
+};
+
+/**
+ * Run the benchmark. `browserWSEndpoint` reuses a running Chromium (the test suite's);
+ * otherwise one is launched and closed. Returns the results object.
+ */
+export async function runBench(opts = {}) {
+  const o = { ...parseArgs([]), ...opts };
+  const sizes = o.smoke ? [[160, 120]] : [[800, 600], [1920, 1080]];
+  const repeats = o.quick ? 1 : 30;
+  const warmup = o.quick ? 1 : 5;
+  const firstRuns = o.quick ? 1 : 5;
+  const seg = o.smoke ? 16 : 64;
+  const log = o.log ?? ((s) => console.log(s));
+
+  const dir = mkdtempSync(join(tmpdir(), 'shading-lab-bench-'));
+  const puppeteer = (await import('puppeteer')).default;
+  let browser = null, ownBrowser = false, server = null;
+  try {
+    const manifest = await buildPages(dir);
+    const panel = jsBytes(manifest, dir, ['index.html', 'src/panels/accuracy/index.ts'], (k) => k.startsWith('shaders/'));
+    const labPage = jsBytes(manifest, dir, ['bench/lab.html'], (k) => k.startsWith('shaders/'));
+    const threeMin = jsBytes(manifest, dir, ['bench/three-min.html']);
+    server = await serve(dir);
+    if (o.browserWSEndpoint) browser = await puppeteer.connect({ browserWSEndpoint: o.browserWSEndpoint });
+    else {
+      const executablePath = findBrowser();
+      if (!executablePath) throw new Error('No Chromium found: set PUPPETEER_EXECUTABLE_PATH or install chromium.');
+      const args = process.getuid?.() === 0 ? [...ARGS, '--no-sandbox'] : ARGS;
+      browser = await puppeteer.launch({ executablePath, headless: true, args });
+      ownBrowser = true;
+    }
+
+    const configs = [];
+    for (const [w, h] of sizes) {
+      for (const scene of ['diffuse', 'specular']) {
+        for (const method of ['flat', 'gouraud', 'phong']) configs.push({ page: 'lab', renderer: 'lab', scene, method, w, h });
+        configs.push({ page: 'three', renderer: 'three.js', scene, method: 'phong', w, h });
+      }
+      configs.push({ page: 'lab', renderer: 'fill', scene: 'diffuse', method: 'fill', w, h });
+    }
+
+    let device = '';
+    const rows = [];
+    const firstFrames = {};
+    for (const c of configs) {
+      const url = `${server.url}/bench/${c.page}.html?scene=${c.scene}&method=${c.method}&seg=${seg}&w=${c.w}&h=${c.h}`;
+      const timed = c.method === 'phong' && c.scene === 'specular' && c.w === sizes[sizes.length - 1][0];
+      const navs = timed ? firstRuns : 1;
+      const ff = [];
+      let result = null;
+      for (let k = 0; k < navs; k++) {
+        const page = await browser.newPage();
+        const errors = [];
+        page.on('pageerror', (e) => errors.push(String(e)));
+        page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+        await page.setViewport({ width: c.w, height: c.h, deviceScaleFactor: 1 });
+        await page.goto(url, { waitUntil: 'load' });
+        await page.waitForFunction(() => window.__firstFrame !== undefined || false, { timeout: 120_000, polling: 50 });
+        ff.push(await page.evaluate(() => window.__firstFrame));
+        if (k === navs - 1) {
+          result = await page.evaluate((r, wu) => window.__bench.run(r, wu), repeats, warmup);
+          if (!device) device = `${await page.evaluate(() => window.__bench.renderer())}; ${await browser.version()}`;
+        }
+        await page.close();
+        if (errors.length) throw new Error(`${url}: ${errors.join('; ')}`);
+      }
+      if (timed) firstFrames[c.renderer] = { median: median(ff), runs: ff };
+      rows.push({
+        renderer: c.renderer,
+        method: c.method === 'fill' ? 'fill' : `${c.method}-${c.scene}`,
+        triangles: result.triangles,
+        width: c.w,
+        height: c.h,
+        ms_median: result.ms_median,
+        ms_iqr: result.ms_iqr,
+        rmse: result.rmse,
+        maxerr: result.maxerr,
+      });
+      log(`  ${c.renderer} ${c.method}-${c.scene} ${c.w}x${c.h}: ${result.ms_median.toFixed(2)} ms`);
+    }
+
+    const [W, H] = sizes[sizes.length - 1];
+    const at = (renderer, method) => rows.find((r) => r.renderer === renderer && r.method === method && r.width === W && r.height === H);
+    const labPhong = at('lab', 'phong-specular'), threePhong = at('three.js', 'phong-specular'), fill = at('fill', 'fill');
+    const results = {
+      device,
+      mode: o.smoke ? 'smoke' : o.quick ? 'quick' : 'full',
+      scene: { mesh: `UV sphere, ${seg} segments × ${seg / 2} stacks`, light: 'one directional, 30° from the view axis, 30° up', kd: 0.7, ks: 0.3, shininess: 32, repeats, warmup, timing: 'CPU time of one frame (clear + draw) ended by a 1-pixel readPixels, median and IQR', first_frame_runs: firstRuns },
+      rows,
+      ratios: {
+        frame_vs_three: labPhong.ms_median / threePhong.ms_median,
+        first_frame_vs_three: firstFrames['lab'].median / firstFrames['three.js'].median,
+        js_vs_three: panel.gzip / threeMin.gzip,
+        frame_vs_floor: labPhong.ms_median / fill.ms_median,
+      },
+      first_frame_ms: { lab: firstFrames['lab'].median, 'three.js': firstFrames['three.js'].median, width: W, height: H },
+      js_gzip_bytes: { lab_panel: panel.gzip, lab_bench_page: labPage.gzip, three_minimal_scene: threeMin.gzip },
+    };
+    writeFileSync(o.out, JSON.stringify(results, null, 2) + '\n');
+    return results;
+  } finally {
+    if (browser) {
+      if (ownBrowser) await browser.close();
+      else browser.disconnect();
+    }
+    await server?.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+const fmt = (x, d = 3) => (x === null || x === undefined ? '—' : Math.abs(x) >= 1000 ? x.toFixed(0) : Number(x.toPrecision(d)).toString());
+
+/** The results as a Markdown table with the ratios (lab / three.js, lab / floor) of each row. */
+export function table(r) {
+  const lines = ['| renderer | method | triangles | size | ms (median) | ms (IQR) | RMSE | max error | / three.js | / floor |', '|---|---|---|---|---|---|---|---|---|---|'];
+  for (const row of r.rows) {
+    const same = (ren, m) => r.rows.find((x) => x.renderer === ren && x.method === m && x.width === row.width && x.height === row.height);
+    const scene = row.method.split('-')[1];
+    const three = scene ? same('three.js', `phong-${scene}`) : undefined;
+    const floor = same('fill', 'fill');
+    lines.push(`| ${row.renderer} | ${row.method} | ${row.triangles} | ${row.width}×${row.height} | ${fmt(row.ms_median)} | ${fmt(row.ms_iqr)} | ${fmt(row.rmse)} | ${fmt(row.maxerr)} | ${row.renderer === 'lab' && three ? fmt(row.ms_median / three.ms_median, 2) : ''} | ${floor ? fmt(row.ms_median / floor.ms_median, 2) : ''} |`);
+  }
+  const q = r.ratios, ff = r.first_frame_ms, js = r.js_gzip_bytes;
+  const goal = (x, lim) => (x <= lim ? `≤ ${lim}: met` : `> ${lim}: not met`);
+  lines.push(
+    '',
+    `Device: ${r.device} (${r.mode} run).`,
+    '',
+    `| ratio | value | goal |`,
+    `|---|---|---|`,
+    `| frame_vs_three (lab per-pixel Phong / three.js MeshPhongMaterial, ${ff.width}×${ff.height}) | ${fmt(q.frame_vs_three)} | ${goal(q.frame_vs_three, 0.5)} |`,
+    `| first_frame_vs_three (${fmt(ff.lab)} ms / ${fmt(ff['three.js'])} ms from navigation) | ${fmt(q.first_frame_vs_three)} | ${goal(q.first_frame_vs_three, 0.5)} |`,
+    `| js_vs_three (lab site + #/accuracy ${js.lab_panel} B / three.js minimal scene ${js.three_minimal_scene} B, gzip) | ${fmt(q.js_vs_three)} | ${goal(q.js_vs_three, 0.25)} |`,
+    `| frame_vs_floor (lab per-pixel Phong / fill) | ${fmt(q.frame_vs_floor)} | |`,
+  );
+  return lines.join('\n');
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  const o = parseArgs(process.argv.slice(2));
+  const r = await runBench(o);
+  console.log('\n' + table(r) + `\n\nwritten: ${o.out}`);
+}
