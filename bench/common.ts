@@ -3,7 +3,6 @@
  * loop and the error against the double-precision reference. The lab's page and three.js's
  * page run exactly this code, so their numbers differ only by the renderer.
  */
-import { summarize } from '../src/gl/timer.ts';
 import { compareImages } from '../src/panels/accuracy/metrics.ts';
 import { lightDirView, referenceImage } from '../src/panels/accuracy/model.ts';
 
@@ -48,16 +47,6 @@ export interface BenchPage {
   readFloat(): Float32Array | null;
 }
 
-export interface BenchResult {
-  triangles: number;
-  samples: number[];
-  ms_median: number;
-  ms_iqr: number;
-  rmse: number | null;
-  maxerr: number | null;
-  interior: number;
-}
-
 function sync(gl: WebGL2RenderingContext): void {
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
 }
@@ -95,7 +84,7 @@ function errorOf(p: BenchPage, cfg: BenchConfig): { rmse: number; maxerr: number
 declare global {
   interface Window {
     __firstFrame?: number;
-    __bench?: { run(repeats: number, warmup: number): BenchResult; renderer(): string };
+    __bench?: { time(repeats: number, warmup: number): number[]; error(): { rmse: number; maxerr: number; interior: number } | null; triangles: number; renderer(): string };
   }
 }
 
@@ -107,12 +96,9 @@ export function expose(p: BenchPage, cfg: BenchConfig): void {
   sync(p.gl);
   window.__firstFrame = performance.now();
   window.__bench = {
-    run(repeats, warmup) {
-      const samples = timeFrames(p, repeats, warmup);
-      const s = summarize(samples);
-      const e = errorOf(p, cfg);
-      return { triangles: p.triangles, samples, ms_median: s.median, ms_iqr: s.iqr, rmse: e ? e.rmse : null, maxerr: e ? e.maxerr : null, interior: e ? e.interior : 0 };
-    },
+    time: (repeats, warmup) => timeFrames(p, repeats, warmup),
+    error: () => errorOf(p, cfg),
+    triangles: p.triangles,
     renderer() {
       const ext = p.gl.getExtension('WEBGL_debug_renderer_info');
       return ext ? String(p.gl.getParameter(ext.UNMASKED_RENDERER_WEBGL)) : String(p.gl.getParameter(p.gl.RENDERER));

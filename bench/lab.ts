@@ -1,6 +1,6 @@
 /** The lab's renderer on the benchmark scene: the accuracy panel's scene, no panel around it. */
 import { ProgramCache } from '../src/gl/program.ts';
-import { loadChunks } from '../src/gl/sources.ts';
+import { loadAccuracyChunks } from '../src/panels/accuracy/chunks.ts';
 import { AccuracyScene } from '../src/panels/accuracy/scene.ts';
 import { meshSpec, triangles } from '../src/panels/accuracy/model.ts';
 import { benchCanvas, configFromQuery, expose, LIGHT_ANGLE, SHININESS } from './common.ts';
@@ -8,7 +8,9 @@ import { benchCanvas, configFromQuery, expose, LIGHT_ANGLE, SHININESS } from './
 const cfg = configFromQuery(location.search);
 const canvas = benchCanvas(cfg);
 const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false })!;
-await loadChunks(cfg.method === 'fill' ? ['programs/fill.vert', 'programs/fill.frag'] : ['programs/surface.vert', 'programs/surface.frag']);
+performance.mark('script');
+await loadAccuracyChunks();
+performance.mark('chunks');
 const scene = new AccuracyScene();
 scene.create(gl, new ProgramCache(gl));
 scene.state = { model: cfg.scene === 'diffuse' ? 'lambert' : 'phong', n: SHININESS, light: LIGHT_ANGLE };
@@ -21,6 +23,7 @@ const frame = (): void => {
   else scene.drawMethod(cfg.method, mesh, w, h);
 };
 frame();
+performance.mark('frame');
 expose(
   {
     gl,

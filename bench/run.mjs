@@ -42,7 +42,7 @@ function findBrowser() {
 const ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars', '--force-color-profile=srgb'];
 
 /** Build the site and the bench pages into one temporary folder; the manifest gives the JS each page needs. */
-async function buildPages(outDir) {
+export async function buildPages(outDir) {
   const { build } = await import('vite');
   await build({
     root: ROOT,
@@ -85,7 +85,7 @@ export function jsBytes(manifest, dir, keys, extra = () => false) {
   return { gzip: gz, raw, files: seen.size };
 }
 
-function serve(root) {
+export function serve(root) {
   const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
   const server = createServer((req, res) => {
     const url = new URL(req.url ?? '/', 'http://127.0.0.1');
@@ -102,10 +102,17 @@ function serve(root) {
   return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `http://127.0.0.1:${server.address().port}`, close: () => new Promise((c) => server.close(() => c())) })));
 }
 
-const median = (xs) => {
+/** Median and interquartile range (linear interpolation), as summarize() in src/gl/timer.ts. */
+export function summarize(xs) {
   const s = [...xs].sort((a, b) => a - b);
-  return s.length ? (s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : 0;
-};
+  if (!s.length) return { median: 0, iqr: 0 };
+  const q = (p) => {
+    const i = p * (s.length - 1), lo = Math.floor(i), hi = Math.ceil(i);
+    return s[lo] + (s[hi] - s[lo]) * (i - lo);
+  };
+  return { median: q(0.5), iqr: q(0.75) - q(0.25) };
+}
+const median = (xs) => summarize(xs).median;
 
 /**
  * Run the benchmark. `browserWSEndpoint` reuses a running Chromium (the test suite's);
@@ -149,45 +156,54 @@ export async function runBench(opts = {}) {
 
     let device = '';
     const rows = [];
-    const firstFrames = {};
-    for (const c of configs) {
-      const url = `${server.url}/bench/${c.page}.html?scene=${c.scene}&method=${c.method}&seg=${seg}&w=${c.w}&h=${c.h}`;
-      const timed = c.method === 'phong' && c.scene === 'specular' && c.w === sizes[sizes.length - 1][0];
-      const navs = timed ? firstRuns : 1;
-      const ff = [];
-      let result = null;
-      for (let k = 0; k < navs; k++) {
-        const page = await browser.newPage();
-        const errors = [];
-        page.on('pageerror', (e) => errors.push(String(e)));
-        page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-        await page.setViewport({ width: c.w, height: c.h, deviceScaleFactor: 1 });
-        await page.goto(url, { waitUntil: 'load' });
-        await page.waitForFunction(() => window.__firstFrame !== undefined || false, { timeout: 120_000, polling: 50 });
-        ff.push(await page.evaluate(() => window.__firstFrame));
-        if (k === navs - 1) {
-          result = await page.evaluate((r, wu) => window.__bench.run(r, wu), repeats, warmup);
-          if (!device) device = `${await page.evaluate(() => window.__bench.renderer())}; ${await browser.version()}`;
-        }
-        await page.close();
-        if (errors.length) throw new Error(`${url}: ${errors.join('; ')}`);
+    const urlOf = (c) => `${server.url}/bench/${c.page}.html?scene=${c.scene}&method=${c.method}&seg=${seg}&w=${c.w}&h=${c.h}`;
+    const open = async (c) => {
+      const page = await browser.newPage();
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(String(e)));
+      page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+      await page.setViewport({ width: c.w, height: c.h, deviceScaleFactor: 1 });
+      await page.goto(urlOf(c), { waitUntil: 'load' });
+      await page.waitForFunction(() => window.__firstFrame !== undefined, { timeout: 120_000, polling: 20 });
+      const first = await page.evaluate(() => window.__firstFrame);
+      const check = () => {
+        if (errors.length) throw new Error(`${urlOf(c)}: ${errors.join('; ')}`);
+      };
+      return { page, first, check };
+    };
+
+    // time from navigation to the first frame: lab and three.js alternately, one page at a time
+    const [W, H] = sizes[sizes.length - 1];
+    const firstFrames = { lab: [], 'three.js': [] };
+    for (let k = -1; k < firstRuns; k++) {
+      for (const c of [{ page: 'lab', renderer: 'lab' }, { page: 'three', renderer: 'three.js' }]) {
+        const p = await open({ ...c, scene: 'specular', method: 'phong', w: W, h: H });
+        if (k >= 0) firstFrames[c.renderer].push(p.first); // k = −1: an untimed warm-up of each
+        p.check();
+        await p.page.close();
       }
-      if (timed) firstFrames[c.renderer] = { median: median(ff), runs: ff };
-      rows.push({
-        renderer: c.renderer,
-        method: c.method === 'fill' ? 'fill' : `${c.method}-${c.scene}`,
-        triangles: result.triangles,
-        width: c.w,
-        height: c.h,
-        ms_median: result.ms_median,
-        ms_iqr: result.ms_iqr,
-        rmse: result.rmse,
-        maxerr: result.maxerr,
-      });
-      log(`  ${c.renderer} ${c.method}-${c.scene} ${c.w}x${c.h}: ${result.ms_median.toFixed(2)} ms`);
     }
 
-    const [W, H] = sizes[sizes.length - 1];
+    // frame times: every page of one size open at once, timed in turns, so that a load spike
+    // on this shared machine falls on all of them alike
+    for (const [w, h] of sizes) {
+      const group = configs.filter((c) => c.w === w && c.h === h);
+      const pages = [];
+      for (const c of group) pages.push({ c, ...(await open(c)), samples: [] });
+      for (const p of pages) await p.page.evaluate((wu) => window.__bench.time(0, wu), warmup);
+      for (let r = 0; r < repeats; r++) for (const p of pages) p.samples.push(...(await p.page.evaluate(() => window.__bench.time(1, 0))));
+      for (const p of pages) {
+        const e = await p.page.evaluate(() => window.__bench.error());
+        const triangles = await p.page.evaluate(() => window.__bench.triangles);
+        if (!device) device = `${await p.page.evaluate(() => window.__bench.renderer())}; ${await browser.version()}`;
+        p.check();
+        const s = summarize(p.samples);
+        rows.push({ renderer: p.c.renderer, method: p.c.method === 'fill' ? 'fill' : `${p.c.method}-${p.c.scene}`, triangles, width: w, height: h, ms_median: s.median, ms_iqr: s.iqr, rmse: e ? e.rmse : null, maxerr: e ? e.maxerr : null });
+        log(`  ${p.c.renderer} ${p.c.method}-${p.c.scene} ${w}x${h}: ${s.median.toFixed(2)} ms`);
+        await p.page.close();
+      }
+    }
+
     const at = (renderer, method) => rows.find((r) => r.renderer === renderer && r.method === method && r.width === W && r.height === H);
     const labPhong = at('lab', 'phong-specular'), threePhong = at('three.js', 'phong-specular'), fill = at('fill', 'fill');
     const results = {
@@ -197,11 +213,11 @@ export async function runBench(opts = {}) {
       rows,
       ratios: {
         frame_vs_three: labPhong.ms_median / threePhong.ms_median,
-        first_frame_vs_three: firstFrames['lab'].median / firstFrames['three.js'].median,
+        first_frame_vs_three: median(firstFrames['lab']) / median(firstFrames['three.js']),
         js_vs_three: panel.gzip / threeMin.gzip,
         frame_vs_floor: labPhong.ms_median / fill.ms_median,
       },
-      first_frame_ms: { lab: firstFrames['lab'].median, 'three.js': firstFrames['three.js'].median, width: W, height: H },
+      first_frame_ms: { lab: median(firstFrames['lab']), 'three.js': median(firstFrames['three.js']), width: W, height: H, runs: firstRuns },
       js_gzip_bytes: { lab_panel: panel.gzip, lab_bench_page: labPage.gzip, three_minimal_scene: threeMin.gzip },
     };
     writeFileSync(o.out, JSON.stringify(results, null, 2) + '\n');

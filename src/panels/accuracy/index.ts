@@ -1,11 +1,11 @@
 import './accuracy.css';
-import { loadChunks } from '../../gl/sources.ts';
 import { Plot } from '../../plot/plot.ts';
 import type { ParamValues } from '../../params/schema.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
+import { loadAccuracyChunks } from './chunks.ts';
 import { paretoFront } from './metrics.ts';
 import { MESH_IDS, METHODS, meshSpec, stateOf, type AccuracyState, type Method } from './model.ts';
 import { AccuracyScene, type Measurement, type Sweep } from './scene.ts';
@@ -40,7 +40,7 @@ function decadeDomain(values: number[], floor: number): [number, number] {
 }
 
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag', 'programs/exact-sphere.vert', 'programs/exact-sphere.frag']);
+  const shaders = loadAccuracyChunks();
 
   const plot = new Plot({
     name: 'error-time',
@@ -229,10 +229,23 @@ function mount(host: PanelHost): PanelInstance {
       view.draw();
   }
 
+  // inspection hook for tests and the curious: float readbacks of the reference and of a point
+  const hook = {
+    read(size: number, what: 'reference' | { method: Method; mesh: string }): number[] | null {
+      if (!view.available || !view.draw()) return null;
+      const px = scene.readFloat(size, size, what);
+      view.draw();
+      return Array.from(px);
+    },
+  };
+  (window as unknown as { __accuracy?: typeof hook }).__accuracy = hook;
+
   return {
     update,
     dispose() {
       generation++;
+      const w = window as unknown as { __accuracy?: typeof hook };
+      if (w.__accuracy === hook) delete w.__accuracy;
     },
   };
 }

@@ -1,0 +1,34 @@
+/** Types of bench/run.mjs for the smoke test. */
+export interface BenchRow {
+  renderer: string;
+  method: string;
+  triangles: number;
+  width: number;
+  height: number;
+  ms_median: number;
+  ms_iqr: number;
+  rmse: number | null;
+  maxerr: number | null;
+}
+
+export interface BenchResults {
+  device: string;
+  mode: 'smoke' | 'quick' | 'full';
+  rows: BenchRow[];
+  ratios: { frame_vs_three: number; first_frame_vs_three: number; js_vs_three: number; frame_vs_floor: number };
+  first_frame_ms: { lab: number; 'three.js': number; width: number; height: number; runs: number };
+  js_gzip_bytes: { lab_panel: number; lab_bench_page: number; three_minimal_scene: number };
+  [k: string]: unknown;
+}
+
+export interface BenchOptions {
+  quick?: boolean;
+  smoke?: boolean;
+  out?: string;
+  browserWSEndpoint?: string;
+  log?: (line: string) => void;
+}
+
+export function runBench(o?: BenchOptions): Promise<BenchResults>;
+export function table(r: BenchResults): string;
+export function parseArgs(argv: string[]): Required<Pick<BenchOptions, 'quick' | 'smoke' | 'out'>>;

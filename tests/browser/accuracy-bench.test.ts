@@ -1,0 +1,44 @@
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { parseArgs, runBench, table } from '../../bench/run.mjs';
+
+/**
+ * `npm run bench` in smoke mode (one small size, one repeat), so that it keeps working. It is
+ * a benchmark, not a timed test: the times are only checked to be there; the errors are checked
+ * because they say whether both renderers draw the lecture's formula.
+ */
+describe('npm run bench -- --smoke', () => {
+  it('writes results.json in the issue’s shape, with comparable errors for the lab and three.js', async () => {
+    expect(parseArgs(['--quick']).quick).toBe(true);
+    const dir = mkdtempSync(join(tmpdir(), 'accuracy-bench-'));
+    const out = join(dir, 'results.json');
+    try {
+      const r = await runBench({ smoke: true, out, browserWSEndpoint: inject('wsEndpoint'), log: () => {} });
+      const saved = JSON.parse(readFileSync(out, 'utf8'));
+      expect(saved).toEqual(JSON.parse(JSON.stringify(r)));
+      expect(typeof saved.device).toBe('string');
+      expect(saved.device).toMatch(/SwiftShader/i);
+      for (const row of saved.rows) expect(Object.keys(row).sort()).toEqual(['height', 'maxerr', 'method', 'ms_iqr', 'ms_median', 'renderer', 'rmse', 'triangles', 'width']);
+      expect(Object.keys(saved.ratios).sort()).toEqual(['first_frame_vs_three', 'frame_vs_floor', 'frame_vs_three', 'js_vs_three']);
+      for (const v of Object.values(saved.ratios)) expect(Number.isFinite(v) && (v as number) > 0).toBe(true);
+      const row = (renderer: string, method: string) => saved.rows.find((x: { renderer: string; method: string }) => x.renderer === renderer && x.method === method);
+      for (const m of ['flat', 'gouraud', 'phong']) for (const s of ['diffuse', 'specular']) expect(row('lab', `${m}-${s}`), `${m}-${s}`).toBeDefined();
+      expect(row('fill', 'fill').rmse).toBeNull();
+      expect(row('three.js', 'phong-specular').rmse).toBeNull(); // timed only: not the lecture's lobe
+      // three.js's Lambert with the light scaled by π draws the lecture's k_d (n·l): its error
+      // against the reference is the tessellation's, as the lab's per-pixel Phong shading is
+      const three = row('three.js', 'phong-diffuse'), lab = row('lab', 'phong-diffuse');
+      expect(three.triangles).toBe(lab.triangles);
+      expect(three.rmse).toBeLessThan(0.03);
+      expect(Math.abs(three.rmse - lab.rmse)).toBeLessThan(2 / 255);
+      expect(row('lab', 'flat-diffuse').rmse).toBeGreaterThan(lab.rmse);
+      expect(saved.js_gzip_bytes.three_minimal_scene).toBeGreaterThan(saved.js_gzip_bytes.lab_panel);
+      expect(table(r)).toContain('| lab | phong-specular |');
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+});

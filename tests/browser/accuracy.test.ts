@@ -1,0 +1,139 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { toByte } from '../../src/model/encode.ts';
+import { lightDirView, pixelToView, referenceShade } from '../../src/panels/accuracy/model.ts';
+import { navigate, notices, openPage, readout, readView, type OpenPage } from './harness.ts';
+
+type Hook = { __accuracy: { read(size: number, what: 'reference' | { method: string; mesh: string }): number[] | null } };
+
+async function readFloat(p: OpenPage, size: number, what: 'reference' | { method: string; mesh: string }): Promise<Float32Array> {
+  const a = await p.page.evaluate((s, w) => (window as unknown as Hook).__accuracy.read(s, w), size, what);
+  if (!a) throw new Error('no float readback');
+  return Float32Array.from(a);
+}
+
+const SIZE = 48; // small renders: the sweep is 39 points, each measured and timed
+
+describe('#/accuracy', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage(`#/accuracy?size=${SIZE}&model=phong&n=32&light=30`);
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  it('renders the exact sphere as the double-precision model says, at every pixel centre', async () => {
+    for (const [model, n, theta] of [['phong', 32, 30], ['blinn', 100, -50], ['lambert', 1, 70]] as const) {
+      await navigate(p.page, `#/accuracy?size=${SIZE}&model=${model}&n=${n}&light=${theta}`);
+      const ref = await readFloat(p, SIZE, 'reference');
+      let checked = 0, maxDiff = 0;
+      for (let j = 0; j < SIZE; j++) {
+        for (let i = 0; i < SIZE; i++) {
+          const [x, y] = pixelToView(i, j, SIZE, SIZE);
+          const r = referenceShade(x, y, { model, n, l: lightDirView(theta) });
+          const k = 4 * (j * SIZE + i);
+          const rim = Math.abs(x * x + y * y - 1) < 1e-4;
+          if (rim) continue;
+          expect(ref[k + 3], `coverage of (${i}, ${j})`).toBe(r ? 1 : 0);
+          if (!r) continue;
+          for (let c = 0; c < 3; c++) maxDiff = Math.max(maxDiff, Math.abs(ref[k + c]! - r.value));
+          checked++;
+        }
+      }
+      expect(checked, model).toBeGreaterThan(1000);
+      expect(maxDiff, model).toBeLessThan(2e-4); // highp float against double: far below 1/255
+    }
+  });
+
+  it('shows readouts of the selected point, consistent with its table row and plot point', async () => {
+    await navigate(p.page, `#/accuracy?size=${SIZE}&method=phong&mesh=uv64`);
+    const rmse = await readout(p.page, 'rmse'), maxerr = await readout(p.page, 'maxerr'), ms = await readout(p.page, 'ms');
+    const p99 = await readout(p.page, 'p99');
+    expect(rmse).toBeGreaterThan(0);
+    expect(rmse).toBeLessThanOrEqual(p99);
+    expect(p99).toBeLessThanOrEqual(maxerr);
+    expect(ms).toBeGreaterThanOrEqual(0);
+    expect(await readout(p.page, 'triangles')).toBe(3968);
+    expect(await p.page.$$eval('table[data-table="points"] tr[data-method]', (r) => r.length)).toBe(39);
+    expect(await p.page.$$eval('[data-plot="error-time"] [data-point]', (r) => r.length)).toBe(39);
+    expect(await p.page.$$eval('[data-plot="error-time"] [data-pareto="1"]', (r) => r.length)).toBeGreaterThan(0);
+    expect(await p.page.$eval('tr.selected', (r) => `${r.getAttribute('data-method')}:${r.getAttribute('data-mesh')}`)).toBe('phong:uv64');
+  });
+
+  it('computes the readouts from the float readbacks (RMSE and max over the interior)', async () => {
+    const ref = await readFloat(p, SIZE, 'reference');
+    const img = await readFloat(p, SIZE, { method: 'gouraud', mesh: 'uv16' });
+    let n = 0, s2 = 0, mx = 0, sil = 0;
+    for (let k = 0; k < SIZE * SIZE; k++) {
+      const a = img[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
+      if (a !== b) sil++;
+      if (!(a && b)) continue;
+      let e = 0;
+      for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(img[4 * k + c]! - ref[4 * k + c]!));
+      n++;
+      s2 += e * e;
+      mx = Math.max(mx, e);
+    }
+    await navigate(p.page, `#/accuracy?size=${SIZE}&method=gouraud&mesh=uv16`);
+    expect(await readout(p.page, 'rmse')).toBeCloseTo(Math.sqrt(s2 / n), 6);
+    expect(await readout(p.page, 'maxerr')).toBeCloseTo(mx, 6);
+    expect(await readout(p.page, 'silhouette')).toBe(sil);
+    expect(sil).toBeGreaterThan(0); // 16 segments: the polygonal silhouette shows
+  });
+
+  it('orders the methods as the lecture says: flat worst, Phong best, and finer meshes help', async () => {
+    const rmseOf = async (method: string, mesh: string): Promise<number> => {
+      await navigate(p.page, `#/accuracy?size=${SIZE}&method=${method}&mesh=${mesh}`);
+      return readout(p.page, 'rmse');
+    };
+    const flat = await rmseOf('flat', 'uv32'), gouraud = await rmseOf('gouraud', 'uv32'), phong = await rmseOf('phong', 'uv32');
+    expect(flat).toBeGreaterThan(gouraud);
+    expect(gouraud).toBeGreaterThan(phong);
+    expect(await rmseOf('phong', 'uv8')).toBeGreaterThan(await rmseOf('phong', 'uv128'));
+    expect(await rmseOf('flat', 'ico1')).toBeGreaterThan(await rmseOf('flat', 'ico5'));
+  });
+
+  it('draws the selected Phong-shaded sphere within 1/255 of the model away from the rim', async () => {
+    await navigate(p.page, `#/accuracy?size=${SIZE}&method=phong&mesh=ico6`);
+    const f = await readView(p.page, 'shaded');
+    let count = 0, maxErr = 0;
+    for (let gy = 1; gy < 20; gy++) {
+      for (let gx = 1; gx < 20; gx++) {
+        const x = Math.floor((f.width * gx) / 20), y = Math.floor((f.height * gy) / 20);
+        const [vx, vy] = pixelToView(x, f.height - 1 - y, f.width, f.height);
+        if (vx * vx + vy * vy > 0.8 * 0.8) continue;
+        const r = referenceShade(vx, vy, { model: 'phong', n: 32, l: lightDirView(30) })!;
+        count++;
+        for (let c = 0; c < 3; c++) maxErr = Math.max(maxErr, Math.abs(f.data[(y * f.width + x) * 4 + c]! - toByte(r.value)));
+      }
+    }
+    expect(count).toBeGreaterThanOrEqual(100);
+    expect(maxErr).toBeLessThanOrEqual(1);
+  });
+
+  it('selects a point by clicking it in the plot, and the address follows', async () => {
+    await navigate(p.page, `#/accuracy?size=${SIZE}&method=phong&mesh=uv64`);
+    await p.page.click('[data-plot="error-time"] [data-point="flat:ico2"] circle');
+    await p.page.waitForFunction(() => location.hash.includes('method=flat') && location.hash.includes('mesh=ico2') && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
+    expect(await readout(p.page, 'triangles')).toBe(320);
+    expect(await p.page.$eval('tr.selected', (r) => r.getAttribute('data-mesh'))).toBe('ico2');
+  });
+
+  it('has no console errors, and leaves no GL objects behind when closed', async () => {
+    await navigate(p.page, '#/');
+    const live = await p.page.evaluate(() => (window as unknown as { __shadingLab: { stats: { live: Record<string, number> } } }).__shadingLab.stats.live);
+    for (const [k, v] of Object.entries(live)) expect(v, k).toBe(0);
+    expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/accuracy with bad addresses', () => {
+  it('names the parameter, what was given and what was used, and still works', async () => {
+    const p = await openPage('#/accuracy?size=-5&mesh=uv7&metric=median&n=1e999');
+    const ns = await notices(p.page);
+    for (const param of ['size', 'mesh', 'metric', 'n']) expect(ns.some((n) => n.toLowerCase().includes(param) || n.includes(param === 'n' ? 'Shininess' : param)), param).toBe(true);
+    expect(Number.isFinite(await readout(p.page, 'rmse'))).toBe(true);
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+});

@@ -1,0 +1,190 @@
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { summarize } from '../../src/gl/timer.ts';
+import { facetNormals } from '../../src/mesh/mesh.ts';
+import { encodeColour } from '../../src/model/encode.ts';
+import { shade, type Light, type Material } from '../../src/model/lighting.ts';
+import { dot, length } from '../../src/model/vec.ts';
+import { validateSchema, withCommon } from '../../src/params/schema.ts';
+import { faceted } from '../../src/panels/accuracy/faceted.ts';
+import { compareImages, falseColour, paretoFront, percentile } from '../../src/panels/accuracy/metrics.ts';
+import { KD, KS, LIGHT_ELEVATION, lightDirView, MESH_IDS, meshData, meshSpec, pixelToView, referenceImage, referenceShade, triangles, type LightingModel } from '../../src/panels/accuracy/model.ts';
+import { schema } from '../../src/panels/accuracy/schema.ts';
+import { defines } from '../../src/panels/accuracy/scene.ts';
+
+const light = (l: readonly [number, number, number]): Light => ({ kind: 'directional', ambient: [0, 0, 0], diffuse: [1, 1, 1], specular: [1, 1, 1], position: [0, 0, 0], direction: l, kc: 1, kl: 0, kq: 0, cutoff: 180, exponent: 0 });
+const material = (model: LightingModel, n: number): Material => ({ ka: [0, 0, 0], kd: [KD, KD, KD], ks: model === 'lambert' ? [0, 0, 0] : [KS, KS, KS], shininess: n, emission: [0, 0, 0] });
+
+describe('accuracy: the double-precision reference', () => {
+  it('equals the lab model shade() at sphere points, for every lighting model', () => {
+    let checked = 0;
+    for (const model of ['lambert', 'phong', 'blinn'] as const) {
+      for (const theta of [-60, 0, 30, 75]) {
+        const l = lightDirView(theta);
+        for (let i = 0; i < 400; i++) {
+          const x = Math.cos(i * 0.37) * Math.sqrt((i % 97) / 97), y = Math.sin(i * 0.37) * Math.sqrt((i % 97) / 97) * 0.999;
+          const r = referenceShade(x, y, { model, n: 20, l });
+          if (!r) continue;
+          const nrm = [x, y, Math.sqrt(1 - x * x - y * y)] as const;
+          const s = shade(nrm, nrm, [0, 0, 1], [light(l)], material(model, 20), { specular: model === 'lambert' ? 'none' : model, clampNdotL: true });
+          expect(r.value).toBeCloseTo(encodeColour(s.total, { gamma: false })[0], 12);
+          expect(r.specular).toBeCloseTo(s.specular[0], 12);
+          checked++;
+        }
+      }
+    }
+    expect(checked).toBeGreaterThan(4000);
+  });
+
+  it('misses outside the unit disc', () => {
+    expect(referenceShade(0.8, 0.61, { model: 'phong', n: 8, l: [0, 0, 1] })).toBeNull();
+    expect(referenceShade(0.8, 0.59, { model: 'phong', n: 8, l: [0, 0, 1] })).not.toBeNull();
+  });
+
+  it('puts the light θ from the view axis and LIGHT_ELEVATION above the horizon, unit length', () => {
+    const l = lightDirView(30);
+    expect(length(l)).toBeCloseTo(1, 15);
+    expect(Math.asin(l[1]) * 180 / Math.PI).toBeCloseTo(LIGHT_ELEVATION, 12);
+    expect(Math.atan2(l[0], l[2]) * 180 / Math.PI).toBeCloseTo(30, 12);
+  });
+
+  it('marks the highlight where the reference specular exceeds 1 % of its peak', () => {
+    const ref = referenceImage(48, 48, { model: 'phong', n: 32, l: lightDirView(30) });
+    let inside = 0, outside = 0;
+    for (let k = 0; k < ref.value.length; k++) {
+      if (Number.isNaN(ref.value[k]!)) expect(ref.highlight[k]).toBe(0);
+      else if (ref.highlight[k]) inside++;
+      else outside++;
+    }
+    expect(inside).toBeGreaterThan(5);
+    expect(outside).toBeGreaterThan(inside);
+    const diffuseOnly = referenceImage(48, 48, { model: 'lambert', n: 32, l: lightDirView(30) });
+    expect(diffuseOnly.highlight.some((x) => x)).toBe(false);
+  });
+
+  it('maps pixel centres to view space with the sphere filling 0.9 of the half-size', () => {
+    const [x, y] = pixelToView(0, 0, 100, 100);
+    expect(x).toBeCloseTo((0.005 * 2 - 1) / 0.9, 12);
+    expect(y).toBeCloseTo((0.005 * 2 - 1) / 0.9, 12);
+    const [x2] = pixelToView(199, 0, 200, 100); // wide: x is scaled by the aspect
+    expect(x2).toBeCloseTo(((199.5 / 200) * 2 - 1) / (0.9 / 2), 12);
+  });
+});
+
+describe('accuracy: meshes', () => {
+  it('counts the triangles of every swept mesh without building it wrongly', () => {
+    for (const id of MESH_IDS) expect(triangles(meshSpec(id)), id).toBe(meshData(meshSpec(id)).indices.length / 3);
+    expect(triangles(meshSpec('uv64'))).toBe(3968);
+    expect(triangles(meshSpec('ico6'))).toBe(81920);
+  });
+
+  it('de-indexes a mesh for flat shading: each corner carries its facet normal', () => {
+    const m = meshData(meshSpec('ico1'));
+    const f = faceted(m);
+    const fn = facetNormals(m);
+    expect(f.indices.length).toBe(m.indices.length);
+    for (let t = 0; t < m.indices.length / 3; t++) {
+      for (let k = 0; k < 3; k++) {
+        const v = m.indices[3 * t + k]!;
+        for (let c = 0; c < 3; c++) {
+          expect(f.positions[9 * t + 3 * k + c]).toBe(m.positions[3 * v + c]);
+          expect(f.normals[9 * t + 3 * k + c]).toBe(fn[3 * t + c]);
+        }
+      }
+      const n = [f.normals[9 * t]!, f.normals[9 * t + 1]!, f.normals[9 * t + 2]!] as const;
+      const p = [f.positions[9 * t]!, f.positions[9 * t + 1]!, f.positions[9 * t + 2]!] as const;
+      expect(length(n)).toBeCloseTo(1, 12);
+      expect(dot(n, p)).toBeGreaterThan(0.7); // outward: counter-clockwise winding seen from outside
+    }
+  });
+
+  it('rejects an unknown mesh id', () => {
+    expect(() => meshSpec('cube3')).toThrow(/unknown mesh/);
+  });
+});
+
+describe('accuracy: error statistics', () => {
+  const rgba = (vals: Array<number | null>): Float32Array => {
+    const a = new Float32Array(vals.length * 4);
+    vals.forEach((v, k) => {
+      if (v === null) return;
+      a[4 * k] = a[4 * k + 1] = a[4 * k + 2] = v;
+      a[4 * k + 3] = 1;
+    });
+    return a;
+  };
+
+  it('measures the interior, counts the silhouette apart and reports the highlight', () => {
+    const ref = rgba([0.5, 0.5, 0.5, 0.5, null, 0.2]);
+    const mesh = rgba([0.5, 0.6, 0.2, 0.5, 0.9, null]);
+    const e = compareImages(mesh, ref, 3, 2, Uint8Array.from([0, 1, 0, 0, 0, 0]));
+    expect(e.interior).toBe(4);
+    expect(e.silhouette).toBe(2);
+    expect(e.maxerr).toBeCloseTo(0.3, 6);
+    expect(e.rmse).toBeCloseTo(Math.sqrt((0.01 + 0.09) / 4), 6);
+    expect(e.highlightMax).toBeCloseTo(0.1, 6);
+    expect(Number.isNaN(e.image[4]!)).toBe(true);
+    expect(e.image[2]).toBeCloseTo(0.3, 6);
+  });
+
+  it('takes the largest channel difference of a pixel', () => {
+    const ref = new Float32Array([0.5, 0.5, 0.5, 1]);
+    const mesh = new Float32Array([0.5, 0.25, 0.6, 1]);
+    expect(compareImages(mesh, ref, 1, 1, null).maxerr).toBeCloseTo(0.25, 6);
+  });
+
+  it('has nearest-rank percentiles and a Pareto front of non-dominated points', () => {
+    expect(percentile([1, 2, 3, 4, 5, 6, 7, 8, 9, 10], 0.99)).toBe(10);
+    expect(percentile([1, 2, 3, 4, 5, 6, 7, 8, 9, 10], 0.5)).toBe(5);
+    expect(percentile([], 0.99)).toBe(0);
+    const pts = [{ ms: 1, err: 0.1 }, { ms: 2, err: 0.2 }, { ms: 3, err: 0.01 }, { ms: 0.5, err: 0.5 }, { ms: 3, err: 0.01 }];
+    expect(paretoFront(pts)).toEqual([3, 0, 2, 4]);
+  });
+
+  it('summarises samples by median and interquartile range', () => {
+    const s = summarize([5, 1, 4, 2, 3]);
+    expect(s.median).toBe(3);
+    expect(s.iqr).toBe(2);
+    expect(summarize([]).median).toBe(0);
+  });
+
+  it('has a false-colour ramp from black to yellow', () => {
+    expect(falseColour(0)).toEqual([0, 0, 0]);
+    expect(falseColour(1)).toEqual([255, 240, 80]);
+    expect(falseColour(2)).toEqual([255, 240, 80]);
+  });
+});
+
+describe('accuracy: schema and programs', () => {
+  it('has a valid schema with the parameters of the issue', () => {
+    expect(validateSchema(withCommon(schema))).toEqual([]);
+    for (const name of ['model', 'n', 'light', 'size', 'metric']) expect(schema.some((p) => p.name === name), name).toBe(true);
+  });
+
+  it('compiles only what the scene uses: one directional light, no ambient, orthographic', () => {
+    const d = defines('lambert', 'gouraud');
+    expect(d.SPECULAR_MODEL).toBe('SPECULAR_NONE');
+    expect(d.SHADING_FREQUENCY).toBe('SHADING_GOURAUD');
+    expect(d.NUM_DIR_LIGHTS).toBe(1);
+    expect(d.USE_AMBIENT).toBeUndefined();
+    expect(defines('blinn', 'phong').USE_ORTHOGRAPHIC).toBe(1);
+  });
+});
+
+describe('three.js stays out of the shipped code', () => {
+  it('is never imported under src/', () => {
+    const root = resolve(import.meta.dirname, '../../src');
+    const files: string[] = [];
+    const walk = (d: string): void => {
+      for (const f of readdirSync(d)) {
+        const p = join(d, f);
+        if (statSync(p).isDirectory()) walk(p);
+        else if (/\.(ts|js|mjs)$/.test(f)) files.push(p);
+      }
+    };
+    walk(root);
+    expect(files.length).toBeGreaterThan(20);
+    for (const f of files) expect(readFileSync(f, 'utf8'), f).not.toMatch(/from\s+['"]three(\/[^'"]*)?['"]|import\(\s*['"]three/);
+  });
+});
