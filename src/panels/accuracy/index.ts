@@ -39,6 +39,24 @@ function decadeDomain(values: number[], floor: number): [number, number] {
   return [lo, hi > lo ? hi : lo * 10];
 }
 
+/**
+ * What the plot teaches, read off this sweep: which method is on the front in which time range,
+ * and what Gouraud shading does to the highlight (slide 89) at the same mesh.
+ */
+export function lessonOf(sw: Sweep, front: readonly Measurement[]): string {
+  const runs: Array<{ method: Method; from: Measurement; to: Measurement }> = [];
+  for (const p of front) {
+    const last = runs[runs.length - 1];
+    if (last && last.method === p.method) last.to = p;
+    else runs.push({ method: p.method, from: p, to: p });
+  }
+  const span = (r: (typeof runs)[number]): string => (r.from === r.to ? `${r.method} ${r.from.mesh} (${formatNumber(r.from.ms)} ms)` : `${r.method} from ${r.from.mesh} to ${r.to.mesh} (${formatNumber(r.from.ms)}–${formatNumber(r.to.ms)} ms)`);
+  let text = `Who wins where: ${runs.map(span).join(', then ')}.`;
+  const g = sw.points.find((p) => p.method === 'gouraud' && p.mesh === 'uv64'), ph = sw.points.find((p) => p.method === 'phong' && p.mesh === 'uv64');
+  if (g && ph && ph.highlightMax > 0) text += ` On the same 64-segment sphere the largest error inside the highlight is ${formatNumber(g.highlightMax)} with Gouraud shading and ${formatNumber(ph.highlightMax)} with Phong shading: interpolated colours cannot hold a highlight smaller than a triangle.`;
+  return text;
+}
+
 function mount(host: PanelHost): PanelInstance {
   const shaders = loadAccuracyChunks();
 
@@ -73,6 +91,8 @@ function mount(host: PanelHost): PanelInstance {
   const hl = host.readout('highlight', 'Largest error in the highlight', (x) => formatNumber(x));
   const sil = host.readout('silhouette', 'Silhouette difference', (x) => `${x} px`);
   host.side.append(readoutList([['RMSE', rmse], ['max error', maxerr], ['draw time (median)', ms], ['triangles', tris], ['99th percentile', p99], ['highlight peak error', hl], ['silhouette area', sil]]));
+  const lesson = h('p', { class: 'note lesson', 'data-lesson': '' });
+  host.side.append(lesson);
   const status = h('p', { class: 'note', 'data-status': '' });
   host.side.append(status);
   host.side.append(
@@ -157,8 +177,8 @@ function mount(host: PanelHost): PanelInstance {
     });
     const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh);
     if (sel) plot.point('selected-ring', t(sel), err(sel), '', { fill: 'none', stroke: '#111', 'stroke-width': 2, r: 11 });
-    const best = front.map((i) => sw.points[i]!);
-    plotCaption.textContent = `Lower left is better. Pareto front (no point is both faster and more accurate): ${best.map((p) => `${p.method} ${p.mesh}`).join(', ')}.`;
+    plotCaption.textContent = `Lower left is better. The wide green band is the Pareto front: the points that no other point beats on both time and ${METRIC_LABEL[s.metric]}.`;
+    lesson.textContent = lessonOf(sw, front.map((i) => sw.points[i]!));
   }
 
   /**
@@ -222,7 +242,7 @@ function mount(host: PanelHost): PanelInstance {
       p99.set(sel.p99);
       hl.set(sel.highlightMax);
       sil.set(sel.silhouette);
-      errorImage.show(sel.image, sw.size, sel.maxerr, `${sel.method} shading, ${sel.mesh} (${sel.triangles} triangles)`);
+      errorImage.show(sel.image, sw.size, sel.p99 > 0 ? sel.p99 : sel.maxerr, sel.maxerr, `${sel.method} shading, ${sel.mesh} (${sel.triangles} triangles)`);
       drawTable(sw, s);
       drawPlot(sw, s);
       viewCaption.textContent = `${sel.method} shading of ${sel.mesh}, ${sel.triangles} triangles (${s.model} lighting${s.model === 'lambert' ? '' : `, n = ${s.n}`}).`;

@@ -28,20 +28,20 @@ export class ErrorImage {
       svg('rect', { x: 4, y: 8, width: 18, height: 240, fill: `url(#${gradId})`, stroke: '#555' }),
       this.scaleTop,
       svg('text', { x: 26, y: 252 }, '0'),
-      svg('rect', { x: 4, y: 252 - 0, width: 0, height: 0 }),
     );
     this.caption = h('figcaption');
     this.element = h('figure', { class: 'plot-figure error-figure' }, h('div', { class: 'error-row' }, this.canvas, scale), this.caption);
   }
 
-  show(image: Float32Array, size: number, maxerr: number, label: string): void {
+  /** `top` is the error drawn yellow (the 99th percentile: a few rim pixels would otherwise darken the rest). */
+  show(image: Float32Array, size: number, top: number, maxerr: number, label: string): void {
     const c = this.canvas;
     c.width = size;
     c.height = size;
     const ctx = c.getContext('2d');
     if (!ctx) return;
     const out = ctx.createImageData(size, size);
-    const top = maxerr > 0 ? maxerr : 1;
+    if (!(top > 0)) top = 1;
     for (let y = 0; y < size; y++) {
       for (let x = 0; x < size; x++) {
         const e = image[(size - 1 - y) * size + x]!; // GL rows are bottom to top
@@ -54,7 +54,7 @@ export class ErrorImage {
       }
     }
     ctx.putImageData(out, 0, 0);
-    this.scaleTop.textContent = `${formatNumber(maxerr)} (${formatNumber(maxerr * 255, 3)}/255)`;
-    this.caption.textContent = `${label}: |mesh − exact sphere|, largest of r, g, b. Grey: outside the interior (background, or covered by only one of the two: the silhouette).`;
+    this.scaleTop.textContent = `≥ ${formatNumber(top)}`;
+    this.caption.textContent = `${label}: |mesh − exact sphere|, largest of r, g, b; yellow from the 99th percentile ${formatNumber(top)} (${formatNumber(top * 255, 3)}/255) up to the largest, ${formatNumber(maxerr)}. Grey: outside the interior (background, or covered by only one of the two: the silhouette).`;
   }
 }
