@@ -3,7 +3,7 @@ import { toByte } from '../../src/model/encode.ts';
 import { lightDirView, pixelToView, referenceShade } from '../../src/panels/accuracy/model.ts';
 import { navigate, notices, openPage, readout, readView, type OpenPage } from './harness.ts';
 
-type Hook = { __accuracy: { read(size: number, what: 'reference' | { method: string; mesh: string }): number[] | null } };
+type Hook = { __accuracy: { read(size: number, what: 'reference' | { method: string; mesh: string }): number[] | null; time(gpu: boolean): Promise<{ source: string; samples: number[] } | null> } };
 
 async function readFloat(p: OpenPage, size: number, what: 'reference' | { method: string; mesh: string }): Promise<Float32Array> {
   const a = await p.page.evaluate((s, w) => (window as unknown as Hook).__accuracy.read(s, w), size, what);
@@ -117,6 +117,25 @@ describe('#/accuracy', () => {
     await p.page.waitForFunction(() => location.hash.includes('method=flat') && location.hash.includes('mesh=ico2') && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
     expect(await readout(p.page, 'triangles')).toBe(320);
     expect(await p.page.$eval('tr.selected', (r) => r.getAttribute('data-mesh'))).toBe('ico2');
+  });
+
+  it('times with the GPU timer where the browser has one, and otherwise on the CPU, saying which', async () => {
+    const hasTimer = await p.page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')?.getExtension('EXT_disjoint_timer_query_webgl2'));
+    const gpu = await p.page.evaluate(() => (window as unknown as Hook).__accuracy.time(true));
+    const cpu = await p.page.evaluate(() => (window as unknown as Hook).__accuracy.time(false));
+    expect(gpu!.source).toBe(hasTimer ? 'gpu-timer' : 'cpu-readpixels');
+    expect(cpu!.source).toBe('cpu-readpixels');
+    expect(cpu!.samples.length).toBe(5);
+    for (const t of [...gpu!.samples, ...cpu!.samples]) expect(t).toBeGreaterThanOrEqual(0);
+    const status = await p.page.$eval('[data-status]', (e) => e.textContent ?? '');
+    expect(status).toContain(hasTimer ? 'GPU time' : 'CPU time around a batch of draws ended by a 1-pixel readPixels');
+    expect(status).toContain('32-bit float readback');
+  });
+
+  it('says who wins where, from the Pareto front', async () => {
+    const lesson = await p.page.$eval('[data-lesson]', (e) => e.textContent ?? '');
+    expect(lesson).toMatch(/^Who wins where: (flat|gouraud|phong) /);
+    expect(lesson).toContain('Gouraud shading and');
   });
 
   it('has no console errors, and leaves no GL objects behind when closed', async () => {

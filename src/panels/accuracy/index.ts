@@ -2,7 +2,7 @@ import './accuracy.css';
 import { Plot } from '../../plot/plot.ts';
 import type { ParamValues } from '../../params/schema.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
-import { h } from '../../ui/dom.ts';
+import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { loadAccuracyChunks } from './chunks.ts';
@@ -162,6 +162,7 @@ function mount(host: PanelHost): PanelInstance {
       const g = plot.element.querySelector(`[data-layer="${id}"]`);
       if (!g) return;
       g.setAttribute('data-point', `${p.method}:${p.mesh}`);
+      g.append(svg('title', {}, `${p.method}, ${p.mesh}: ${p.triangles} triangles, ${formatNumber(p.ms)} ms, ${METRIC_LABEL[s.metric]} ${formatNumber(errorOf(p, s.metric))}`));
       g.setAttribute('data-pareto', front.includes(i) ? '1' : '0');
       g.setAttribute('tabindex', '0');
       g.setAttribute('role', 'button');
@@ -256,6 +257,14 @@ function mount(host: PanelHost): PanelInstance {
       const px = scene.readFloat(size, size, what);
       view.draw();
       return Array.from(px);
+    },
+    /** time the selected point once with the GPU timer (where present) or the CPU fallback */
+    async time(useGpuTimer: boolean): Promise<{ source: string; samples: number[] } | null> {
+      if (!view.available || !view.draw()) return null;
+      const v = stateOf(host.values());
+      const r = await scene.timeOnce(v.size, { method: v.method, mesh: v.mesh }, useGpuTimer, REPEATS, BATCH);
+      view.draw();
+      return r;
     },
   };
   (window as unknown as { __accuracy?: typeof hook }).__accuracy = hook;

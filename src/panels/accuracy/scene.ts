@@ -195,6 +195,16 @@ export class AccuracyScene implements ViewScene {
     return { size, source: timer.source, float: t.float, points };
   }
 
+  /** Time one point offscreen, forcing the CPU fallback when `useGpuTimer` is false. */
+  async timeOnce(size: number, what: { method: Method; mesh: string }, useGpuTimer: boolean, repeats: number, batch: number): Promise<{ source: TimeSource; samples: number[] }> {
+    const t = this.targetOf(size, size);
+    const timer = new DrawTimer(this.gl!, useGpuTimer);
+    t.bind();
+    const r = await timer.time(() => this.drawMethod(what.method, what.mesh, size, size), { repeats, batch, warmup: 1 });
+    t.unbind();
+    return { source: r.source, samples: r.samples };
+  }
+
   dispose(): void {
     for (const m of this.meshes.values()) m.dispose();
     this.meshes.clear();
