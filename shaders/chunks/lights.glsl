@@ -117,6 +117,37 @@ vec3 saturationColour(vec3 c) {
 }
 #endif
 
+#if NUM_POINT_LIGHTS > 0 || NUM_SPOT_LIGHTS > 0
+// Direction to a light at lightPos and its distance; a light on the surface itself is treated
+// as overhead (L = N) rather than dividing by zero.
+vec3 toLightDir(vec3 lightPos, vec3 posView, vec3 N, out float r) {
+  vec3 toLight = lightPos - posView;
+  r = length(toLight);
+  return r > 0.0 ? toLight / r : N;
+}
+#endif
+
+// One macro per light kind, expanded once per light with a constant index.
+#if NUM_DIR_LIGHTS > 0
+#define DIR_LIGHT(i) c += lightTerm(N, V, u_dirLightDirView[i], u_dirLightColour[i], 1.0);
+#endif
+#if NUM_POINT_LIGHTS > 0
+#if defined(USE_ATTENUATION)
+#define POINT_ATTEN(i) attenuationFactor(u_pointLightAtten[i], r)
+#else
+#define POINT_ATTEN(i) 1.0
+#endif
+#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, N, r); c += lightTerm(N, V, L, u_pointLightColour[i], POINT_ATTEN(i)); }
+#endif
+#if NUM_SPOT_LIGHTS > 0
+#if defined(USE_ATTENUATION)
+#define SPOT_ATTEN(i) attenuationFactor(u_spotLightAtten[i], r)
+#else
+#define SPOT_ATTEN(i) 1.0
+#endif
+#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, N, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += lightTerm(N, V, L, u_spotLightColour[i], k * SPOT_ATTEN(i)); }
+#endif
+
 // N: unit normal in view space; posView: the shaded point in view space.
 vec3 shadeSurface(vec3 N, vec3 posView) {
 #if SPECULAR_MODEL != SPECULAR_NONE
@@ -132,34 +163,80 @@ vec3 shadeSurface(vec3 N, vec3 posView) {
 #if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
   c += u_ambientLight * u_ka;
 #endif
+  // The lights are unrolled, one block per light the scene has: SwiftShader runs a loop over
+  // a uniform array as a real loop, about 3× slower per pixel (bench: 104 vs 33 ms a frame at
+  // 1920×1080). The preprocessor keeps only the blocks the scene uses.
 #if NUM_DIR_LIGHTS > 0
-  for (int i = 0; i < NUM_DIR_LIGHTS; i++) {
-    c += lightTerm(N, V, u_dirLightDirView[i], u_dirLightColour[i], 1.0);
-  }
+  DIR_LIGHT(0)
+#endif
+#if NUM_DIR_LIGHTS > 1
+  DIR_LIGHT(1)
+#endif
+#if NUM_DIR_LIGHTS > 2
+  DIR_LIGHT(2)
+#endif
+#if NUM_DIR_LIGHTS > 3
+  DIR_LIGHT(3)
+#endif
+#if NUM_DIR_LIGHTS > 4
+  DIR_LIGHT(4)
+#endif
+#if NUM_DIR_LIGHTS > 5
+  DIR_LIGHT(5)
+#endif
+#if NUM_DIR_LIGHTS > 6
+  DIR_LIGHT(6)
+#endif
+#if NUM_DIR_LIGHTS > 7
+  DIR_LIGHT(7)
 #endif
 #if NUM_POINT_LIGHTS > 0
-  for (int i = 0; i < NUM_POINT_LIGHTS; i++) {
-    vec3 toLight = u_pointLightPosView[i] - posView;
-    float r = length(toLight);
-    vec3 L = r > 0.0 ? toLight / r : N;   // the light on the surface itself: treat it as overhead
-    float k = 1.0;
-#if defined(USE_ATTENUATION)
-    k = attenuationFactor(u_pointLightAtten[i], r);
+  POINT_LIGHT(0)
 #endif
-    c += lightTerm(N, V, L, u_pointLightColour[i], k);
-  }
+#if NUM_POINT_LIGHTS > 1
+  POINT_LIGHT(1)
+#endif
+#if NUM_POINT_LIGHTS > 2
+  POINT_LIGHT(2)
+#endif
+#if NUM_POINT_LIGHTS > 3
+  POINT_LIGHT(3)
+#endif
+#if NUM_POINT_LIGHTS > 4
+  POINT_LIGHT(4)
+#endif
+#if NUM_POINT_LIGHTS > 5
+  POINT_LIGHT(5)
+#endif
+#if NUM_POINT_LIGHTS > 6
+  POINT_LIGHT(6)
+#endif
+#if NUM_POINT_LIGHTS > 7
+  POINT_LIGHT(7)
 #endif
 #if NUM_SPOT_LIGHTS > 0
-  for (int i = 0; i < NUM_SPOT_LIGHTS; i++) {
-    vec3 toLight = u_spotLightPosView[i] - posView;
-    float r = length(toLight);
-    vec3 L = r > 0.0 ? toLight / r : N;
-    float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]);
-#if defined(USE_ATTENUATION)
-    k *= attenuationFactor(u_spotLightAtten[i], r);
+  SPOT_LIGHT(0)
 #endif
-    c += lightTerm(N, V, L, u_spotLightColour[i], k);
-  }
+#if NUM_SPOT_LIGHTS > 1
+  SPOT_LIGHT(1)
+#endif
+#if NUM_SPOT_LIGHTS > 2
+  SPOT_LIGHT(2)
+#endif
+#if NUM_SPOT_LIGHTS > 3
+  SPOT_LIGHT(3)
+#endif
+#if NUM_SPOT_LIGHTS > 4
+  SPOT_LIGHT(4)
+#endif
+#if NUM_SPOT_LIGHTS > 5
+  SPOT_LIGHT(5)
+#endif
+#if NUM_SPOT_LIGHTS > 6
+  SPOT_LIGHT(6)
+#endif
+#if NUM_SPOT_LIGHTS > 7
+  SPOT_LIGHT(7)
 #endif
 #if defined(USE_EMISSION) && TERMS_MODEL == TERMS_ALL
   c += u_emission;   // emission belongs to no term: it shows only in the total

@@ -77,7 +77,7 @@ describe('the shell', () => {
     expect(home.requests.filter((r) => /\/assets\/panel-/.test(r))).toEqual([]);
     await home.close();
     const p = await openPage('#/lambert');
-    const panelChunks = p.requests.map((r) => /\/assets\/panel-([\w-]+)-[\w-]+\.js$/.exec(r)?.[1]).filter(Boolean);
+    const panelChunks = p.requests.map((r) => /\/assets\/panel-([a-z0-9]+)-[\w-]+\.js$/.exec(r)?.[1]).filter(Boolean);
     expect(panelChunks).toEqual(['lambert']);
     expect(p.requests.every((r) => r.startsWith(url('').replace(/\/index\.html$/, '')) || r.startsWith('data:'))).toBe(true);
     await p.close();
