@@ -1,1 +1,3 @@
 export * from './mesh.ts';
+export * from './shapes.ts';
+export * from './normals.ts';

@@ -37,7 +37,7 @@ export function uvSphere(slices: number, stacks: number): MeshData {
     const y = Math.cos(theta);
     const r = j === 0 || j === st ? 0 : Math.sin(theta);
     for (let i = 0; i <= sl; i++) {
-      const phi = (i / sl) * 2 * Math.PI;
+      const phi = i === sl ? 0 : (i / sl) * 2 * Math.PI; // the seam repeats column 0 exactly, so welding finds it
       pos.push(r * Math.sin(phi), y, r * Math.cos(phi));
     }
   }

@@ -1,0 +1,147 @@
+import { facetNormals, vertexCount, type MeshData, type NormalWeighting } from './mesh.ts';
+
+/**
+ * Vertex normals averaged from the facets (slide 88) with a crease angle: at each corner of a
+ * triangle only the facets around that vertex whose normal is within `creaseDeg` of this
+ * triangle's own normal take part, so an edge sharper than the crease stays hard. A vertex whose
+ * corners end up with different normals is split into one vertex per normal. creaseDeg = 180
+ * averages everything (withAveragedNormals); 0 keeps only coplanar facets (flat faces).
+ * Vertices at the same position (a seam, a cube's per-face corners) are welded for averaging.
+ */
+export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creaseDeg: number): MeshData {
+  const nv = vertexCount(m);
+  const nt = m.indices.length / 3;
+  const p = m.positions;
+  const fn = facetNormals(m);
+  const groupOf = new Int32Array(nv);
+  const groups = new Map<string, number>();
+  for (let i = 0; i < nv; i++) {
+    const k = `${p[3 * i]},${p[3 * i + 1]},${p[3 * i + 2]}`;
+    let g = groups.get(k);
+    if (g === undefined) groups.set(k, (g = groups.size));
+    groupOf[i] = g;
+  }
+  // corner weights and, per welded vertex, the corners around it
+  const weight = new Float64Array(nt * 3);
+  const around: number[][] = Array.from({ length: groups.size }, () => []);
+  for (let t = 0; t < nt; t++) {
+    for (let k = 0; k < 3; k++) {
+      const c = 3 * t + k;
+      const i = m.indices[c]!, j = m.indices[3 * t + ((k + 1) % 3)]!, l = m.indices[3 * t + ((k + 2) % 3)]!;
+      const ux = p[3 * j]! - p[3 * i]!, uy = p[3 * j + 1]! - p[3 * i + 1]!, uz = p[3 * j + 2]! - p[3 * i + 2]!;
+      const vx = p[3 * l]! - p[3 * i]!, vy = p[3 * l + 1]! - p[3 * i + 1]!, vz = p[3 * l + 2]! - p[3 * i + 2]!;
+      const cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+      const cl = Math.hypot(cx, cy, cz);
+      if (!(cl > 0)) continue; // degenerate: no direction, no weight
+      weight[c] = weighting === 'area' ? cl / 2 : weighting === 'angle' ? Math.atan2(cl, ux * vx + uy * vy + uz * vz) : 1;
+      around[groupOf[i]!]!.push(c);
+    }
+  }
+  const cosCrease = Math.cos((Math.min(180, Math.max(0, creaseDeg)) * Math.PI) / 180);
+  const tol = 1e-9; // coplanar facets differ by rounding only
+  const outPos: number[] = [];
+  const outNrm: number[] = [];
+  const indices = new Uint32Array(m.indices.length);
+  const made = new Map<string, number>();
+  for (let c = 0; c < m.indices.length; c++) {
+    const t = Math.floor(c / 3);
+    const i = m.indices[c]!;
+    const ax = fn[3 * t]!, ay = fn[3 * t + 1]!, az = fn[3 * t + 2]!;
+    let x = 0, y = 0, z = 0;
+    for (const d of around[groupOf[i]!]!) {
+      const s = Math.floor(d / 3);
+      const bx = fn[3 * s]!, by = fn[3 * s + 1]!, bz = fn[3 * s + 2]!;
+      if (ax * bx + ay * by + az * bz < cosCrease - tol) continue;
+      x += weight[d]! * bx;
+      y += weight[d]! * by;
+      z += weight[d]! * bz;
+    }
+    const l = Math.hypot(x, y, z);
+    if (l > 0) {
+      x /= l;
+      y /= l;
+      z /= l;
+    } else {
+      x = ax; y = ay; z = az;
+    }
+    // one output vertex per (input vertex, normal): 1e-12 merges rounding-level differences
+    const q = (v: number): number => Math.round(v * 1e12);
+    const key = `${i}:${q(x)},${q(y)},${q(z)}`;
+    let o = made.get(key);
+    if (o === undefined) {
+      o = outPos.length / 3;
+      made.set(key, o);
+      outPos.push(p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
+      outNrm.push(x, y, z);
+    }
+    indices[c] = o;
+  }
+  return { positions: new Float64Array(outPos), normals: new Float64Array(outNrm), indices };
+}
+
+/**
+ * The same triangles de-indexed, every corner carrying its triangle's facet normal: lit at any
+ * one corner, a triangle gets the lighting of its plane, once per polygon (flat shading, slide
+ * 85). Indices are 0, 1, 2, ... so that triangle t is vertices 3t..3t+2.
+ */
+export function flatMesh(m: MeshData): MeshData {
+  const fn = facetNormals(m);
+  const n = m.indices.length;
+  const positions = new Float64Array(3 * n);
+  const normals = new Float64Array(3 * n);
+  for (let c = 0; c < n; c++) {
+    const i = m.indices[c]!, t = Math.floor(c / 3);
+    for (let k = 0; k < 3; k++) {
+      positions[3 * c + k] = m.positions[3 * i + k]!;
+      normals[3 * c + k] = fn[3 * t + k]!;
+    }
+  }
+  const indices = new Uint32Array(n);
+  for (let c = 0; c < n; c++) indices[c] = c;
+  return { positions, normals, indices };
+}
+
+/** Line segments as pairs of points: x, y, z of the start then of the end, per segment. */
+export type Segments = Float64Array;
+
+/** Each edge of the mesh once (welded by position, so seams and split corners add nothing). */
+export function wireframe(m: MeshData): Segments {
+  const p = m.positions;
+  const key = (i: number): string => `${p[3 * i]},${p[3 * i + 1]},${p[3 * i + 2]}`;
+  const seen = new Set<string>();
+  const out: number[] = [];
+  for (let t = 0; t < m.indices.length; t += 3) {
+    for (let k = 0; k < 3; k++) {
+      const a = m.indices[t + k]!, b = m.indices[t + ((k + 1) % 3)]!;
+      const ka = key(a), kb = key(b);
+      if (ka === kb) continue;
+      const e = ka < kb ? `${ka}|${kb}` : `${kb}|${ka}`;
+      if (seen.has(e)) continue;
+      seen.add(e);
+      out.push(p[3 * a]!, p[3 * a + 1]!, p[3 * a + 2]!, p[3 * b]!, p[3 * b + 1]!, p[3 * b + 2]!);
+    }
+  }
+  return new Float64Array(out);
+}
+
+/**
+ * Normals drawn as short lines of length `len`: 'face' from each triangle's centroid along its
+ * facet normal, 'vertex' from each vertex along its (shading) normal.
+ */
+export function normalLines(m: MeshData, which: 'face' | 'vertex', len: number): Segments {
+  const out: number[] = [];
+  const p = m.positions;
+  if (which === 'vertex') {
+    for (let i = 0; i < p.length; i += 3) {
+      out.push(p[i]!, p[i + 1]!, p[i + 2]!, p[i]! + len * m.normals[i]!, p[i + 1]! + len * m.normals[i + 1]!, p[i + 2]! + len * m.normals[i + 2]!);
+    }
+  } else {
+    const fn = facetNormals(m);
+    for (let t = 0; t < m.indices.length; t += 3) {
+      const a = m.indices[t]!, b = m.indices[t + 1]!, c = m.indices[t + 2]!;
+      const cx = (p[3 * a]! + p[3 * b]! + p[3 * c]!) / 3, cy = (p[3 * a + 1]! + p[3 * b + 1]! + p[3 * c + 1]!) / 3, cz = (p[3 * a + 2]! + p[3 * b + 2]! + p[3 * c + 2]!) / 3;
+      out.push(cx, cy, cz, cx + len * fn[t]!, cy + len * fn[t + 1]!, cz + len * fn[t + 2]!);
+    }
+  }
+  return new Float64Array(out);
+}
