@@ -37,7 +37,7 @@ export function programKey(name: string, defines: Defines): string {
 
 /**
  * Assemble one stage. The header order is fixed: `#version 300 es` as the very first bytes,
- * the precision statements, SHADER_NAME, the sorted defines, then the body with its includes
+ * the body's active `#extension` lines (ESSL 3.00 requires them before any token), the precision statements, SHADER_NAME, the sorted defines, then the body with its includes
  * expanded and inactive #if regions removed.
  */
 export function assembleStage(o: AssembleOptions): StageSource {
@@ -50,7 +50,15 @@ export function assembleStage(o: AssembleOptions): StageSource {
   const headerOrigins: SourceLine[] = header.map((_, i) => ({ file: '<header>', line: i + 1 }));
   try {
     const body = preprocess({ entry: o.entry, lookup: o.lookup, macros });
-    return { source: [...header, ...body.lines].join('\n') + '\n', origins: [...headerOrigins, ...body.origins] };
+    // ESSL 3.00 wants #extension before any other token (precision included): hoist active ones
+    const ext: number[] = [];
+    body.lines.forEach((l, i) => {
+      if (/^\s*#\s*extension\b/.test(l)) ext.push(i);
+    });
+    const rest = body.lines.map((_, i) => i).filter((i) => !ext.includes(i));
+    const lines = [header[0]!, ...ext.map((i) => body.lines[i]!), ...header.slice(1), ...rest.map((i) => body.lines[i]!)];
+    const origins = [headerOrigins[0]!, ...ext.map((i) => body.origins[i]!), ...headerOrigins.slice(1), ...rest.map((i) => body.origins[i]!)];
+    return { source: lines.join('\n') + '\n', origins };
   } catch (e) {
     if (e instanceof PreprocessError) {
       const src = o.lookup(e.file);

@@ -1,0 +1,258 @@
+import { loadChunks } from '../../gl/sources.ts';
+import { triangleCount } from '../../mesh/mesh.ts';
+import { lateralInhibition } from '../../model/mach.ts';
+import { Plot } from '../../plot/plot.ts';
+import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
+import { h } from '../../ui/dom.ts';
+import { formatNumber } from '../../ui/format.ts';
+import { readoutList } from '../../ui/readout.ts';
+import './mach.css';
+import { buildMesh, meshKey, stateOf, type MachState } from './model.ts';
+import { analyseProfile, rowCrossings, rowPixel } from './profile.ts';
+import { meshCamera, MeshScene, meshTilt, PlaneScene, QuadScene, StimulusScene } from './scene.ts';
+import { schema } from './schema.ts';
+
+const MESH_DEPS = ['shading', 'model', 'mesh', 'slices', 'stacks', 'subdiv', 'normals', 'crease', 'n', 'turn', 'row', 'wire', 'shownormals', 'gamma', 'size'];
+const STIMULUS_DEPS = ['sigma_c', 'sigma_s', 'inhibit', 'size'];
+const PLANE_DEPS = ['interp', 'pan', 'size'];
+/** Turning speed while playing, degrees per second; the address is rewritten once per degree. */
+const TURN_SPEED = 10;
+
+function group(title: string): HTMLElement {
+  return h('div', { class: 'mach-group' }, h('h3', { text: title }));
+}
+
+function mount(host: PanelHost): PanelInstance {
+  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag', 'programs/lines.vert', 'programs/lines.frag', 'programs/fullscreen.vert', 'programs/stimulus.frag', 'programs/plane.vert', 'programs/plane.frag', 'programs/vcolour.vert', 'programs/vcolour.frag']);
+
+  // 1. the shaded mesh and its row profile
+  const g1 = group('Shading frequency × lighting model, and the profile of one pixel row');
+  host.figures.append(g1);
+  const meshView = host.view('mesh', 'Shaded mesh');
+  meshView.element.classList.add('mach-view-mesh');
+  g1.append(meshView.element);
+  const meshScene = new MeshScene();
+  meshView.setScene(meshScene);
+  const rowLine = h('div', { class: 'mach-row-line', 'aria-hidden': 'true' });
+  const rowHandle = h('div', { class: 'mach-row-handle', tabindex: 0, role: 'slider', 'aria-label': 'Profile row (drag, or use the arrow keys)', 'aria-valuemin': 0, 'aria-valuemax': 1 });
+  const playButton = h('button', { type: 'button', class: 'mach-play', text: '▶ Turn the mesh' });
+  const meshCaption = h('figcaption');
+  meshView.element.append(rowLine, rowHandle, h('div', { class: 'mach-tools' }, playButton), meshCaption);
+
+  const profilePlot = new Plot({ name: 'profile', title: 'Intensity along the row, read back from the framebuffer', width: 460, height: 220, x: { domain: [0, 360], label: 'x (pixels)' }, y: { domain: [0, 255], label: 'level (0–255)', ticks: [0, 64, 128, 192, 255] } });
+  const slopePlot = new Plot({ name: 'slope', title: 'First difference of the row: the slope, levels per pixel', width: 460, height: 200, x: { domain: [0, 360], label: 'x (pixels)' }, y: { domain: [-4, 4], label: 'levels / pixel' } });
+  slopePlot.hline('zero', 0);
+  g1.append(h('figure', { class: 'plot-figure' }, profilePlot.element, slopePlot.element, h('figcaption', { text: 'Dashed: where the row crosses a polygon edge. Gouraud: straight pieces whose slope jumps at the edges — where the eye sees Mach bands. Flat: steps. Phong: no jumps.' })));
+
+  // 2. the Mach-band stimulus
+  const g2 = group('Mach bands: what is drawn, and what the eye reports');
+  host.figures.append(g2);
+  const stimView = host.view('stimulus', 'Mach-band stimulus: a staircase of greys above, a ramp below');
+  stimView.element.classList.add('mach-stimulus');
+  g2.append(stimView.element);
+  const stimScene = new StimulusScene();
+  stimView.setScene(stimScene);
+  stimView.element.append(h('figcaption', { text: 'Each band is one uniform grey and the ramp is exactly linear (the plots below are read back from these pixels). The light and dark lines at the steps and the ramp’s knees are made by your eye.' }));
+  const perceivedPlot = new Plot({ name: 'perceived', title: 'What the eye reports: difference-of-Gaussians lateral inhibition of the drawn rows', width: 480, height: 200, x: { domain: [0, 480], label: 'x (pixels)' }, y: { domain: [0, 255], label: 'reported level', ticks: [0, 64, 128, 192, 255] } });
+  const drawnPlot = new Plot({ name: 'drawn', title: 'What is drawn: the rows read back from the framebuffer', width: 480, height: 200, x: { domain: [0, 480], label: 'x (pixels)' }, y: { domain: [0, 255], label: 'level (0–255)', ticks: [0, 64, 128, 192, 255] } });
+  const dogCaption = h('figcaption');
+  g2.append(h('figure', { class: 'plot-figure' }, perceivedPlot.element, drawnPlot.element, dogCaption));
+
+  // 3. perspective and interpolation; orientation
+  const g3 = group('Interpolation in screen space: perspective, and the orientation of the triangles');
+  host.figures.append(g3);
+  const planeView = host.view('plane', 'A plane at a grazing angle');
+  planeView.element.classList.add('mach-plane');
+  const planeCaption = h('figcaption');
+  planeView.element.append(planeCaption);
+  g3.append(planeView.element);
+  const planeScene = new PlaneScene();
+  planeView.setScene(planeScene);
+  const quadView = host.view('quads', 'Two quads with the same vertex colours, split along different diagonals');
+  quadView.element.classList.add('mach-quads');
+  quadView.element.append(h('figcaption', { text: 'Same four corner colours (light at top-left and bottom-right). Split along the light diagonal, a bright ridge; along the dark one, a dark valley: interpolation depends on the polygon’s orientation (slide 99). And in the mesh view, whatever the shading, the silhouette stays polygonal (slide 98).' }));
+  g3.append(quadView.element);
+  const quadScene = new QuadScene();
+  quadView.setScene(quadScene);
+
+  // readouts
+  const triangles = host.readout('triangles', 'Triangles', (x) => String(x));
+  const vertices = host.readout('vertices', 'Vertices sent to the GPU', (x) => String(x));
+  const maxJump = host.readout('max_slope_jump', 'Largest slope jump along the row', (x) => `${formatNumber(x)} levels/pixel`);
+  const edges = host.readout('profile_edges', 'Polygon edges crossed by the row', (x) => String(x));
+  host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices], ['max slope jump', maxJump], ['edges crossed by the row', edges]]));
+  const explain = h('p', { class: 'note' });
+  host.side.append(explain, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
+
+  // the row: drag in the view, or the handle's arrow keys
+  const rowFromPointer = (e: PointerEvent): void => {
+    const r = meshView.canvas.getBoundingClientRect();
+    const row = Math.min(1, Math.max(0, 1 - (e.clientY - r.top) / r.height));
+    host.set({ row: Number(row.toFixed(4)) });
+  };
+  let dragging = false;
+  meshView.canvas.addEventListener('pointerdown', (e) => {
+    dragging = true;
+    meshView.canvas.setPointerCapture(e.pointerId);
+    rowFromPointer(e);
+  });
+  meshView.canvas.addEventListener('pointermove', (e) => {
+    if (dragging) rowFromPointer(e);
+  });
+  const endDrag = (): void => {
+    dragging = false;
+  };
+  meshView.canvas.addEventListener('pointerup', endDrag);
+  meshView.canvas.addEventListener('pointercancel', endDrag);
+  rowHandle.addEventListener('keydown', (e) => {
+    const hgt = meshView.canvas.height || 360;
+    const step = (e.shiftKey ? 10 : 1) / hgt;
+    const row = host.values().row as number;
+    let next = row;
+    if (e.key === 'ArrowUp') next = row + step;
+    else if (e.key === 'ArrowDown') next = row - step;
+    else return;
+    e.preventDefault();
+    host.set({ row: Number(Math.min(1, Math.max(0, next)).toFixed(4)) });
+  });
+
+  // play / pause the slow turn
+  let playing = false;
+  let raf = 0;
+  let last = 0;
+  let acc = 0;
+  const tick = (t: number): void => {
+    if (!playing) return;
+    if (last) acc += ((t - last) / 1000) * TURN_SPEED;
+    last = t;
+    if (acc >= 1) {
+      const whole = Math.floor(acc);
+      acc -= whole;
+      let turn = (host.values().turn as number) + whole;
+      if (turn > 180) turn -= 360;
+      host.set({ turn: Math.round(turn * 10) / 10 });
+    }
+    raf = requestAnimationFrame(tick);
+  };
+  playButton.addEventListener('click', () => {
+    playing = !playing;
+    playButton.textContent = playing ? '❚❚ Pause' : '▶ Turn the mesh';
+    playButton.setAttribute('aria-pressed', String(playing));
+    last = 0;
+    if (playing) raf = requestAnimationFrame(tick);
+    else cancelAnimationFrame(raf);
+  });
+
+  let builtKey = '';
+  let built: ReturnType<typeof buildMesh> | null = null;
+  let first = true;
+
+  const drawMesh = (s: MachState): void => {
+    const key = meshKey(s);
+    if (!built || key !== builtKey) {
+      built = buildMesh(s);
+      builtKey = key;
+    }
+    meshScene.state = {
+      key,
+      mesh: built,
+      look: { shading: s.shading, model: s.model, shininess: s.n, projection: 'orthographic', gamma: s.gamma },
+      turn: s.turn,
+      tilt: meshTilt(s.mesh),
+      wire: s.wire,
+      normals: s.shownormals,
+      rowY: rowPixel(s.row, meshView.canvas.height),
+    };
+    // the canvas gets its real size on the first draw: settle it, then place the row
+    if (!meshView.draw()) {
+      triangles.set(triangleCount(built));
+      vertices.set(meshScene.vertexCount());
+      return;
+    }
+    const W = meshView.canvas.width, H = meshView.canvas.height;
+    const y = rowPixel(s.row, H);
+    if (meshScene.state.rowY !== y) {
+      meshScene.state.rowY = y;
+      meshView.draw();
+    }
+    rowLine.style.top = rowHandle.style.top = `${((y + 0.5) / H) * 100}%`;
+    rowHandle.setAttribute('aria-valuenow', String(s.row));
+    rowHandle.setAttribute('aria-valuetext', `pixel row ${y} from the top`);
+    // grey material: red = green = blue; levels 0..255, unrounded where float targets exist
+    const pf = meshScene.profileFloat, pb = meshScene.profile!;
+    const values = Array.from({ length: W }, (_, i) => (pf ? pf[4 * i]! * 255 : pb[4 * i]!));
+    const cross = rowCrossings(built, meshCamera(W, H, s.turn, meshTilt(s.mesh)).mvp, W, H, y);
+    const a = analyseProfile(values, cross.spans);
+    triangles.set(triangleCount(built));
+    vertices.set(meshScene.vertexCount());
+    maxJump.set(a.maxJump);
+    edges.set(cross.edges.length);
+    profilePlot.setAxis('x', { domain: [0, W], label: 'x (pixels)' });
+    slopePlot.setAxis('x', { domain: [0, W], label: 'x (pixels)' });
+    const span = Math.max(2, Math.ceil(Math.max(0, ...a.slope.filter((_, i) => a.covered[i] && a.covered[i + 1]).map(Math.abs))));
+    slopePlot.setAxis('y', { domain: [-span, span], label: 'levels / pixel' });
+    slopePlot.hline('zero', 0);
+    const mark = (lo: number, hi: number): Array<[number, number]> => cross.edges.slice(0, 400).flatMap((x): Array<[number, number]> => [[x, lo], [x, hi], [NaN, NaN]]);
+    profilePlot.line('edges', mark(0, 255), { stroke: '#b35900', 'stroke-width': 1, 'stroke-dasharray': '3 3' });
+    slopePlot.line('edges', mark(-span, span), { stroke: '#b35900', 'stroke-width': 1, 'stroke-dasharray': '3 3' });
+    profilePlot.line('values', values.map((v, i) => [i + 0.5, a.covered[i] ? v : NaN] as [number, number]), { stroke: '#0b5cad', 'stroke-width': 1.5 });
+    slopePlot.line('slope', a.slope.map((d, i) => [i + 1, a.covered[i] && a.covered[i + 1] ? d : NaN] as [number, number]), { stroke: '#1b7f3b', 'stroke-width': 1.5 });
+    profilePlot.element.dataset.row = String(y);
+    profilePlot.element.dataset.edges = cross.edges.map((x) => x.toFixed(3)).join(',');
+    profilePlot.element.dataset.values = values.map((v) => String(v)).join(',');
+    profilePlot.element.dataset.precision = pf ? 'float' : '8bit';
+    const freq = { flat: 'once per polygon (flat)', gouraud: 'at the vertices, colours interpolated (Gouraud)', phong: 'at every pixel from interpolated, renormalised normals (Phong shading)' }[s.shading];
+    const model = { lambert: 'Lambert diffuse only', phong: `Phong lighting, (r·v)^${formatNumber(s.n)}`, blinn: `Blinn-Phong lighting, (n·h)^${formatNumber(s.n)}` }[s.model];
+    meshCaption.textContent = `Lighting computed ${freq}; model: ${model}. Drag in the view to move the profile row.`;
+    explain.textContent =
+      s.shading === 'gouraud'
+        ? 'Gouraud: the colour is linear inside each triangle, so the slope is constant there and jumps at every edge. Turn the mesh: a highlight that falls between vertices fades or vanishes.'
+        : s.shading === 'flat'
+          ? `Flat: one colour per polygon, so the row is a staircase; ${s.normals === 'analytic' ? '' : ''}the vertex normals are not used at all.`
+          : 'Phong shading: the normal is interpolated and renormalised, and lighting runs per pixel: the slope changes smoothly, so no Mach bands, and the highlight stays wherever the mesh turns.';
+  };
+
+  const drawStimulus = (s: MachState): void => {
+    if (!stimView.draw() || !stimScene.rows) return;
+    const { stairs, ramp, width } = stimScene.rows;
+    const a = Array.from({ length: width }, (_, i) => stairs[4 * i]!);
+    const b = Array.from({ length: width }, (_, i) => ramp[4 * i]!);
+    for (const p of [drawnPlot, perceivedPlot]) p.setAxis('x', { domain: [0, width], label: 'x (pixels)' });
+    const pts = (v: ArrayLike<number>): Array<[number, number]> => Array.from(v, (y, i) => [i + 0.5, y] as [number, number]);
+    drawnPlot.line('stairs', pts(a), { stroke: '#0b5cad', 'stroke-width': 1.5 });
+    drawnPlot.line('ramp', pts(b), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '5 3' });
+    perceivedPlot.line('stairs', pts(lateralInhibition(a, s.dog)), { stroke: '#0b5cad', 'stroke-width': 1.5 });
+    perceivedPlot.line('ramp', pts(lateralInhibition(b, s.dog)), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '5 3' });
+    dogCaption.textContent = `Solid: the staircase row; dashed: the ramp row. Eye model: R = [G(σc) ∗ I − k · G(σs) ∗ I] / (1 − k) with σc = ${formatNumber(s.dog.sigmaCentre)} px, σs = ${formatNumber(s.dog.sigmaSurround)} px, k = ${formatNumber(s.dog.inhibition)}. Each receptor reports its centre minus a share of its surround, which exaggerates changes of level and of slope.`;
+  };
+
+  const drawPlane = (s: MachState): void => {
+    planeScene.interp = s.interp;
+    planeScene.pan = s.pan;
+    planeView.draw();
+    planeCaption.textContent =
+      s.interp === 'affine'
+        ? `Affine (screen-space) interpolation${planeScene.noperspective ? ' with the noperspective qualifier' : ' by interpolating (u·w, w) and dividing'}: the stripes bend where the triangles meet and slide as the camera moves (slides 92–93).`
+        : 'Perspective-correct interpolation: straight stripes meeting at the vanishing point, whatever the camera does. Switch interpolation to affine and move the camera.';
+  };
+
+  return {
+    async update(values, changed) {
+      const s = stateOf(values);
+      await shaders;
+      const any = (deps: string[]): boolean => first || deps.some((d) => changed.has(d));
+      if (any(MESH_DEPS)) drawMesh(s);
+      if (any(STIMULUS_DEPS)) drawStimulus(s);
+      if (any(PLANE_DEPS)) drawPlane(s);
+      if (first || changed.has('size')) quadView.draw();
+      first = false;
+    },
+    dispose() {
+      playing = false;
+      cancelAnimationFrame(raf);
+    },
+  };
+}
+
+const panel: PanelModule = { schema, mount };
+export default panel;

@@ -1,0 +1,22 @@
+import type { Schema } from '../../params/schema.ts';
+
+export const schema: Schema = [
+  { name: 'shading', label: 'Shading frequency', type: 'enum', options: ['flat', 'gouraud', 'phong'], default: 'gouraud', help: 'where lighting is computed: once per polygon, at the vertices (colours interpolated), or per pixel (normals interpolated)' },
+  { name: 'model', label: 'Lighting model', type: 'enum', options: ['lambert', 'phong', 'blinn'], default: 'phong', help: 'what is computed there: diffuse only, or diffuse plus a Phong or Blinn-Phong highlight' },
+  { name: 'mesh', label: 'Mesh', type: 'enum', options: ['uvsphere', 'icosphere', 'cube', 'cylinder'], default: 'uvsphere' },
+  { name: 'slices', label: 'Slices (around)', type: 'integer', min: 3, max: 256, default: 12, help: 'UV sphere and cylinder: segments around the axis' },
+  { name: 'stacks', label: 'Stacks (pole to pole)', type: 'integer', min: 2, max: 128, default: 6, help: 'UV sphere: bands from pole to pole; cylinder: bands along the side' },
+  { name: 'subdiv', label: 'Icosphere subdivision level', type: 'integer', min: 0, max: 6, default: 1, help: '20·4^level triangles' },
+  { name: 'normals', label: 'Vertex normals', type: 'enum', options: ['analytic', 'average', 'area', 'angle'], default: 'average', help: 'from the shape itself, or averaged from the facets: unweighted, by area, by corner angle' },
+  { name: 'crease', label: 'Crease angle', type: 'number', unit: '°', min: 0, max: 180, default: 180, step: 1, help: 'averaged normals: facets meeting at a sharper angle than this keep a hard edge' },
+  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1000, default: 30, scale: 'log', logMin: 1, help: 'exponent of the specular lobe' },
+  { name: 'turn', label: 'Mesh turned about the vertical axis', type: 'number', unit: '°', min: -180, max: 180, default: 0, step: 0.1, help: 'press play to turn it slowly and watch a Gouraud highlight come and go' },
+  { name: 'row', label: 'Profile row (height in the view)', type: 'number', min: 0, max: 1, default: 0.5, step: 0.001, help: '0 bottom, 1 top; drag the line in the view' },
+  { name: 'wire', label: 'Wireframe overlay', type: 'boolean', default: false },
+  { name: 'shownormals', label: 'Draw normals', type: 'enum', options: ['none', 'face', 'vertex'], default: 'none', help: 'short lines: facet normals at the centroids, or the vertex normals used for shading' },
+  { name: 'interp', label: 'Interpolation on the grazing plane', type: 'enum', options: ['perspective', 'affine'], default: 'perspective', help: 'perspective-correct (what GPUs do) or linear in screen space' },
+  { name: 'pan', label: 'Camera position over the plane', type: 'number', min: -1, max: 1, default: 0, step: 0.01, help: 'move the camera sideways: affine colours swim' },
+  { name: 'sigma_c', label: 'Eye model: centre σ', type: 'number', unit: 'px', min: 0.5, max: 20, default: 2, step: 0.1, help: 'difference-of-Gaussians lateral inhibition: width of a receptor’s centre' },
+  { name: 'sigma_s', label: 'Eye model: surround σ', type: 'number', unit: 'px', min: 1, max: 60, default: 10, step: 0.1, help: 'width of the inhibiting surround' },
+  { name: 'inhibit', label: 'Eye model: surround weight k', type: 'number', min: 0, max: 0.95, default: 0.5, step: 0.01, help: 'how strongly the surround subtracts; 0 = no lateral inhibition' },
+];
