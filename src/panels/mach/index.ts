@@ -175,7 +175,7 @@ function mount(host: PanelHost): PanelInstance {
       meshScene.state.rowY = y;
       meshView.draw();
     }
-    rowLine.style.top = rowHandle.style.top = `${((y + 0.5) / H) * 100}%`;
+    rowLine.style.top = rowHandle.style.top = `${meshView.canvas.offsetTop + ((y + 0.5) / H) * meshView.canvas.clientHeight}px`;
     rowHandle.setAttribute('aria-valuenow', String(s.row));
     rowHandle.setAttribute('aria-valuetext', `pixel row ${y} from the top`);
     // grey material: red = green = blue; levels 0..255, unrounded where float targets exist

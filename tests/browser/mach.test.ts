@@ -1,0 +1,289 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { toByte } from '../../src/model/encode.ts';
+import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
+import { QUAD_BRIGHT, QUAD_DARK, STIMULUS } from '../../src/panels/mach/scene.ts';
+import { compareGolden } from './golden.ts';
+import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+
+interface Profile {
+  row: number;
+  edges: number[];
+  values: number[];
+  precision: string;
+}
+
+async function profile(p: OpenPage): Promise<Profile> {
+  return p.page.$eval('[data-plot="profile"]', (e) => {
+    const d = (e as unknown as HTMLElement).dataset;
+    return { row: Number(d.row), edges: (d.edges ?? '').split(',').filter(Boolean).map(Number), values: (d.values ?? '').split(',').map(Number), precision: d.precision ?? '' };
+  });
+}
+
+function rowOf(f: Frame, y: number, c = 0): number[] {
+  return Array.from({ length: f.width }, (_, x) => f.data[(y * f.width + x) * 4 + c]!);
+}
+
+/** Second difference at pixel i of a row. */
+function d2(v: readonly number[], i: number): number {
+  return v[i + 1]! - 2 * v[i]! + v[i - 1]!;
+}
+
+/** Whether an edge lies between the centres of pixels i − 1 and i + 1 (the second difference's reach). */
+function nearEdge(edges: readonly number[], i: number, slack = 0): boolean {
+  return edges.some((e) => e >= i - 0.5 - slack && e <= i + 1.5 + slack);
+}
+
+/** Pixels well inside the silhouette (6 px in from the outermost edges). */
+function interior(edges: readonly number[], width: number): number[] {
+  const lo = edges[0]!, hi = edges[edges.length - 1]!;
+  const out: number[] = [];
+  for (let i = 1; i < width - 1; i++) if (i - 0.5 > lo + 6 && i + 1.5 < hi - 6) out.push(i);
+  return out;
+}
+
+describe('#/mach', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/mach');
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  it('counts the default mesh: a 12 × 6 UV sphere has 2·12·6 − 2·12 = 120 triangles', async () => {
+    expect(await readout(p.page, 'triangles')).toBe(120);
+    // 13 × 7 grid with the unused first pole copies dropped by the averaging (2 of them)
+    expect(await readout(p.page, 'vertices')).toBe(89);
+    await navigate(p.page, '#/mach?shading=flat');
+    expect(await readout(p.page, 'vertices')).toBe(360); // de-indexed: three per triangle
+    await navigate(p.page, '#/mach?mesh=icosphere&subdiv=2');
+    expect(await readout(p.page, 'triangles')).toBe(320);
+    await navigate(p.page, '#/mach?mesh=cube');
+    expect(await readout(p.page, 'triangles')).toBe(12);
+    await navigate(p.page, '#/mach?mesh=cylinder&slices=16&stacks=2');
+    expect(await readout(p.page, 'triangles')).toBe(2 * 16 * 2 + 2 * 16);
+  });
+
+  for (const shading of ['flat', 'gouraud', 'phong'] as const) {
+    it(`matches its golden frame with shading=${shading} (≤ 1 per channel, 0 pixels beyond)`, async () => {
+      await navigate(p.page, `#/mach?shading=${shading}`);
+      const f = await readView(p.page, 'mesh');
+      const r = await compareGolden(p.page, `mach-${shading}`, f);
+      expect(r.badPixels, r.message).toBe(0);
+    });
+  }
+
+  it('reads the profile back from the framebuffer: the plotted row is the drawn row', async () => {
+    for (const route of ['#/mach?shading=gouraud', '#/mach?shading=phong&row=0.3', '#/mach?shading=flat&mesh=icosphere&row=0.62']) {
+      await navigate(p.page, route);
+      const f = await readView(p.page, 'mesh');
+      const pr = await profile(p);
+      expect(pr.values.length).toBe(f.width);
+      const drawn = rowOf(f, pr.row);
+      for (let x = 0; x < f.width; x++) expect(Math.abs(Math.round(pr.values[x]!) - drawn[x]!), `${route} x=${x}`).toBeLessThanOrEqual(1);
+      expect(pr.row).toBe(Math.floor((1 - Number(new URLSearchParams(route.split('?')[1]).get('row') ?? 0.5)) * f.height));
+    }
+  });
+
+  it('flat shading: the row changes value only where it crosses a polygon edge (steps)', async () => {
+    await navigate(p.page, '#/mach?shading=flat');
+    const f = await readView(p.page, 'mesh');
+    const pr = await profile(p);
+    const v = rowOf(f, pr.row);
+    let steps = 0;
+    for (const i of interior(pr.edges, f.width)) {
+      if (v[i + 1] !== v[i]) {
+        steps++;
+        expect(pr.edges.some((e) => e >= i + 0.5 && e <= i + 1.5), `step between pixels ${i} and ${i + 1} without an edge`).toBe(true);
+      }
+    }
+    expect(steps).toBeGreaterThanOrEqual(3);
+    expect(await readout(p.page, 'profile_edges')).toBe(pr.edges.length);
+  });
+
+  it('Gouraud: the second difference is zero inside each triangle (to 1 level) and not at the edges', async () => {
+    await navigate(p.page, '#/mach?shading=gouraud');
+    const f = await readView(p.page, 'mesh');
+    const pr = await profile(p);
+    const v8 = rowOf(f, pr.row);
+    const inside = interior(pr.edges, f.width);
+    let checked = 0;
+    for (const i of inside) {
+      if (nearEdge(pr.edges, i)) continue;
+      checked++;
+      expect(Math.abs(d2(v8, i)), `8-bit row, pixel ${i}`).toBeLessThanOrEqual(1);
+      if (pr.precision === 'float') expect(Math.abs(d2(pr.values, i)), `float row, pixel ${i}`).toBeLessThan(0.01);
+    }
+    expect(checked).toBeGreaterThan(200);
+    // at the edges of the lit part the slope jumps
+    const v = pr.precision === 'float' ? pr.values : v8;
+    const threshold = pr.precision === 'float' ? 0.1 : 1;
+    const jumping = pr.edges.filter((e) => inside.some((i) => e >= i - 0.5 && e <= i + 1.5 && Math.abs(d2(v, i)) > threshold));
+    expect(jumping.length).toBeGreaterThanOrEqual(4);
+    // and the largest jump of the row is at an edge
+    let worst = 0, at = -1;
+    for (const i of inside) if (Math.abs(d2(v, i)) > worst) [worst, at] = [Math.abs(d2(v, i)), i];
+    expect(nearEdge(pr.edges, at)).toBe(true);
+    expect(await readout(p.page, 'max_slope_jump')).toBeCloseTo(worst, 6);
+  });
+
+  it('Phong shading has no slope jump above 1 level where Gouraud has one', async () => {
+    await navigate(p.page, '#/mach?shading=gouraud');
+    const g = await profile(p);
+    const gJump = await readout(p.page, 'max_slope_jump');
+    expect(gJump).toBeGreaterThan(1);
+    const big = interior(g.edges, g.values.length).filter((i) => Math.abs(d2(g.values, i)) > 1);
+    expect(big.length).toBeGreaterThan(0);
+    await navigate(p.page, '#/mach?shading=phong');
+    const ph = await profile(p);
+    const f = await readView(p.page, 'mesh');
+    const v8 = rowOf(f, ph.row);
+    for (const i of big) {
+      expect(Math.abs(d2(ph.values, i)), `Phong at Gouraud's jump, pixel ${i}`).toBeLessThanOrEqual(1);
+      expect(Math.abs(d2(v8, i))).toBeLessThanOrEqual(1);
+    }
+    expect(await readout(p.page, 'max_slope_jump')).toBeLessThanOrEqual(1);
+  });
+
+  it('a cube keeps flat faces with crease 30° and loses them with 180° (Gouraud, diffuse)', async () => {
+    const flatness = async (route: string): Promise<number> => {
+      await navigate(p.page, route);
+      const pr = await profile(p);
+      // the largest slope inside a face, away from every edge
+      let worst = 0;
+      for (const i of interior(pr.edges, pr.values.length)) if (!nearEdge(pr.edges, i, 1)) worst = Math.max(worst, Math.abs(pr.values[i + 1]! - pr.values[i]!));
+      return worst;
+    };
+    const hard = await flatness('#/mach?mesh=cube&crease=30&model=lambert&turn=30');
+    const soft = await flatness('#/mach?mesh=cube&crease=180&model=lambert&turn=30');
+    expect(hard).toBeLessThanOrEqual(1e-3 * 255); // a plane lit by a directional light is uniform
+    expect(soft).toBeGreaterThan(0.1);
+  });
+
+  it('draws the stimulus bands exactly flat and the ramp exactly as stated', async () => {
+    const f = await readView(p.page, 'stimulus');
+    const { bands, range, rampFrom, rampTo } = STIMULUS;
+    const bandOf = (x: number): number => Math.min(bands - 1, Math.floor(((x + 0.5) * bands) / f.width));
+    const level = new Map<number, number>();
+    const odd: string[] = [];
+    for (let y = 0; y < f.height / 2; y++) {
+      for (let x = 0; x < f.width; x++) {
+        const i = (y * f.width + x) * 4;
+        const k = bandOf(x);
+        if (!level.has(k)) level.set(k, f.data[i]!);
+        // every pixel of a band equal, and grey
+        if (f.data[i] !== level.get(k) || f.data[i + 1] !== f.data[i] || f.data[i + 2] !== f.data[i]) odd.push(`${x},${y}`);
+      }
+    }
+    expect(odd, 'pixels that differ from their band').toEqual([]);
+    expect(level.size).toBe(bands);
+    for (let k = 0; k < bands; k++) expect(Math.abs(level.get(k)! - toByte(range[0] + ((range[1] - range[0]) * k) / (bands - 1)))).toBeLessThanOrEqual(1);
+    const a = rampFrom * f.width, b = rampTo * f.width;
+    let worst = 0;
+    for (let y = Math.ceil(f.height / 2); y < f.height; y++) {
+      for (let x = 0; x < f.width; x++) {
+        const want = toByte(range[0] + (range[1] - range[0]) * Math.min(1, Math.max(0, (x + 0.5 - a) / (b - a))));
+        worst = Math.max(worst, Math.abs(f.data[(y * f.width + x) * 4]! - want));
+      }
+    }
+    expect(worst, 'ramp against its formula').toBeLessThanOrEqual(1);
+  });
+
+  it('interpolates the grazing plane perspective-correctly; affine differs only off the axis of symmetry', async () => {
+    await navigate(p.page, '#/mach?interp=perspective');
+    const P = await readView(p.page, 'plane');
+    expect(P.width % 2, 'odd width: the axis runs through a pixel column').toBe(1);
+    // perspective-correct: each pixel shows the colour of the u its ray meets
+    let checked = 0, worst = 0;
+    for (let j = 0; j < P.height; j += 2) {
+      for (let i = 0; i < P.width; i += 2) {
+        const u = planeUAt(i, j, P.width, P.height, 0);
+        const ux = planeUAt(i + 1, j, P.width, P.height, 0), uy = planeUAt(i, j + 1, P.width, P.height, 0);
+        if (u === null || ux === null || uy === null) continue;
+        const c = planeColour(u), cx = planeColour(ux), cy = planeColour(uy);
+        // where the stripes are finer than a few levels per pixel, the rasteriser's sub-pixel
+        // snapping of vertices (1/256 px) moves colours by more than a level: compare elsewhere
+        if ([0, 1, 2].some((k) => Math.abs(cx[k]! - c[k]!) > 3 / 255 || Math.abs(cy[k]! - c[k]!) > 3 / 255)) continue;
+        for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(P.data[(j * P.width + i) * 4 + k]! / 255 - c[k]!));
+        checked++;
+      }
+    }
+    expect(checked).toBeGreaterThanOrEqual(100);
+    expect(worst).toBeLessThanOrEqual(1 / 255 + 1e-9);
+    await navigate(p.page, '#/mach?interp=affine');
+    const A = await readView(p.page, 'plane');
+    const axis = (P.width - 1) / 2;
+    let onAxis = 0, offDiffer = 0;
+    for (let j = 0; j < P.height; j++) {
+      for (let i = 0; i < P.width; i++) {
+        if (planeUAt(i, j, P.width, P.height, 0) === null) continue;
+        let m = 0;
+        for (let k = 0; k < 3; k++) m = Math.max(m, Math.abs(A.data[(j * P.width + i) * 4 + k]! - P.data[(j * P.width + i) * 4 + k]!));
+        if (i === axis) {
+          onAxis++;
+          expect(m, `axis pixel ${i},${j}`).toBeLessThanOrEqual(1);
+        } else if (m > 8) offDiffer++;
+      }
+    }
+    expect(onAxis).toBeGreaterThan(20);
+    expect(offDiffer).toBeGreaterThan(1000);
+    // back to perspective: the same frame as before
+    await navigate(p.page, '#/mach?interp=perspective');
+    const P2 = await readView(p.page, 'plane');
+    expect(Buffer.from(P2.data).equals(Buffer.from(P.data))).toBe(true);
+  });
+
+  it('shades two quads with the same vertex colours differently by their diagonal', async () => {
+    const f = await readView(p.page, 'quads');
+    // quad centres in clip space: x = ∓0.5, y = 0
+    const px = (x: number): number => Math.floor(((x + 1) / 2) * f.width);
+    const y = Math.floor(f.height / 2);
+    const left = f.data[(y * f.width + px(-0.5)) * 4]!, right = f.data[(y * f.width + px(0.5)) * 4]!;
+    expect(Math.abs(left - toByte(QUAD_BRIGHT))).toBeLessThanOrEqual(2); // on the bright diagonal
+    expect(Math.abs(right - toByte(QUAD_DARK))).toBeLessThanOrEqual(2); // on the dark diagonal
+  });
+
+  it('moves the row when the view is clicked, and turns the mesh while playing', async () => {
+    await navigate(p.page, '#/mach');
+    const box = (await p.page.$('canvas[data-view="mesh"]'))!;
+    const r = (await box.boundingBox())!;
+    await p.page.mouse.click(r.x + r.width / 2, r.y + r.height * 0.25);
+    await p.page.waitForFunction(() => /row=0\.75/.test(location.hash));
+    await p.page.waitForSelector('[data-panel][data-ready]');
+    expect((await profile(p)).row).toBe(Math.floor(0.25 * r.height));
+    await p.page.click('button.mach-play');
+    await p.page.waitForFunction(() => /turn=[1-9]/.test(location.hash), { timeout: 20_000 });
+    await p.page.click('button.mach-play');
+    await p.page.waitForSelector('[data-panel][data-ready]');
+  });
+
+  it('frees every GL object when the panel closes', async () => {
+    await navigate(p.page, '#/mach?wire=1&shownormals=face&shading=flat&interp=affine');
+    await p.page.evaluate(() => {
+      location.hash = '#/';
+    });
+    await p.page.waitForSelector('.home[data-ready]');
+    const live = await p.page.evaluate(() => (window as unknown as { __shadingLab: { stats: { live: Record<string, number> } } }).__shadingLab.stats.live);
+    expect(live).toEqual({ buffer: 0, vertexArray: 0, program: 0, shader: 0, texture: 0, framebuffer: 0, renderbuffer: 0, query: 0 });
+  });
+
+  it('has no console errors', () => {
+    expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/mach with bad addresses', () => {
+  for (const [route, param] of [
+    ['#/mach?shading=gourad', 'shading'],
+    ['#/mach?slices=1000', 'slices'],
+    ['#/mach?crease=abc', 'crease'],
+  ] as const) {
+    it(`${route} gives a notice naming ${param} and a working panel`, async () => {
+      const q = await openPage(route);
+      expect((await notices(q.page)).some((n) => n.includes(param))).toBe(true);
+      expect(Number.isFinite(await readout(q.page, 'max_slope_jump'))).toBe(true);
+      expect(q.errors).toEqual([]);
+      await q.close();
+    });
+  }
+});
