@@ -3,7 +3,7 @@ import { toByte } from '../../src/model/encode.ts';
 import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
 import { QUAD_BRIGHT, QUAD_DARK, STIMULUS } from '../../src/panels/mach/scene.ts';
 import { compareGolden } from './golden.ts';
-import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+import { connect, navigate, notices, openPage, readout, readView, url, type Frame, type OpenPage } from './harness.ts';
 
 interface Profile {
   row: number;
@@ -231,6 +231,27 @@ describe('#/mach', () => {
     await navigate(p.page, '#/mach?interp=perspective');
     const P2 = await readView(p.page, 'plane');
     expect(Buffer.from(P2.data).equals(Buffer.from(P.data))).toBe(true);
+  });
+
+  it('affine by hand (interpolate u·w and w, divide) draws what the noperspective qualifier draws', async () => {
+    await navigate(p.page, '#/mach?interp=affine&pan=0.4');
+    const ext = await readView(p.page, 'plane');
+    const caption = await p.page.$eval('.mach-plane figcaption', (e) => e.textContent ?? '');
+    expect(caption).toContain('noperspective');
+    const b = await connect();
+    const page = await b.newPage();
+    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    await page.evaluateOnNewDocument(() => {
+      (globalThis as { __shadingLabNoNoperspective?: boolean }).__shadingLabNoNoperspective = true;
+    });
+    await page.goto(url('#/mach?interp=affine&pan=0.4'));
+    await page.waitForSelector('[data-panel][data-ready]');
+    expect(await page.$eval('.mach-plane figcaption', (e) => e.textContent ?? '')).toContain('dividing');
+    const manual = await readView(page, 'plane');
+    await page.close();
+    let worst = 0;
+    for (let i = 0; i < ext.data.length; i++) worst = Math.max(worst, Math.abs(ext.data[i]! - manual.data[i]!));
+    expect(worst).toBeLessThanOrEqual(1);
   });
 
   it('shades two quads with the same vertex colours differently by their diagonal', async () => {

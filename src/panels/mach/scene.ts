@@ -225,7 +225,9 @@ export class PlaneScene implements ViewScene {
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.programs = programs;
-    this.noperspective = !!gl.getExtension('NV_shader_noperspective_interpolation');
+    // a test hook turns the extension down, so that the divide-by-w path is exercised too
+    const off = (globalThis as { __shadingLabNoNoperspective?: boolean }).__shadingLabNoNoperspective === true;
+    this.noperspective = !off && !!gl.getExtension('NV_shader_noperspective_interpolation');
     const g = planeGeometry();
     this.geo = new GpuArrays(gl, [{ location: 0, size: 3, data: g.positions }, { location: 1, size: 2, data: g.uvs }], gl.TRIANGLES, g.positions.length / 3);
   }
