@@ -200,6 +200,8 @@ describe('#/mach', () => {
         const u = planeUAt(i, j, P.width, P.height, 0);
         const ux = planeUAt(i + 1, j, P.width, P.height, 0), uy = planeUAt(i, j + 1, P.width, P.height, 0);
         if (u === null || ux === null || uy === null) continue;
+        // 2 px inside the plane's outline: whether an edge pixel is covered is the rasteriser's call
+        if ([[-2, 0], [2, 0], [0, -2], [0, 2]].some(([a, b]) => planeUAt(i + a!, j + b!, P.width, P.height, 0) === null)) continue;
         const c = planeColour(u), cx = planeColour(ux), cy = planeColour(uy);
         // where the stripes are finer than a few levels per pixel, the rasteriser's sub-pixel
         // snapping of vertices (1/256 px) moves colours by more than a level: compare elsewhere

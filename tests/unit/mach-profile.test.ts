@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { icosphere, triangleCount } from '../../src/mesh/index.ts';
 import { cube } from '../../src/mesh/shapes.ts';
 import { multiply, normalMatrix, rotateX, rotateY } from '../../src/panels/mach/mat.ts';
-import { planeGeometry, planeUAt, PLANE_FAR, PLANE_NEAR } from '../../src/panels/mach/plane.ts';
+import { planeGeometry, planeUAt, PLANE_FAR, PLANE_HALF, PLANE_NEAR } from '../../src/panels/mach/plane.ts';
 import { analyseProfile, rowCrossings, rowPixel } from '../../src/panels/mach/profile.ts';
 import { meshCamera } from '../../src/panels/mach/scene.ts';
 import { assembleStage } from '../../src/shaderlib/assemble.ts';
@@ -63,7 +63,7 @@ describe('grazing plane', () => {
     const mirrored = [];
     for (let i = 0; i < g.positions.length; i += 3) mirrored.push(`${-g.positions[i]! || 0},${g.positions[i + 2]}`);
     expect(new Set(mirrored)).toEqual(new Set(pts));
-    for (let i = 0; i < g.positions.length / 3; i++) expect(g.uvs[2 * i]).toBeCloseTo((g.positions[3 * i]! + 1) / 2, 15);
+    for (let i = 0; i < g.positions.length / 3; i++) expect(g.uvs[2 * i]).toBeCloseTo((g.positions[3 * i]! + PLANE_HALF) / (2 * PLANE_HALF), 15);
   });
 
   it('planeUAt: the centre column sees u = ½ and the rays meet the plane between near and far', () => {

@@ -1,8 +1,9 @@
 import { multiply, perspective, translate, type Mat4 } from './mat.ts';
 
-/** The grazing plane: y = PLANE_Y below the eye, x from −1 (u = 0) to 1 (u = 1), z from near to far. */
-export const PLANE_Y = -0.6;
-export const PLANE_NEAR = 1.6;
+/** The grazing plane: y = PLANE_Y below the eye, x from −PLANE_HALF (u = 0) to PLANE_HALF (u = 1), z from near to far. */
+export const PLANE_Y = -1;
+export const PLANE_HALF = 1.6;
+export const PLANE_NEAR = 2.4;
 export const PLANE_FAR = 14;
 export const PLANE_FOV = 50;
 
@@ -18,10 +19,11 @@ export function planeColour(u: number): [number, number, number] {
  */
 export function planeGeometry(): { positions: number[]; uvs: number[] } {
   const y = PLANE_Y, n = -PLANE_NEAR, f = -PLANE_FAR;
-  const NL = [-1, y, n], NC = [0, y, n], NR = [1, y, n], FL = [-1, y, f], FC = [0, y, f], FR = [1, y, f];
+  const a = PLANE_HALF;
+  const NL = [-a, y, n], NC = [0, y, n], NR = [a, y, n], FL = [-a, y, f], FC = [0, y, f], FR = [a, y, f];
   const tris = [NL, NC, FC, NL, FC, FL, NR, FC, NC, NR, FR, FC];
   const positions = tris.flat();
-  const uvs = tris.flatMap((p) => [(p[0]! + 1) / 2, p[2] === n ? 0 : 1]);
+  const uvs = tris.flatMap((p) => [(p[0]! + a) / (2 * a), p[2] === n ? 0 : 1]);
   return { positions, uvs };
 }
 
@@ -43,6 +45,6 @@ export function planeUAt(i: number, j: number, width: number, height: number, pa
   const s = PLANE_Y / dy; // distance along the ray (dz = −1)
   if (s < PLANE_NEAR || s > PLANE_FAR) return null;
   const x = s * dx + pan;
-  if (x < -1 || x > 1) return null;
-  return (x + 1) / 2;
+  if (x < -PLANE_HALF || x > PLANE_HALF) return null;
+  return (x + PLANE_HALF) / (2 * PLANE_HALF);
 }

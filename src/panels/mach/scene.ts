@@ -182,8 +182,8 @@ export class MeshScene implements ViewScene {
   }
 }
 
-/** Stimulus layout: 8 bands in the top half; in the bottom half a ramp over the middle third. */
-export const STIMULUS = { bands: 8, range: [0.2, 0.8] as const, rampFrom: 1 / 3, rampTo: 2 / 3 };
+/** Stimulus layout: 8 bands in the top half; in the bottom half a ramp over the middle sixth. */
+export const STIMULUS = { bands: 8, range: [0.2, 0.8] as const, rampFrom: 5 / 12, rampTo: 7 / 12 };
 
 /** The Mach-band stimulus; reads back the middle row of each half. */
 export class StimulusScene implements ViewScene {

@@ -17,6 +17,6 @@ export const schema: Schema = [
   { name: 'interp', label: 'Interpolation on the grazing plane', type: 'enum', options: ['perspective', 'affine'], default: 'perspective', help: 'perspective-correct (what GPUs do) or linear in screen space' },
   { name: 'pan', label: 'Camera position over the plane', type: 'number', min: -1, max: 1, default: 0, step: 0.01, help: 'move the camera sideways: affine colours swim' },
   { name: 'sigma_c', label: 'Eye model: centre σ', type: 'number', unit: 'px', min: 0.5, max: 20, default: 2, step: 0.1, help: 'difference-of-Gaussians lateral inhibition: width of a receptor’s centre' },
-  { name: 'sigma_s', label: 'Eye model: surround σ', type: 'number', unit: 'px', min: 1, max: 60, default: 10, step: 0.1, help: 'width of the inhibiting surround' },
-  { name: 'inhibit', label: 'Eye model: surround weight k', type: 'number', min: 0, max: 0.95, default: 0.5, step: 0.01, help: 'how strongly the surround subtracts; 0 = no lateral inhibition' },
+  { name: 'sigma_s', label: 'Eye model: surround σ', type: 'number', unit: 'px', min: 1, max: 60, default: 16, step: 0.1, help: 'width of the inhibiting surround' },
+  { name: 'inhibit', label: 'Eye model: surround weight k', type: 'number', min: 0, max: 0.95, default: 0.6, step: 0.01, help: 'how strongly the surround subtracts; 0 = no lateral inhibition' },
 ];
