@@ -82,7 +82,8 @@ function mount(host: PanelHost): PanelInstance {
   const edges = host.readout('profile_edges', 'Polygon edges crossed by the row', (x) => String(x));
   host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices], ['max slope jump', maxJump], ['edges crossed by the row', edges]]));
   const explain = h('p', { class: 'note' });
-  host.side.append(explain, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
+  const precisionNote = h('p', { class: 'note' });
+  host.side.append(explain, precisionNote, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
 
   // the row: drag in the view, or the handle's arrow keys
   const rowFromPointer = (e: PointerEvent): void => {
@@ -201,6 +202,9 @@ function mount(host: PanelHost): PanelInstance {
     profilePlot.element.dataset.edges = cross.edges.map((x) => x.toFixed(3)).join(',');
     profilePlot.element.dataset.values = values.map((v) => String(v)).join(',');
     profilePlot.element.dataset.precision = pf ? 'float' : '8bit';
+    precisionNote.textContent = pf
+      ? 'The profile is read back from a floating-point copy of the same frame (same program, same triangles), so slopes and jumps smaller than one 8-bit level show; rounded, it equals the pixels on screen.'
+      : 'The profile is read back from the 8-bit pixels on screen: rounding to whole levels adds up to ±1 to every slope.';
     const freq = { flat: 'once per polygon (flat)', gouraud: 'at the vertices, colours interpolated (Gouraud)', phong: 'at every pixel from interpolated, renormalised normals (Phong shading)' }[s.shading];
     const model = { lambert: 'Lambert diffuse only', phong: `Phong lighting, (r·v)^${formatNumber(s.n)}`, blinn: `Blinn-Phong lighting, (n·h)^${formatNumber(s.n)}` }[s.model];
     meshCaption.textContent = `Lighting computed ${freq}; model: ${model}. Drag in the view to move the profile row.`;
@@ -208,7 +212,7 @@ function mount(host: PanelHost): PanelInstance {
       s.shading === 'gouraud'
         ? 'Gouraud: the colour is linear inside each triangle, so the slope is constant there and jumps at every edge. Turn the mesh: a highlight that falls between vertices fades or vanishes.'
         : s.shading === 'flat'
-          ? `Flat: one colour per polygon, so the row is a staircase; ${s.normals === 'analytic' ? '' : ''}the vertex normals are not used at all.`
+          ? 'Flat: one colour per polygon, lit with the facet normal, so the row is a staircase; the vertex normals are not used at all.'
           : 'Phong shading: the normal is interpolated and renormalised, and lighting runs per pixel: the slope changes smoothly, so no Mach bands, and the highlight stays wherever the mesh turns.';
   };
 
