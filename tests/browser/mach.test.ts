@@ -73,6 +73,20 @@ describe('#/mach', () => {
     });
   }
 
+  it('draws all nine shading × model combinations, each differently', async () => {
+    // on the default 12 × 6 sphere no facet comes within Phong's lobe (flat + phong = flat +
+    // lambert there: the highlight is lost, as the lecture warns); 32 × 16 facets catch it
+    const frames = new Set<string>();
+    for (const shading of ['flat', 'gouraud', 'phong']) {
+      for (const model of ['lambert', 'phong', 'blinn']) {
+        await navigate(p.page, `#/mach?shading=${shading}&model=${model}&slices=32&stacks=16`);
+        const f = await readView(p.page, 'mesh');
+        frames.add(Buffer.from(f.data).toString('base64'));
+      }
+    }
+    expect(frames.size).toBe(9);
+  });
+
   it('reads the profile back from the framebuffer: the plotted row is the drawn row', async () => {
     for (const route of ['#/mach?shading=gouraud', '#/mach?shading=phong&row=0.3', '#/mach?shading=flat&mesh=icosphere&row=0.62']) {
       await navigate(p.page, route);

@@ -212,7 +212,7 @@ function mount(host: PanelHost): PanelInstance {
       s.shading === 'gouraud'
         ? 'Gouraud: the colour is linear inside each triangle, so the slope is constant there and jumps at every edge. Turn the mesh: a highlight that falls between vertices fades or vanishes.'
         : s.shading === 'flat'
-          ? 'Flat: one colour per polygon, lit with the facet normal, so the row is a staircase; the vertex normals are not used at all.'
+          ? 'Flat: one colour per polygon, lit with the facet normal, so the row is a staircase and the vertex normals are not used at all. A highlight shows only on a facet that happens to face the halfway direction: on a coarse mesh it can vanish altogether.'
           : 'Phong shading: the normal is interpolated and renormalised, and lighting runs per pixel: the slope changes smoothly, so no Mach bands, and the highlight stays wherever the mesh turns.';
   };
 
