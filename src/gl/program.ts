@@ -87,6 +87,8 @@ export class Program {
   /** Rebuild after a lost context was restored (the sources are kept). */
   restore(): void {
     this.locations.clear();
+    // the old handle died with the lost context: count it gone before building the new one
+    if (this.handle) track('program', -1);
     this.handle = this.build();
   }
 

@@ -3,7 +3,7 @@ import { toByte } from '../../src/model/encode.ts';
 import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
 import { QUAD_BRIGHT, QUAD_DARK, STIMULUS } from '../../src/panels/mach/scene.ts';
 import { compareGolden } from './golden.ts';
-import { connect, navigate, notices, openPage, readout, readView, url, type Frame, type OpenPage } from './harness.ts';
+import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 interface Profile {
   row: number;
@@ -292,6 +292,23 @@ describe('#/mach', () => {
     await p.page.waitForFunction(() => /turn=[1-9]/.test(location.hash), { timeout: 20_000 });
     await p.page.click('button.mach-play');
     await p.page.waitForSelector('[data-panel][data-ready]');
+  });
+
+  it('draws the same frame again after the GL context is lost and restored', async () => {
+    await navigate(p.page, '#/mach?shading=gouraud');
+    await p.page.evaluate(async () => {
+      const c = document.querySelector('canvas[data-view="mesh"]') as HTMLCanvasElement;
+      const e = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+      e.loseContext();
+      await new Promise((r) => setTimeout(r, 100));
+      e.restoreContext();
+    });
+    await new Promise((r) => setTimeout(r, 300));
+    await waitReady(p.page);
+    const f = await readView(p.page, 'mesh');
+    const r = await compareGolden(p.page, 'mach-gouraud', f);
+    expect(r.badPixels, r.message).toBe(0);
+    expect((await profile(p)).values.length).toBe(f.width);
   });
 
   it('frees every GL object when the panel closes', async () => {
