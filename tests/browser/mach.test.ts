@@ -159,6 +159,19 @@ describe('#/mach', () => {
     expect(await readout(p.page, 'max_slope_jump')).toBeLessThanOrEqual(1);
   });
 
+  it('Gouraud loses the highlight when it falls between vertices; Phong shading keeps it', async () => {
+    const peakAt = async (q: string): Promise<number> => {
+      await navigate(p.page, `#/mach?${q}`);
+      return readout(p.page, 'row_peak');
+    };
+    // turn 0: a vertex sits under the highlight; turn 15°: the highlight is midway between two
+    const g0 = await peakAt('shading=gouraud&turn=0'), g15 = await peakAt('shading=gouraud&turn=15');
+    const p0 = await peakAt('shading=phong&turn=0'), p15 = await peakAt('shading=phong&turn=15');
+    expect(g0 - g15).toBeGreaterThan(40);
+    expect(Math.abs(p0 - p15)).toBeLessThan(3);
+    expect(Math.abs(g0 - p0)).toBeLessThan(3); // on the vertex, both compute the same lighting
+  });
+
   it('a cube keeps flat faces with crease 30° and loses them with 180° (Gouraud, diffuse)', async () => {
     const flatness = async (route: string): Promise<number> => {
       await navigate(p.page, route);

@@ -80,7 +80,8 @@ function mount(host: PanelHost): PanelInstance {
   const vertices = host.readout('vertices', 'Vertices sent to the GPU', (x) => String(x));
   const maxJump = host.readout('max_slope_jump', 'Largest slope jump along the row', (x) => `${formatNumber(x)} levels/pixel`);
   const edges = host.readout('profile_edges', 'Polygon edges crossed by the row', (x) => String(x));
-  host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices], ['max slope jump', maxJump], ['edges crossed by the row', edges]]));
+  const peak = host.readout('row_peak', 'Brightest level on the row', (x) => `${formatNumber(x, 4)} of 255`);
+  host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices], ['max slope jump', maxJump], ['edges crossed by the row', edges], ['brightest on the row', peak]]));
   const explain = h('p', { class: 'note' });
   const precisionNote = h('p', { class: 'note' });
   host.side.append(explain, precisionNote, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
@@ -188,6 +189,7 @@ function mount(host: PanelHost): PanelInstance {
     vertices.set(meshScene.vertexCount());
     maxJump.set(a.maxJump);
     edges.set(cross.edges.length);
+    peak.set(Math.max(0, ...values.filter((_, i) => a.covered[i])));
     profilePlot.setAxis('x', { domain: [0, W], label: 'x (pixels)' });
     slopePlot.setAxis('x', { domain: [0, W], label: 'x (pixels)' });
     const span = Math.max(2, Math.ceil(Math.max(0, ...a.slope.filter((_, i) => a.covered[i] && a.covered[i + 1]).map(Math.abs))));
