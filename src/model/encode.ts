@@ -24,7 +24,9 @@ export interface EncodeOptions {
  * (possible only with the clamp off) is drawn in NEGATIVE_COLOUR scaled by its largest
  * magnitude.
  */
-export function encodeColour(c: Vec3, o: EncodeOptions): Vec3 {
+export function encodeColour(value: Vec3, o: EncodeOptions): Vec3 {
+  // a NaN channel (a formula without a guard upstream) is shown as 0, never passed on
+  const c: Vec3 = [value[0] === value[0] ? value[0] : 0, value[1] === value[1] ? value[1] : 0, value[2] === value[2] ? value[2] : 0];
   let out: Vec3;
   if (c[0] < 0 || c[1] < 0 || c[2] < 0) {
     const m = Math.min(1, Math.max(Math.abs(Math.min(c[0], 0)), Math.abs(Math.min(c[1], 0)), Math.abs(Math.min(c[2], 0))));

@@ -5,3 +5,5 @@ export * from './reflect.ts';
 export * from './lights.ts';
 export * from './lighting.ts';
 export * from './encode.ts';
+export * from './robust.ts';
+export * from './honesty.ts';

@@ -1,0 +1,51 @@
+// Guarded building blocks for stiff and degenerate inputs. Matches src/model/robust.ts.
+// Use them where a scene needs them; each costs a few instructions more than the plain form.
+
+// Unit vector along v, or `fallback` when v has no direction (zero, NaN, infinite).
+// Dividing by the largest component first keeps the squared length in [1, 3]: in mediump
+// (fp16, largest value 65504) the plain dot(v, v) of a vector 300 units long overflows to
+// infinity, inversesqrt gives 0, and the light silently vanishes; a vector 1e-4 long
+// underflows to 0 and normalize() returns NaN.
+vec3 safeNormalize(vec3 v, vec3 fallback) {
+  vec3 a = abs(v);
+  float m = FP(max(a.x, max(a.y, a.z)));
+  if (!(m > 0.0) || isinf(m)) return fallback;   // written so that NaN also takes this branch
+  vec3 w = FP(v / m);
+  return FP(w * inversesqrt(FP(dot(w, w))));
+}
+
+// The specular lobe (cos φ)^n for the angle φ between two unit vectors a and b
+// (Phong: a = r, b = v; Blinn-Phong: a = n, b = h), accurate for stiff exponents.
+//
+// Plain pow(a·b, n) loses the lobe near its peak: a·b is rounded to a step of 2⁻²⁴ in highp
+// (at n = 10⁶ the lobe becomes a staircase of about a dozen levels) and of 2⁻¹¹ in mediump
+// (cos φ rounds to exactly 1 within about 1.3°, and the highlight collapses into a flat disc).
+// Here 1 − cos φ comes from the cross product, |a × b|² / (1 + cos φ), which has no
+// cancellation, and the exponent from n·ln(cos φ) = −n(1 − cos φ)·g with g = −ln(1 − s)/s.
+// sqrtN = √n is computed on the CPU (n itself does not fit in fp16 beyond 65504); scaling the
+// cross product by √n keeps every intermediate near 1 where the lobe is visible.
+// sqrtN < 0 means "not a lobe" (negative n, rejected at input): 0.
+float robustLobe(vec3 a, vec3 b, float sqrtN) {
+  if (sqrtN < 0.0) return 0.0;
+  float c = FP(dot(a, b));
+  if (!(c > 0.0)) return 0.0;                 // the viewer is outside the lobe (and NaN)
+  vec3 x = FP(cross(a, b));
+  float onePlusC = FP(1.0 + min(c, 1.0));
+  float s = FP(dot(x, x) / onePlusC);         // 1 − cos φ, without cancellation
+  vec3 y = FP(sqrtN * x);
+  float e = FP(dot(y, y) / onePlusC);         // n (1 − cos φ)
+  // g = −ln(1 − s)/s = 1 + s/2 + s²/3 + …; the series is exact to 1e-6 below s = 1/64
+  float g = s < 0.015625 ? FP(1.0 + s * (0.5 + s * (1.0 / 3.0))) : FP(-log(max(1.0 - s, 1e-30)) / s);
+  return FP(exp(-FP(e * g)));
+}
+
+// Phong's (r·v)^n and Blinn-Phong's (n·h)^n through robustLobe. N, V, L unit vectors.
+float robustPhongLobe(vec3 N, vec3 V, vec3 L, float sqrtN) {
+  vec3 R = FP(reflect(-L, N));
+  return robustLobe(R, V, sqrtN);
+}
+
+float robustBlinnLobe(vec3 N, vec3 V, vec3 L, float sqrtN) {
+  vec3 Hv = safeNormalize(FP(L + V), vec3(0.0));   // l = −v: no halfway vector, no highlight
+  return robustLobe(N, Hv, sqrtN);
+}
