@@ -6,10 +6,15 @@
 // (fp16, largest value 65504) the plain dot(v, v) of a vector 300 units long overflows to
 // infinity, inversesqrt gives 0, and the light silently vanishes; a vector 1e-4 long
 // underflows to 0 and normalize() returns NaN.
+// Whether x is a finite number, read from its bits: compilers may fold isinf()/isnan() away.
+bool isFiniteFloat(float x) { return (floatBitsToUint(x) & 0x7f800000u) != 0x7f800000u; }
+bool isFiniteVec(vec3 v) { return isFiniteFloat(v.x) && isFiniteFloat(v.y) && isFiniteFloat(v.z); }
+
 vec3 safeNormalize(vec3 v, vec3 fallback) {
+  if (!isFiniteVec(v)) return fallback;        // max() may drop a NaN component
   vec3 a = abs(v);
   float m = FP(max(a.x, max(a.y, a.z)));
-  if (!(m > 0.0) || isinf(m)) return fallback;   // written so that NaN also takes this branch
+  if (!(m > 0.0) || !isFiniteFloat(m)) return fallback;   // no direction (fp16 under/overflow)
   vec3 w = FP(v / m);
   return FP(w * inversesqrt(FP(dot(w, w))));
 }

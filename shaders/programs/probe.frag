@@ -41,8 +41,8 @@ void main() {
     r.xyz = shadeSurface(N, V);
   } else if (u_op == 8) {     // safeNormalize(v, 0)
     r.xyz = safeNormalize(N, vec3(0.0));
-  } else if (u_op == 9) {     // the plain mediump normalise, FP(v · inversesqrt(FP(v·v)))
-    r.xyz = FP(N * inversesqrt(FP(dot(N, N))));
+  } else if (u_op == 9) {     // the plain mediump normalise: does FP(v·v) overflow? (1 = yes;
+    r.x = isFiniteFloat(FP(dot(N, N))) ? 0.0 : 1.0;   // inversesqrt(∞) then gives 0 or NaN)
   } else if (u_op == 10) {    // interp: the term at the normal mix(n0, n1, t); u_b.w: renormalise
     vec3 Ni = mix(u_a.xyz, u_b.xyz, u_a.w);
     if (u_b.w > 0.5) Ni = safeNormalize(Ni, vec3(0.0));

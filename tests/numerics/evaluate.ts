@@ -30,7 +30,7 @@ export function modelValue(c: Case): number[] {
       return [...r.total];
     }
     case 'normalize': return [...safeNormalize(i.v)];
-    case 'normalizeFp16Plain': return [...normalize(i.v)];
+    case 'normalizeFp16Plain': return [Number.isFinite(dot(i.v, i.v)) ? 0 : 1];
     case 'interp': {
       const raw = mix(i.n0, i.n1, i.t);
       const N = i.renormalise ? safeNormalize(raw) : raw;

@@ -1,0 +1,63 @@
+import type { Page } from 'puppeteer';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { CASES, type Case, type Place } from '../numerics/cases.ts';
+import { formatTable, modelValue, verdict, type Row } from '../numerics/evaluate.ts';
+import { runProbe } from '../numerics/gpu.ts';
+import { connect, url } from './harness.ts';
+
+describe('numerics table: TS model, GLSL highp, GLSL fp16 (SwiftShader, RGBA32F)', () => {
+  let page: Page;
+  const errors: string[] = [];
+  const rows: Row[] = CASES.map((c) => ({ c, values: { ts: modelValue(c) } }));
+  const raw: Array<{ what: string; floats: Float32Array }> = [];
+
+  beforeAll(async () => {
+    const b = await connect();
+    page = await b.newPage();
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(url('#/'), { waitUntil: 'load' });
+    for (const model of ['phong', 'blinn'] as const) {
+      const mine = CASES.filter((c) => (c.model ?? 'phong') === model);
+      for (const precision of ['highp', 'fp16'] as const) {
+        const floats = await runProbe(page, model, precision, mine);
+        raw.push({ what: `${model}/${precision}`, floats });
+        mine.forEach((c, k) => {
+          const row = rows.find((r) => r.c === c)!;
+          row.values[precision] = [...floats.subarray(4 * k, 4 * k + c.expected.length)];
+        });
+      }
+    }
+  });
+  afterAll(async () => {
+    await page?.close();
+  });
+
+  it('prints the table', () => {
+    console.log(`\nnumerics (issue 7): ${CASES.length} cases\n${formatTable(rows)}`);
+    expect(rows.every((r) => r.values.highp && r.values.fp16)).toBe(true);
+  });
+
+  it('has no NaN or Inf anywhere in any float target', () => {
+    for (const { what, floats } of raw) {
+      const bad = [...floats].map((x, k) => [x, k] as const).filter(([x]) => !Number.isFinite(x));
+      expect(bad.map(([x, k]) => `${what} case ${CASES.filter((c) => (c.model ?? 'phong') === what.split('/')[0])[k >> 2]?.id} channel ${k & 3}: ${x}`)).toEqual([]);
+    }
+  });
+
+  for (const c of CASES) {
+    it(`${c.id}: ${c.what}`, () => {
+      for (const p of ['ts', 'highp', 'fp16'] as Place[]) {
+        const got = rows.find((r) => r.c === c)!.values[p]!;
+        const v = verdict(c as Case, p, got);
+        expect(v === 'ok' || v === 'known', `${c.id} [${p}] got ${got.join(', ')}, expected ${c.expected.join(', ')}: ${v}`).toBe(true);
+      }
+    });
+  }
+
+  it('logs no console error', () => {
+    expect(errors).toEqual([]);
+  });
+});
