@@ -1,0 +1,64 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { ParamSpec } from '../../src/params/schema.ts';
+import { formatValue } from '../../src/params/url.ts';
+import { PANEL_INFO } from '../unit/panels.ts';
+import { navigate, notices, openPage, readView, type OpenPage } from './harness.ts';
+
+/** The ends of a parameter's declared range (every option of an enum), as URL values. */
+function ends(p: ParamSpec): string[] {
+  switch (p.type) {
+    case 'number':
+    case 'integer':
+      return [formatValue(p, p.min), formatValue(p, p.max)];
+    case 'vector':
+      return [formatValue(p, Array(p.size).fill(p.min)), formatValue(p, Array(p.size).fill(p.max))];
+    case 'boolean':
+      return ['0', '1'];
+    case 'enum':
+      return [...p.options];
+    case 'colour':
+      return ['0,0,0', '1,1,1'];
+  }
+}
+
+/**
+ * Issue 7, in the lab: every panel parameter accepts its full declared range, ends included,
+ * without a console error, a notice (the value is valid), a NaN readout or a frame with
+ * nothing drawn. Each end is tried alone; then all lower ends and all upper ends together.
+ */
+describe('every parameter at the ends of its range', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/', { width: 480, height: 360 });
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  for (const { meta, schema } of PANEL_INFO) {
+    it(`#/${meta.id}`, async () => {
+      const routes: string[] = [];
+      const own = schema.filter((s) => s.name !== 'embed');
+      for (const s of own) for (const v of ends(s)) routes.push(`#/${meta.id}?${s.name}=${encodeURIComponent(v)}`);
+      for (const k of [0, 1]) routes.push(`#/${meta.id}?${own.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
+      const problems: string[] = [];
+      for (const route of routes) {
+        await navigate(p.page, route);
+        const alerts = await notices(p.page);
+        if (alerts.length) problems.push(`${route}: notice ${JSON.stringify(alerts)}`);
+        const bad = await p.page.$$eval('[data-readout]', (els) => els.map((e) => [e.getAttribute('data-readout'), (e as HTMLElement).dataset.value ?? ''] as const).filter(([, v]) => !Number.isFinite(Number(v))));
+        if (bad.length) problems.push(`${route}: readouts ${JSON.stringify(bad)}`);
+        const views = await p.page.$$eval('canvas[data-view]', (els) => els.map((e) => (e as HTMLElement).dataset.view!));
+        for (const name of views) {
+          const f = await readView(p.page, name);
+          const colours = new Set<number>();
+          for (let i = 0; i < f.data.length && colours.size < 2; i += 4) colours.add((f.data[i]! << 16) | (f.data[i + 1]! << 8) | f.data[i + 2]!);
+          if (colours.size < 2) problems.push(`${route}: view ${name} drew one flat colour (nothing drawn)`);
+        }
+      }
+      expect(problems).toEqual([]);
+      expect(p.errors).toEqual([]);
+      expect(routes.length).toBeGreaterThanOrEqual(2);
+    });
+  }
+});
