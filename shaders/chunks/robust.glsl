@@ -19,8 +19,11 @@ vec3 safeNormalize(vec3 v, vec3 fallback) {
   return FP(w * inversesqrt(FP(dot(w, w))));
 }
 
-// The specular lobe (cos φ)^n for the angle φ between two unit vectors a and b
+// The specular lobe (cos φ)^n for the angle φ between two unit vectors a and b, in a form
+// that also fits mediump: lobe.glsl's robustLobe (USE_ROBUST_LOBE, where present) fixes fp32
+// but multiplies by n itself, which is not an fp16 number beyond 65504.
 // (Phong: a = r, b = v; Blinn-Phong: a = n, b = h), accurate for stiff exponents.
+// Matches angleLobe() in src/model/robust.ts.
 //
 // Plain pow(a·b, n) loses the lobe near its peak: a·b is rounded to a step of 2⁻²⁴ in highp
 // (at n = 10⁶ the lobe becomes a staircase of about a dozen levels) and of 2⁻¹¹ in mediump
@@ -30,7 +33,7 @@ vec3 safeNormalize(vec3 v, vec3 fallback) {
 // sqrtN = √n is computed on the CPU (n itself does not fit in fp16 beyond 65504); scaling the
 // cross product by √n keeps every intermediate near 1 where the lobe is visible.
 // sqrtN < 0 means "not a lobe" (negative n, rejected at input): 0.
-float robustLobe(vec3 a, vec3 b, float sqrtN) {
+float angleLobe(vec3 a, vec3 b, float sqrtN) {
   if (sqrtN < 0.0) return 0.0;
   float c = FP(dot(a, b));
   if (!(c > 0.0)) return 0.0;                 // the viewer is outside the lobe (and NaN)
@@ -44,13 +47,24 @@ float robustLobe(vec3 a, vec3 b, float sqrtN) {
   return FP(exp(-FP(e * g)));
 }
 
-// Phong's (r·v)^n and Blinn-Phong's (n·h)^n through robustLobe. N, V, L unit vectors.
-float robustPhongLobe(vec3 N, vec3 V, vec3 L, float sqrtN) {
+// Phong's (r·v)^n and Blinn-Phong's (n·h)^n through angleLobe. N, V, L unit vectors.
+float anglePhongLobe(vec3 N, vec3 V, vec3 L, float sqrtN) {
   vec3 R = FP(reflect(-L, N));
-  return robustLobe(R, V, sqrtN);
+  return angleLobe(R, V, sqrtN);
 }
 
-float robustBlinnLobe(vec3 N, vec3 V, vec3 L, float sqrtN) {
+float angleBlinnLobe(vec3 N, vec3 V, vec3 L, float sqrtN) {
   vec3 Hv = safeNormalize(FP(L + V), vec3(0.0));   // l = −v: no halfway vector, no highlight
-  return robustLobe(N, Hv, sqrtN);
+  return angleLobe(N, Hv, sqrtN);
+}
+
+// 1 / max(k_c + k_l r + k_q r², 1e-4): attenuationFactor() with the documented cap near r = 0
+// (ATTENUATION_MIN_DENOMINATOR in src/model/robust.ts). Without it a light touching the
+// surface with k_c = 0 divides by a denormal or 0: ∞, and ∞ · 0 = NaN in a zero colour channel.
+// Continuous at r = 0 (d = 0, or a d flushed to 0, gives the cap). Coefficients that are not
+// valid (negative or all 0, rejected at input) give no attenuation. Matches cappedAttenuation().
+float cappedAttenuationFactor(vec3 kclq, float r) {
+  if (!(kclq.x >= 0.0 && kclq.y >= 0.0 && kclq.z >= 0.0) || kclq.x + kclq.y + kclq.z == 0.0) return 1.0;
+  float d = kclq.x + r * (kclq.y + r * kclq.z);
+  return 1.0 / max(d, 1e-4);
 }

@@ -21,7 +21,7 @@ void main() {
 #elif LOBE_VARIANT == 1
     acc += specularTerm(N, V, L);
 #else
-    acc += robustPhongLobe(N, V, L, u_sqrtShininess);
+    acc += anglePhongLobe(N, V, L, u_sqrtShininess);
 #endif
   }
   o_value = vec4(acc / float(LOBE_ITER), 0.0, 0.0, 1.0);

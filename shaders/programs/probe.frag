@@ -25,9 +25,9 @@ void main() {
     r.x = specularTerm(N, V, L);
   } else if (u_op == 2) {     // robust: robust lobe of the program's model, √n in u_d.x
 #if SPECULAR_MODEL == SPECULAR_BLINN
-    r.x = robustBlinnLobe(N, V, L, u_d.x);
+    r.x = angleBlinnLobe(N, V, L, u_d.x);
 #else
-    r.x = robustPhongLobe(N, V, L, u_d.x);
+    r.x = anglePhongLobe(N, V, L, u_d.x);
 #endif
   } else if (u_op == 3) {     // nol: lambertTerm(n·l)
     r.x = lambertTerm(FP(dot(N, L)));
@@ -54,6 +54,8 @@ void main() {
     r.x = dot(n, t);
   } else if (u_op == 12) {    // encodeColour(c)
     r.xyz = encodeColour(N);
+  } else if (u_op == 13) {    // cappedAttenuationFactor((k_c, k_l, k_q), r)
+    r.x = cappedAttenuationFactor(u_b.xyz, u_a.x);
   }
   o_value = r;
 }

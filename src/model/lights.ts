@@ -1,28 +1,16 @@
 import { clamp } from './vec.ts';
 
 /**
- * The smallest denominator the renderer uses, so attenuation is capped at 10⁴. A documented
- * change of the model near r = 0: the slide's 1/(a r² + b r + c) grows without bound as the
- * light touches the surface with c = 0 (and overflows single precision to infinity, which
- * times a zero colour channel is NaN). Any factor above 10⁴ saturates every lit channel
- * anyway, so the cap changes no displayed colour.
- */
-export const ATTENUATION_MIN_DENOMINATOR = 1e-4;
-
-/**
  * Distance attenuation of a point or spot light, slide 77: 1 / (a r² + b r + c),
  * with r the distance from the light to the shaded point in scene units.
  * OpenGL's names: k_q = a, k_l = b, k_c = c. Coefficients are ≥ 0 and not all zero (checked at
- * input); coefficients that are not (all zero, negative, NaN) give no attenuation (factor 1),
- * and the panel says so. The denominator is capped below at ATTENUATION_MIN_DENOMINATOR; an
- * infinite one (r → ∞) gives 0.
+ * input). A denominator that reaches 0 (all zero, or r = 0 with c = 0) has no finite value; the
+ * renderer then uses no attenuation (factor 1), and the panel says so.
  */
 export function attenuation(r: number, a: number, b: number, c: number): number {
-  if (!(a >= 0 && b >= 0 && c >= 0) || a + b + c === 0) return 1;
   const d = a * r * r + b * r + c;
-  if (d === Infinity) return 0;
-  if (!(d >= 0)) return 1; // r was NaN
-  return 1 / Math.max(d, ATTENUATION_MIN_DENOMINATOR);
+  if (!(d > 0) || !Number.isFinite(d)) return d === Infinity ? 0 : 1;
+  return 1 / d;
 }
 
 /**

@@ -1,4 +1,5 @@
 import { cosDeg } from './lambert.ts';
+import { attenuation } from './lights.ts';
 import { cross, dot, type Vec3 } from './vec.ts';
 
 /**
@@ -20,6 +21,30 @@ export function safeNormalize(v: Vec3, fallback: Vec3 = [0, 0, 0]): Vec3 {
 }
 
 /**
+ * The smallest attenuation denominator a renderer should use: attenuation capped at 10⁴.
+ * A documented change of the model near r = 0: the slide's 1/(a r² + b r + c) grows without
+ * bound as the light touches the surface with c = 0, and in single precision a denominator
+ * below ~1e-38 makes it infinite (∞ times a zero colour channel is NaN). A factor above 10⁴
+ * saturates every lit channel anyway, so the cap changes no displayed colour.
+ */
+export const ATTENUATION_MIN_DENOMINATOR = 1e-4;
+
+/**
+ * attenuation() with the renderer's cap: 1 / max(a r² + b r + c, 10⁻⁴). It is continuous at
+ * r = 0: where attenuation() jumps to "no attenuation" (d = 0 with c = 0) the cap gives its
+ * limit, 10⁴, also when fp32 flushes a tiny d to 0. Coefficients that are not valid (negative,
+ * NaN or all 0: rejected at input) give no attenuation, as in attenuation().
+ * Matches cappedAttenuationFactor() in shaders/chunks/robust.glsl.
+ */
+export function cappedAttenuation(r: number, a: number, b: number, c: number): number {
+  if (!(a >= 0 && b >= 0 && c >= 0) || a + b + c === 0) return 1;
+  const d = a * r * r + b * r + c;
+  if (!(d >= 0)) return attenuation(r, a, b, c); // r NaN
+  if (d < ATTENUATION_MIN_DENOMINATOR) return 1 / ATTENUATION_MIN_DENOMINATOR;
+  return attenuation(r, a, b, c);
+}
+
+/**
  * √n for the shader's robust lobe (u_sqrtShininess), computed here because n up to 10⁶ does
  * not fit in fp16. −1 marks "not a lobe" (n < 0 or NaN, rejected at input).
  */
@@ -33,7 +58,7 @@ export function lobeSqrtN(n: number): number {
  * (cos φ)^n = exp(n · log1p(−(1 − cos φ))). Same limits as specularLobe(): 0 where cos φ ≤ 0,
  * 1 at n = 0 inside the lobe, 0 for n < 0.
  */
-export function robustLobe(a: Vec3, b: Vec3, n: number): number {
+export function angleLobe(a: Vec3, b: Vec3, n: number): number {
   if (!(n >= 0)) return 0;
   const c = dot(a, b);
   if (!(c > 0)) return 0;

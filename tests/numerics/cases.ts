@@ -20,6 +20,7 @@ export type Op =
   | { op: 'robust'; N: Vec3; V: Vec3; L: Vec3; n: number }
   | { op: 'nol'; N: Vec3; L: Vec3 }
   | { op: 'atten'; r: number; kc: number; kl: number; kq: number }
+  | { op: 'attenCapped'; r: number; kc: number; kl: number; kq: number }
   | { op: 'spot'; cosAlpha: number; cutoffDeg: number; e: number }
   | { op: 'softEdge'; e0: number; e1: number; x: number }
   | { op: 'shade'; N: Vec3; P: Vec3; light: Vec3; kc: number; kl: number; kq: number; n: number }
@@ -111,8 +112,6 @@ function blinnAt(phiDeg: number): { N: Vec3; V: Vec3; L: Vec3 } {
 
 const GUARD_LOBE = 'needs guard in shaders/chunks/lobe.glsl specularLobe(): `if (!(n >= 0.0)) return 0.0;` before the pow (negative n is rejected at input, the chunk does not know)';
 const GUARD_LIGHT_AT_POINT = 'needs guard in shaders/chunks/lights.glsl shadeSurface(): `vec3 L = r > 0.0 ? toLight / r : N;` lights the point fully from overhead; the model says a light with no direction contributes nothing: skip the light when r == 0 (or change the model, but one rule for both)';
-const GUARD_ATT_CAP = 'needs guard in shaders/chunks/lights.glsl attenuationFactor(): `return 1.0 / max(d, 1e-4);` (ATTENUATION_MIN_DENOMINATOR, the documented cap of src/model/lights.ts)';
-const GUARD_ATT_VALID = 'needs guard in shaders/chunks/lights.glsl attenuationFactor(): negative coefficients give no attenuation (1) as in the model: `if (any(lessThan(kclq, vec3(0.0)))) return 1.0;` (also rejected at input)';
 const FP16_COLLAPSE = 'fp16 cannot resolve this lobe with plain pow: cos φ rounds to 1 (step 2⁻¹¹) within about 1.3°, the lobe collapses to 1; resolvesLobe() says so, the robust lobe is the fix';
 const FP16_STEPS = 'fp16 plain pow at n = 10⁴: cos φ moves in steps of 2⁻¹¹, each a factor e^(−n·2⁻¹¹) ≈ 0.0076 of the lobe: a staircase, wrong by several 8-bit levels; resolvesLobe() says so';
 const FP32_STAIRCASE = 'fp32 plain pow at n = 10⁶: the lobe base moves in steps of 2⁻²⁴, so the lobe is a staircase (about a dozen levels); resolvesLobe() says so, the robust lobe is the fix';
@@ -153,13 +152,17 @@ export const CASES: Case[] = [
   // ---- attenuation ----------------------------------------------------------------------------
   { id: 'att/typical', family: 'attenuation', what: 'r = 3, (k_c, k_l, k_q) = (1, 0.5, 0.25)', risk: 'none', input: { op: 'atten', r: 3, kc: 1, kl: 0.5, kq: 0.25 }, expected: [1 / 4.75], why: '1 / (1 + 1.5 + 2.25)' },
   { id: 'att/all-zero', family: 'attenuation', what: 'r = 2, all coefficients 0', risk: '1/0 = ∞', input: { op: 'atten', r: 2, kc: 0, kl: 0, kq: 0 }, expected: [1], why: 'not a valid attenuation (rejected at input): no attenuation' },
-  { id: 'att/r0-kc0', family: 'attenuation', what: 'r = 0, (0, 1, 0)', risk: '1/0 = ∞ (∞ · a zero colour channel = NaN)', input: { op: 'atten', r: 0, kc: 0, kl: 1, kq: 0 }, expected: [1e4], why: 'the documented cap: 1 / max(d, 1e-4)', known: { highp: GUARD_ATT_CAP, fp16: GUARD_ATT_CAP } },
-  { id: 'att/r-small-kq', family: 'attenuation', what: 'r = 1e-3, (0, 0, 1)', risk: '1/r² = 10⁶, on the way to ∞', input: { op: 'atten', r: f(1e-3), kc: 0, kl: 0, kq: 1 }, expected: [1e4], why: 'the documented cap', known: { highp: GUARD_ATT_CAP, fp16: GUARD_ATT_CAP } },
+  { id: 'att/r0-kc0', family: 'attenuation', what: 'r = 0, (0, 1, 0)', risk: '1/0 = ∞ (∞ · a zero colour channel = NaN)', input: { op: 'atten', r: 0, kc: 0, kl: 1, kq: 0 }, expected: [1], why: 'no finite value: the model\'s documented choice, no attenuation (src/model/lights.ts)' },
+  { id: 'att/r-small-kq', family: 'attenuation', what: 'r = 1e-3, (0, 0, 1)', risk: '1/r² = 10⁶, on the way to ∞', input: { op: 'atten', r: f(1e-3), kc: 0, kl: 0, kq: 1 }, expected: [1 / (f(1e-3) * f(1e-3))], why: 'the formula, uncapped (attenuation())', tol: { highp: { abs: 0, rel: 1e-6, why: 'fp32 r² and 1/d: a few ulps' }, fp16: { abs: 0, rel: 1e-6, why: 'attenuationFactor has no FP(): as highp' } } },
+  { id: 'att/capped-small-kq', family: 'attenuation', what: 'capped, r = 1e-3, (0, 0, 1)', risk: 'as above', input: { op: 'attenCapped', r: f(1e-3), kc: 0, kl: 0, kq: 1 }, expected: [1e4], why: 'the documented cap 1 / max(d, 1e-4) (cappedAttenuation, robust.glsl); lights.glsl attenuationFactor() does not cap' },
+  { id: 'att/capped-tiny-r', family: 'attenuation', what: 'capped, r = 1e-20, (0, 0, 1)', risk: 'd = 1e-40 is a denormal or 0 in fp32: 1/d = ∞, or 1 if flushed', input: { op: 'attenCapped', r: f(1e-20), kc: 0, kl: 0, kq: 1 }, expected: [1e4], why: 'the documented cap' },
+  { id: 'att/capped-typical', family: 'attenuation', what: 'capped, r = 3, (1, 0.5, 0.25)', risk: 'the cap must not touch ordinary values', input: { op: 'attenCapped', r: 3, kc: 1, kl: 0.5, kq: 0.25 }, expected: [1 / 4.75], why: 'the formula' },
+  { id: 'att/capped-r0-kc0', family: 'attenuation', what: 'capped, r = 0, (0, 1, 0)', risk: 'as uncapped', input: { op: 'attenCapped', r: 0, kc: 0, kl: 1, kq: 0 }, expected: [1e4], why: 'the cap is continuous at r = 0: its limit, where attenuation() jumps to 1' },
   { id: 'att/r-small-kc', family: 'attenuation', what: 'r = 1e-6, (1, 1, 0)', risk: 'none: k_c keeps it finite', input: { op: 'atten', r: f(1e-6), kc: 1, kl: 1, kq: 0 }, expected: [1 / (1 + f(1e-6))], why: 'the formula' },
   { id: 'att/r-huge', family: 'attenuation', what: 'r = 1e19, (0, 0, 1)', risk: 'r² near the top of fp32', input: { op: 'atten', r: f(1e19), kc: 0, kl: 0, kq: 1 }, expected: [1 / (f(1e19) * f(1e19))], why: 'the formula, ≈ 1e-38', tol: { highp: { abs: 1e-30, rel: 0, why: 'the value is below fp32\'s normal range: 0 or a subnormal are both right to display' }, fp16: { abs: 1e-30, rel: 0, why: 'as highp' } } },
   { id: 'att/r-overflow', family: 'attenuation', what: 'r = 1e20, (0, 0, 1)', risk: 'r² = 1e40 overflows fp32 to ∞', input: { op: 'atten', r: f(1e20), kc: 0, kl: 0, kq: 1 }, expected: [1 / (f(1e20) * f(1e20))], why: 'the formula, 1e-40: 1/∞ = 0 is right', tol: { highp: { abs: 1e-30, rel: 0, why: 'below fp32\'s range' }, fp16: { abs: 1e-30, rel: 0, why: 'as highp' } } },
-  { id: 'att/negative-kl', family: 'attenuation', what: 'r = 2, (1, −0.25, 0)', risk: 'a negative coefficient brightens with distance, or divides by 0 at r = 4', input: { op: 'atten', r: 2, kc: 1, kl: -0.25, kq: 0 }, expected: [1], why: 'rejected at input; the model then uses no attenuation', known: { highp: GUARD_ATT_VALID, fp16: GUARD_ATT_VALID } },
-  { id: 'att/negative-d', family: 'attenuation', what: 'r = 2, (1, −1, 0): d = −1', risk: 'a negative light', input: { op: 'atten', r: 2, kc: 1, kl: -1, kq: 0 }, expected: [1], why: 'rejected at input; no attenuation' },
+  { id: 'att/negative-kl', family: 'attenuation', what: 'capped, r = 2, (1, −0.25, 0)', risk: 'a negative coefficient brightens with distance (2 here), or divides by 0 at r = 4', input: { op: 'attenCapped', r: 2, kc: 1, kl: -0.25, kq: 0 }, expected: [1], why: 'rejected at input; the guarded form then uses no attenuation (attenuation() and lights.glsl compute the formula, 2)' },
+  { id: 'att/negative-d', family: 'attenuation', what: 'r = 2, (1, −1, 0): d = −1', risk: 'a negative light', input: { op: 'atten', r: 2, kc: 1, kl: -1, kq: 0 }, expected: [1], why: 'rejected at input; no finite positive value: no attenuation' },
 
   // ---- spot lights ----------------------------------------------------------------------------
   { id: 'spot/e0-at-90', family: 'spot', what: 'cos α = 0, cutoff 90°, e = 0', risk: 'pow(0, 0) is undefined', input: { op: 'spot', cosAlpha: 0, cutoffDeg: 90, e: 0 }, expected: [1], why: 'e = 0: uniform inside the cone, its edge included (OpenGL)' },

@@ -4,7 +4,7 @@ import { attenuation, spotFactor } from '../../src/model/lights.ts';
 import { shade } from '../../src/model/lighting.ts';
 import { blinnSpecular, halfVector, phongSpecular, specularLobe } from '../../src/model/phong.ts';
 import { reflectVector } from '../../src/model/reflect.ts';
-import { lobeSqrtN, normalMatrix, robustLobe, safeNormalize, softEdge, spotCosCutoff, type Mat3 } from '../../src/model/robust.ts';
+import { angleLobe, cappedAttenuation, lobeSqrtN, normalMatrix, safeNormalize, softEdge, spotCosCutoff, type Mat3 } from '../../src/model/robust.ts';
 import { encodeColour, toByte } from '../../src/model/encode.ts';
 import { dot, normalize, type Vec3 } from '../../src/model/vec.ts';
 import { DEFAULT_TOL, type Case, type Place } from './cases.ts';
@@ -19,9 +19,10 @@ export function modelValue(c: Case): number[] {
   switch (i.op) {
     case 'lobe': return [specularLobe(i.c, i.n)];
     case 'term': return [blinn ? blinnSpecular(1, 1, i.N, i.L, i.V, i.n) : phongSpecular(1, 1, i.V, reflectVector(i.L, i.N), dot(i.N, i.L), i.n)];
-    case 'robust': return [blinn ? robustLobe(i.N, halfVector(i.L, i.V), i.n) : robustLobe(reflectVector(i.L, i.N), i.V, i.n)];
+    case 'robust': return [blinn ? angleLobe(i.N, halfVector(i.L, i.V), i.n) : angleLobe(reflectVector(i.L, i.N), i.V, i.n)];
     case 'nol': return [lambertDiffuse(1, 1, cosIncidence(i.N, i.L))];
     case 'atten': return [attenuation(i.r, i.kq, i.kl, i.kc)];
+    case 'attenCapped': return [cappedAttenuation(i.r, i.kq, i.kl, i.kc)];
     case 'spot': return [spotFactor(i.cosAlpha, i.cutoffDeg, i.e)];
     case 'softEdge': return [softEdge(i.e0, i.e1, i.x)];
     case 'shade': {
@@ -65,7 +66,7 @@ function probeMatrix(c: Case): Mat3 {
 }
 
 /** Op numbers of shaders/programs/probe.frag. */
-export const OPS = { lobe: 0, term: 1, robust: 2, nol: 3, atten: 4, spot: 5, softEdge: 6, shade: 7, normalize: 8, normalizeFp16Plain: 9, interp: 10, normalMatrix: 11, encode: 12 } as const;
+export const OPS = { lobe: 0, term: 1, robust: 2, nol: 3, atten: 4, spot: 5, softEdge: 6, shade: 7, normalize: 8, normalizeFp16Plain: 9, interp: 10, normalMatrix: 11, encode: 12, attenCapped: 13 } as const;
 
 export type Uniforms = Array<[string, number[]]>;
 
@@ -79,7 +80,7 @@ export function probeUniforms(c: Case): Uniforms {
     case 'term': case 'robust':
       v4('u_a', i.N); v4('u_b', i.V); v4('u_c', i.L); u.push(['u_shininess', [i.n]]); v4('u_d', [lobeSqrtN(i.n)]); break;
     case 'nol': v4('u_a', i.N); v4('u_c', i.L); break;
-    case 'atten': v4('u_a', [i.r]); v4('u_b', [i.kc, i.kl, i.kq]); break;
+    case 'atten': case 'attenCapped': v4('u_a', [i.r]); v4('u_b', [i.kc, i.kl, i.kq]); break;
     case 'spot': v4('u_a', [i.cosAlpha, spotCosCutoff(i.cutoffDeg), i.e]); break;
     case 'softEdge': v4('u_a', [i.e0, i.e1, i.x]); break;
     case 'shade':

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { CASES } from '../numerics/cases.ts';
 import { formatTable, modelValue, verdict } from '../numerics/evaluate.ts';
-import { attenuation, ATTENUATION_MIN_DENOMINATOR } from '../../src/model/lights.ts';
+import { attenuation } from '../../src/model/lights.ts';
 import { specularLobe } from '../../src/model/phong.ts';
-import { robustLobe, safeNormalize, softEdge, normalMatrix } from '../../src/model/robust.ts';
+import { angleLobe, ATTENUATION_MIN_DENOMINATOR, cappedAttenuation, safeNormalize, softEdge, normalMatrix } from '../../src/model/robust.ts';
 import { encodeColour } from '../../src/model/encode.ts';
 
 describe('numerics table: the double-precision model', () => {
@@ -33,29 +33,34 @@ describe('numerics table: the double-precision model', () => {
 });
 
 describe('guards do not change well-defined answers', () => {
-  it('attenuation equals 1/(a r² + b r + c) wherever the denominator is ≥ the cap', () => {
-    for (const [r, a, b, c] of [[3, 0.25, 0.5, 1], [0.5, 1, 0, 0], [100, 0, 0, 1], [0.01, 0, 1, 0]] as const) {
-      expect(attenuation(r, a, b, c)).toBe(1 / (a * r * r + b * r + c));
+  it('the capped attenuation equals attenuation() wherever the denominator is ≥ the cap', () => {
+    for (const [r, a, b, c] of [[3, 0.25, 0.5, 1], [0.5, 1, 0, 0], [100, 0, 0, 1], [0.01, 0, 1, 0], [2, 0, 0, 0], [1e300, 1, 0, 0]] as const) {
+      expect(cappedAttenuation(r, a, b, c)).toBe(attenuation(r, a, b, c));
     }
-    expect(attenuation(0, 0, 1, 0)).toBe(1 / ATTENUATION_MIN_DENOMINATOR);
+    expect(cappedAttenuation(1e-3, 1, 0, 0)).toBe(1 / ATTENUATION_MIN_DENOMINATOR);
+    expect(attenuation(1e-3, 1, 0, 0)).toBeCloseTo(1e6, 6);
+    expect(cappedAttenuation(2, 0, -0.25, 1)).toBe(1);
+    // continuous at r = 0 where attenuation() jumps to 1
+    expect(cappedAttenuation(0, 0, 1, 0)).toBe(1e4);
+    expect(attenuation(0, 0, 1, 0)).toBe(1);
   });
 
   it('the robust lobe equals the plain lobe away from stiff inputs', () => {
     for (const phi of [0, 5, 20, 45, 80]) {
       for (const n of [0.5, 1, 10, 100]) {
         const p = (phi * Math.PI) / 180;
-        const got = robustLobe([0, 0, 1], [Math.sin(p), 0, Math.cos(p)], n);
+        const got = angleLobe([0, 0, 1], [Math.sin(p), 0, Math.cos(p)], n);
         expect(Math.abs(got - specularLobe(Math.cos(p), n))).toBeLessThan(1e-12);
       }
     }
-    expect(robustLobe([0, 0, 1], [1, 0, 0], 10)).toBe(0);
-    expect(robustLobe([0, 0, 1], [0.6, 0, -0.8], 0)).toBe(0);
+    expect(angleLobe([0, 0, 1], [1, 0, 0], 10)).toBe(0);
+    expect(angleLobe([0, 0, 1], [0.6, 0, -0.8], 0)).toBe(0);
   });
 
   it('the robust lobe keeps precision where the plain one cannot (φ = 0.001°, n = 10⁶)', () => {
     const p = (0.001 * Math.PI) / 180;
     const exact = Math.exp(1e6 * Math.log1p(-2 * Math.sin(p / 2) ** 2));
-    expect(Math.abs(robustLobe([0, 0, 1], [Math.sin(p), 0, Math.cos(p)], 1e6) / exact - 1)).toBeLessThan(1e-9);
+    expect(Math.abs(angleLobe([0, 0, 1], [Math.sin(p), 0, Math.cos(p)], 1e6) / exact - 1)).toBeLessThan(1e-9);
   });
 
   it('safeNormalize equals plain normalisation for ordinary vectors and returns the fallback otherwise', () => {
