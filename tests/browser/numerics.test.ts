@@ -1,15 +1,19 @@
 import type { Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { CASES, type Case, type Place } from '../numerics/cases.ts';
+import { CASES as TABLE, CHUNK_ROBUST_CASES, type Case, type Place } from '../numerics/cases.ts';
 import { formatTable, modelValue, verdict, type Row } from '../numerics/evaluate.ts';
-import { runProbe } from '../numerics/gpu.ts';
+import { chunkHas, runProbe } from '../numerics/gpu.ts';
+
+// the shared chunks' robust lobe joins the table where the chunks have it
+const CASES: Case[] = [...TABLE, ...(chunkHas('chunks/lobe.glsl', 'USE_ROBUST_LOBE') ? CHUNK_ROBUST_CASES : [])];
+const groupOf = (c: Case): string => `${c.model ?? 'phong'}|${JSON.stringify(c.defines ?? {})}`;
 import { connect, url } from './harness.ts';
 
 describe('numerics table: TS model, GLSL highp, GLSL fp16 (SwiftShader, RGBA32F)', () => {
   let page: Page;
   const errors: string[] = [];
   const rows: Row[] = CASES.map((c) => ({ c, values: { ts: modelValue(c) } }));
-  const raw: Array<{ what: string; floats: Float32Array }> = [];
+  const raw: Array<{ what: string; floats: Float32Array; cases: Case[] }> = [];
 
   beforeAll(async () => {
     const b = await connect();
@@ -19,11 +23,12 @@ describe('numerics table: TS model, GLSL highp, GLSL fp16 (SwiftShader, RGBA32F)
     });
     page.on('pageerror', (e) => errors.push(String(e)));
     await page.goto(url('#/'), { waitUntil: 'load' });
-    for (const model of ['phong', 'blinn'] as const) {
-      const mine = CASES.filter((c) => (c.model ?? 'phong') === model);
+    for (const group of new Set(CASES.map(groupOf))) {
+      const mine = CASES.filter((c) => groupOf(c) === group);
+      const model = mine[0]!.model ?? 'phong';
       for (const precision of ['highp', 'fp16'] as const) {
-        const floats = await runProbe(page, model, precision, mine);
-        raw.push({ what: `${model}/${precision}`, floats });
+        const floats = await runProbe(page, model, precision, mine, mine[0]!.defines);
+        raw.push({ what: `${group}/${precision}`, floats, cases: mine });
         mine.forEach((c, k) => {
           const row = rows.find((r) => r.c === c)!;
           row.values[precision] = [...floats.subarray(4 * k, 4 * k + c.expected.length)];
@@ -41,9 +46,9 @@ describe('numerics table: TS model, GLSL highp, GLSL fp16 (SwiftShader, RGBA32F)
   });
 
   it('has no NaN or Inf anywhere in any float target', () => {
-    for (const { what, floats } of raw) {
+    for (const { what, floats, cases } of raw) {
       const bad = [...floats].map((x, k) => [x, k] as const).filter(([x]) => !Number.isFinite(x));
-      expect(bad.map(([x, k]) => `${what} case ${CASES.filter((c) => (c.model ?? 'phong') === what.split('/')[0])[k >> 2]?.id} channel ${k & 3}: ${x}`)).toEqual([]);
+      expect(bad.map(([x, k]) => `${what} case ${cases[k >> 2]?.id} channel ${k & 3}: ${x}`)).toEqual([]);
     }
   });
 

@@ -12,13 +12,23 @@ import type { Case } from './cases.ts';
 import { probeUniforms } from './evaluate.ts';
 
 const SHADERS = resolve(import.meta.dirname, '../../shaders');
-const lookup = (name: string): string | undefined => {
-  try {
-    return readFileSync(resolve(SHADERS, name), 'utf8');
-  } catch {
-    return undefined;
+/** NUMERICS_SHADERS=<dir>: read chunks from there first (to preview a merge with another branch). */
+const DIRS = [process.env.NUMERICS_SHADERS, SHADERS].filter((d): d is string => !!d);
+export const lookup = (name: string): string | undefined => {
+  for (const dir of DIRS) {
+    try {
+      return readFileSync(resolve(dir, name), 'utf8');
+    } catch {
+      // next
+    }
   }
+  return undefined;
 };
+
+/** Whether the chunks in use have a feature (e.g. USE_ROBUST_LOBE in chunks/lobe.glsl). */
+export function chunkHas(chunk: string, text: string): boolean {
+  return lookup(chunk)?.includes(text) ?? false;
+}
 
 export type ProbeModel = 'phong' | 'blinn';
 export type ProbePrecision = 'highp' | 'fp16';
@@ -144,8 +154,8 @@ function runInPage(job: PageJob): PageResult {
 }
 
 /** Every float of the target (4 per case), in case order. */
-export async function runProbe(page: Page, model: ProbeModel, precision: ProbePrecision, cases: readonly Case[]): Promise<Float32Array> {
-  const { vs, fs } = probeSources(probeDefines(model, precision));
+export async function runProbe(page: Page, model: ProbeModel, precision: ProbePrecision, cases: readonly Case[], extra: Defines = {}): Promise<Float32Array> {
+  const { vs, fs } = probeSources(probeDefines(model, precision, extra));
   const names: string[][] = [], sizes: number[][] = [], values: number[] = [];
   for (const c of cases) {
     const u = probeUniforms(c);
