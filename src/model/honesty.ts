@@ -108,3 +108,12 @@ export function honestyNotes(o: HonestyInput, param = 'n'): HonestyNote[] {
   }
   return out;
 }
+
+/**
+ * A note for a value the frame cannot show: light that encodes to 8-bit level 0. `value` is
+ * the brightest channel of the lit colour; `what` says where (e.g. "the centre").
+ */
+export function belowOneLevelNote(param: string, value: number, what: string, gamma = false): HonestyNote | null {
+  if (!belowOneLevel(value, gamma)) return null;
+  return { param, kind: 'below-8bit', message: `${what} receives ${value.toPrecision(2)}: below one 8-bit level (1/255), so the screen shows black where there is light.` };
+}

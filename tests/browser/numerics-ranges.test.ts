@@ -2,7 +2,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { ParamSpec } from '../../src/params/schema.ts';
 import { formatValue } from '../../src/params/url.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { navigate, notices, openPage, readView, type OpenPage } from './harness.ts';
+import { toByte } from '../../src/model/encode.ts';
+import { navigate, notices, openPage, readout, readView, type OpenPage } from './harness.ts';
 
 /** The ends of a parameter's declared range (every option of an enum), as URL values. */
 function ends(p: ParamSpec): string[] {
@@ -61,4 +62,27 @@ describe('every parameter at the ends of its range', () => {
       expect(routes.length).toBeGreaterThanOrEqual(2);
     });
   }
+});
+
+describe('honesty notes next to the control', () => {
+  it('#/lambert says when the centre is lit below one 8-bit level, and only then', async () => {
+    const p = await openPage('#/lambert?theta=89.95&kd=1&intensity=1', { width: 800, height: 600 });
+    try {
+      const note = (): Promise<string[]> => p.page.$$eval('.control[data-param="theta"] [data-honesty="below-8bit"]', (els) => els.map((e) => e.textContent ?? ''));
+      const first = await note();
+      expect(first.length).toBe(1);
+      expect(first[0]).toMatch(/below one 8-bit level/);
+      // cos 89.95° = 8.7e-4: the readout is positive, its 8-bit level is 0
+      const d = await readout(p.page, 'diffuse');
+      expect(d).toBeGreaterThan(0);
+      expect(toByte(d)).toBe(0);
+      await navigate(p.page, '#/lambert?theta=89.7&kd=1&intensity=1'); // cos = 5.2e-3: level 1
+      expect(await note()).toEqual([]);
+      await navigate(p.page, '#/lambert?theta=89.95&kd=1&intensity=1&gamma=1'); // gamma lifts it
+      expect(await note()).toEqual([]);
+      expect(p.errors).toEqual([]);
+    } finally {
+      await p.close();
+    }
+  });
 });

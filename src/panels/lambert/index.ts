@@ -1,9 +1,11 @@
 import { loadChunks } from '../../gl/sources.ts';
+import { belowOneLevelNote } from '../../model/honesty.ts';
 import { lambertRatio } from '../../model/lambert.ts';
 import { Plot } from '../../plot/plot.ts';
 import { sampleUniform } from '../../plot/sample.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
+import { showHonestyNotes } from '../../ui/honesty.ts';
 import { formatNumber, formatPercent } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { BeamDiagram } from './beam.ts';
@@ -49,6 +51,9 @@ function mount(host: PanelHost): PanelInstance {
       const r = readouts(s);
       ratio.set(r.ratio);
       diffuse.set(r.diffuse);
+      // grazing light the 8-bit frame cannot show: say so next to θ (issue 7)
+      const lit = r.diffuse * Math.max(s.light[0] * s.surface[0], s.light[1] * s.surface[1], s.light[2] * s.surface[2]);
+      showHonestyNotes(host.root, ['theta'], [belowOneLevelNote('theta', lit, 'The centre', values.gamma === true)]);
       const curve = sampleUniform((t) => lambertRatio(t, s.clamp), -180, 180, 720);
       plot.line('curve', curve, { stroke: '#0b5cad', 'stroke-width': 2.5 });
       if (!s.clamp) {
