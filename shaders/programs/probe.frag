@@ -34,7 +34,11 @@ void main() {
   } else if (u_op == 4) {     // atten: attenuationFactor((k_c, k_l, k_q), r)
     r.x = attenuationFactor(u_b.xyz, u_a.x);
   } else if (u_op == 5) {     // spot: spotFactorGuarded(cos α, cos cutoff, e)
+#if defined(PROBE_CHUNK_SPOT)
+    r.x = spotFactor(u_a.x, u_a.y, u_a.z);         // lights.glsl's own, where it has one
+#else
     r.x = spotFactorGuarded(u_a.x, u_a.y, u_a.z);
+#endif
   } else if (u_op == 6) {     // softEdge(e0, e1, x)
     r.x = softEdge(u_a.x, u_a.y, u_a.z);
   } else if (u_op == 7) {     // shade: shadeSurface(N, posView), one point light

@@ -79,11 +79,11 @@ export function softEdge(e0: number, e1: number, x: number): number {
 }
 
 /**
- * cos of a spot cutoff for the shader (u_spotCosCutoff), in double with cos 90° = 0 exactly
+ * cos of a spot cutoff for the shader (the spot's cosCutoff uniform; same as spotCosCutoff() on the lights branch), in double with cos 90° = 0 exactly
  * (single-precision cos(radians(90.0)) is −4.4e-8, which lets light through behind the
  * spot's plane). 180° (no cone) gives −2, which the shader reads as "no cone".
  */
-export function spotCosCutoff(cutoffDeg: number): number {
+export function cosCutoffForShader(cutoffDeg: number): number {
   if (cutoffDeg >= 180) return -2;
   return cutoffDeg >= 90 ? 0 : cosDeg(cutoffDeg);
 }

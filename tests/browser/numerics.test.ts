@@ -1,11 +1,15 @@
 import type { Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { CASES as TABLE, CHUNK_ROBUST_CASES, type Case, type Place } from '../numerics/cases.ts';
+import { CASES as TABLE, CHUNK_ROBUST_CASES, CHUNK_SPOT_CASES, type Case, type Place } from '../numerics/cases.ts';
 import { formatTable, modelValue, verdict, type Row } from '../numerics/evaluate.ts';
 import { chunkHas, runProbe } from '../numerics/gpu.ts';
 
-// the shared chunks' robust lobe joins the table where the chunks have it
-const CASES: Case[] = [...TABLE, ...(chunkHas('chunks/lobe.glsl', 'USE_ROBUST_LOBE') ? CHUNK_ROBUST_CASES : [])];
+// the shared chunks' robust lobe and spot factor join the table where the chunks have them
+const CASES: Case[] = [
+  ...TABLE,
+  ...(chunkHas('chunks/lobe.glsl', 'USE_ROBUST_LOBE') ? CHUNK_ROBUST_CASES : []),
+  ...(chunkHas('chunks/lights.glsl', 'float spotFactor(float cosAlpha, float cosCutoff, float e)') ? CHUNK_SPOT_CASES : []),
+];
 const groupOf = (c: Case): string => `${c.model ?? 'phong'}|${JSON.stringify(c.defines ?? {})}`;
 import { connect, url } from './harness.ts';
 

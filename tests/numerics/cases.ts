@@ -207,3 +207,16 @@ export const CHUNK_ROBUST_CASES: Case[] = [
   ...[0, 0.03, 0.05].map((phi): Case => ({ id: `exp/chunk-robust-phong-n1e6-${phi}deg`, family: 'exponent', defines: { USE_ROBUST_LOBE: 1 }, what: `USE_ROBUST_LOBE Phong term, n = 10⁶, φ = ${phi}°`, risk: 'the chunks\' fix for the fp32 staircase', input: { op: 'term', ...phongAt(phi), n: 1e6 }, expected: [phongOracle(phongAt(phi).N, phongAt(phi).V, phongAt(phi).L, 1e6)], why: '(cos φ)^n from the angle', tol: { ts: STIFF_TS, highp: VIEW_TOL, fp16: VIEW_TOL }, known: phi > 0 ? { fp16: FP16_DIRECTION } : {} })),
   { id: 'exp/chunk-robust-blinn-n1e5-0.1deg', family: 'exponent', model: 'blinn', defines: { USE_ROBUST_LOBE: 1 }, what: 'USE_ROBUST_LOBE Blinn term, n = 10⁵, φ = 0.1°', risk: 'as Phong', input: { op: 'term', ...blinnAt(0.1), n: 1e5 }, expected: [blinnOracle(blinnAt(0.1).N, blinnAt(0.1).V, blinnAt(0.1).L, 1e5)], why: '(cos φ)^n from the angle', tol: { ts: STIFF_TS, highp: VIEW_TOL, fp16: { abs: 2 / 255, rel: 0, why: 'fp16 directions (≈2⁻¹² rad) at n = 10⁵: resolvesLobe says mediump cannot show this lobe exactly; within 2 levels here' } } },
 ];
+
+/**
+ * The spot cases again through lights.glsl's own spotFactor(cos α, cos cutoff, e) (written on
+ * the lights panel's branch), where the chunks in use have it.
+ */
+const GUARD_SPOT_NO_CONE = 'needs guard in shaders/chunks/lights.glsl spotFactor() (lights branch): `if (cosCutoff <= -1.0) return 1.0;` first: with no cone (cutoff 180°, cos −2) OpenGL ignores the exponent, as spotFactor() in src/model/lights.ts does; the chunk instead returns 0 behind the axis (cos α ≤ 0 with e > 0)';
+export const CHUNK_SPOT_CASES: Case[] = CASES.filter((c) => c.input.op === 'spot').map((c) => ({
+  ...c,
+  id: c.id.replace('spot/', 'spot/lights.glsl-'),
+  what: `lights.glsl spotFactor: ${c.what}`,
+  defines: { NUM_SPOT_LIGHTS: 1, PROBE_CHUNK_SPOT: 1 },
+  ...(c.id === 'spot/cut180' ? { known: { highp: GUARD_SPOT_NO_CONE, fp16: GUARD_SPOT_NO_CONE } } : {}),
+}));

@@ -4,7 +4,7 @@ import { attenuation, spotFactor } from '../../src/model/lights.ts';
 import { shade } from '../../src/model/lighting.ts';
 import { blinnSpecular, halfVector, phongSpecular, specularLobe } from '../../src/model/phong.ts';
 import { reflectVector } from '../../src/model/reflect.ts';
-import { angleLobe, cappedAttenuation, lobeSqrtN, normalMatrix, safeNormalize, softEdge, spotCosCutoff, type Mat3 } from '../../src/model/robust.ts';
+import { angleLobe, cappedAttenuation, lobeSqrtN, normalMatrix, safeNormalize, softEdge, cosCutoffForShader, type Mat3 } from '../../src/model/robust.ts';
 import { encodeColour, toByte } from '../../src/model/encode.ts';
 import { dot, normalize, type Vec3 } from '../../src/model/vec.ts';
 import { DEFAULT_TOL, type Case, type Place } from './cases.ts';
@@ -81,7 +81,7 @@ export function probeUniforms(c: Case): Uniforms {
       v4('u_a', i.N); v4('u_b', i.V); v4('u_c', i.L); u.push(['u_shininess', [i.n]]); v4('u_d', [lobeSqrtN(i.n)]); break;
     case 'nol': v4('u_a', i.N); v4('u_c', i.L); break;
     case 'atten': case 'attenCapped': v4('u_a', [i.r]); v4('u_b', [i.kc, i.kl, i.kq]); break;
-    case 'spot': v4('u_a', [i.cosAlpha, spotCosCutoff(i.cutoffDeg), i.e]); break;
+    case 'spot': v4('u_a', [i.cosAlpha, cosCutoffForShader(i.cutoffDeg), i.e]); break;
     case 'softEdge': v4('u_a', [i.e0, i.e1, i.x]); break;
     case 'shade':
       v4('u_a', i.N); v4('u_b', i.P);
