@@ -24,8 +24,10 @@ function ends(p: ParamSpec): string[] {
 
 /**
  * Issue 7, in the lab: every panel parameter accepts its full declared range, ends included,
- * without a console error, a notice (the value is valid), a NaN readout or a frame with
- * nothing drawn. Each end is tried alone; then all lower ends and all upper ends together.
+ * without a console error, a notice (the value is valid), a NaN readout or a black frame.
+ * Each end is tried alone (others at their defaults), where an entirely black view means NaN
+ * or nothing drawn; then all lower ends and all upper ends together, where black can be right
+ * (k_a = k_d = k_s = 0), so only errors, notices and readouts are checked.
  */
 describe('every parameter at the ends of its range', () => {
   let p: OpenPage;
@@ -41,20 +43,22 @@ describe('every parameter at the ends of its range', () => {
       const routes: string[] = [];
       const own = schema.filter((s) => s.name !== 'embed');
       for (const s of own) for (const v of ends(s)) routes.push(`#/${meta.id}?${s.name}=${encodeURIComponent(v)}`);
+      const single = routes.length;
       for (const k of [0, 1]) routes.push(`#/${meta.id}?${own.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
       const problems: string[] = [];
-      for (const route of routes) {
+      for (const [index, route] of routes.entries()) {
         await navigate(p.page, route);
         const alerts = await notices(p.page);
         if (alerts.length) problems.push(`${route}: notice ${JSON.stringify(alerts)}`);
         const bad = await p.page.$$eval('[data-readout]', (els) => els.map((e) => [e.getAttribute('data-readout'), (e as HTMLElement).dataset.value ?? ''] as const).filter(([, v]) => !Number.isFinite(Number(v))));
         if (bad.length) problems.push(`${route}: readouts ${JSON.stringify(bad)}`);
+        if (index >= single) continue;
         const views = await p.page.$$eval('canvas[data-view]', (els) => els.map((e) => (e as HTMLElement).dataset.view!));
         for (const name of views) {
           const f = await readView(p.page, name);
-          const colours = new Set<number>();
-          for (let i = 0; i < f.data.length && colours.size < 2; i += 4) colours.add((f.data[i]! << 16) | (f.data[i + 1]! << 8) | f.data[i + 2]!);
-          if (colours.size < 2) problems.push(`${route}: view ${name} drew one flat colour (nothing drawn)`);
+          let lit = false;
+          for (let i = 0; i < f.data.length && !lit; i += 4) lit = f.data[i]! + f.data[i + 1]! + f.data[i + 2]! > 0;
+          if (!lit) problems.push(`${route}: view ${name} is entirely black`);
         }
       }
       expect(problems).toEqual([]);
