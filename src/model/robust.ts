@@ -79,9 +79,10 @@ export function softEdge(e0: number, e1: number, x: number): number {
 }
 
 /**
- * cos of a spot cutoff for the shader (the spot's cosCutoff uniform; same as spotCosCutoff() on the lights branch), in double with cos 90° = 0 exactly
+ * cos of a spot cutoff for the shader's cosCutoff uniform, in double with cos 90° = 0 exactly
  * (single-precision cos(radians(90.0)) is −4.4e-8, which lets light through behind the
- * spot's plane). 180° (no cone) gives −2, which the shader reads as "no cone".
+ * spot's plane). 180° (no cone) gives −2, which the shader reads as "no cone". The same rule
+ * as spotCosCutoff() on the lights branch.
  */
 export function cosCutoffForShader(cutoffDeg: number): number {
   if (cutoffDeg >= 180) return -2;

@@ -22,7 +22,7 @@ describe('robust lobe vs plain pow', () => {
     const size = Number(process.env.COST_SIZE ?? 96), runs = Number(process.env.COST_RUNS ?? 7);
     for (const precision of ['highp', 'fp16'] as const) {
       const r = await measureLobeCost(page, { size, runs, iterations: 16, n: 10, precision });
-      console.log(`lobe cost (${precision}, SwiftShader, ${r.size}² px × ${r.iterations} lobes, median of ${r.runs}): baseline ${r.baseline.toFixed(2)} ms, plain pow ${r.plain.toFixed(2)} ms, robust ${r.robust.toFixed(2)} ms; robust/plain frame ${r.ratio.toFixed(2)}, lobe alone ${r.lobeRatio.toFixed(2)}`);
+      console.log(`lobe cost (${precision}, SwiftShader, ${r.size}² px × ${r.iterations} lobes, median of ${r.runs}): baseline ${r.baseline.toFixed(2)} ms, plain pow ${r.plain.toFixed(2)} ms, robust ${r.robust.toFixed(2)} ms; angleLobe/plain frame ${r.ratio.toFixed(2)}, lobe alone ${r.lobeRatio.toFixed(2)}${r.chunkRobust ? `; lobe.glsl USE_ROBUST_LOBE ${r.chunkRobust.ms.toFixed(2)} ms, frame ${r.chunkRobust.ratio.toFixed(2)}, lobe alone ${r.chunkRobust.lobeRatio.toFixed(2)}` : ''}`);
       expect(r.plainValues.length).toBe(size * size);
       let maxDiff = 0;
       r.plainValues.forEach((x, k) => (maxDiff = Math.max(maxDiff, Math.abs(x - r.robustValues[k]!))));

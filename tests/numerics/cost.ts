@@ -5,7 +5,7 @@
  * the median of the runs is reported. Nothing is asserted about time.
  */
 import type { Page } from 'puppeteer';
-import { probeDefines, probeSources } from './gpu.ts';
+import { chunkHas, probeDefines, probeSources } from './gpu.ts';
 
 export interface CostResult {
   /** median milliseconds per frame: baseline loop, plain pow, robust */
@@ -16,6 +16,8 @@ export interface CostResult {
   ratio: number;
   /** (robust − baseline) / (plain − baseline): the lobes alone */
   lobeRatio: number;
+  /** the shared chunks' USE_ROBUST_LOBE specularTerm, where lobe.glsl has it: ms and ratios */
+  chunkRobust?: { ms: number; ratio: number; lobeRatio: number };
   /** the frames of plain and robust at the same n, for a correctness check (first channel) */
   plainValues: number[];
   robustValues: number[];
@@ -94,8 +96,11 @@ const median = (xs: number[]): number => {
 export async function measureLobeCost(page: Page, o: { size?: number; iterations?: number; runs?: number; n?: number; precision?: 'highp' | 'fp16' } = {}): Promise<CostResult> {
   const size = o.size ?? 128, iterations = o.iterations ?? 16, runs = o.runs ?? 9, n = o.n ?? 10;
   const sources = [0, 1, 2].map((variant) => probeSources(probeDefines('phong', o.precision ?? 'highp', { LOBE_ITER: iterations, LOBE_VARIANT: variant }), 'programs/lobe-cost.frag'));
+  const withChunk = chunkHas('chunks/lobe.glsl', 'USE_ROBUST_LOBE');
+  if (withChunk) sources.push(probeSources(probeDefines('phong', o.precision ?? 'highp', { LOBE_ITER: iterations, LOBE_VARIANT: 1, USE_ROBUST_LOBE: 1 }), 'programs/lobe-cost.frag'));
   const r = (await page.evaluate(inPage, { sources, size, runs, n })) as Awaited<ReturnType<typeof inPage>>;
   if ('error' in r) throw new Error(r.error);
-  const [b, p, q] = r.ms.map(median) as [number, number, number];
-  return { baseline: b, plain: p, robust: q, ratio: q / p, lobeRatio: (q - b) / (p - b), plainValues: r.values[1]!, robustValues: r.values[2]!, size, iterations, runs };
+  const [b, p, q, c] = r.ms.map(median) as [number, number, number, number | undefined];
+  const chunkRobust = c === undefined ? undefined : { ms: c, ratio: c / p, lobeRatio: (c - b) / (p - b) };
+  return { baseline: b, plain: p, robust: q, ratio: q / p, lobeRatio: (q - b) / (p - b), ...(chunkRobust ? { chunkRobust } : {}), plainValues: r.values[1]!, robustValues: r.values[2]!, size, iterations, runs };
 }
