@@ -1,0 +1,92 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { ParamSpec } from '../../src/params/schema.ts';
+import { formatValue } from '../../src/params/url.ts';
+import { PANEL_INFO } from '../unit/panels.ts';
+import { toByte } from '../../src/model/encode.ts';
+import { navigate, notices, openPage, readout, readView, type OpenPage } from './harness.ts';
+
+/** The ends of a parameter's declared range (every option of an enum), as URL values. */
+function ends(p: ParamSpec): string[] {
+  switch (p.type) {
+    case 'number':
+    case 'integer':
+      return [formatValue(p, p.min), formatValue(p, p.max)];
+    case 'vector':
+      return [formatValue(p, Array(p.size).fill(p.min)), formatValue(p, Array(p.size).fill(p.max))];
+    case 'boolean':
+      return ['0', '1'];
+    case 'enum':
+      return [...p.options];
+    case 'colour':
+      return ['0,0,0', '1,1,1'];
+  }
+}
+
+/**
+ * Issue 7, in the lab: every panel parameter accepts its full declared range, ends included,
+ * without a console error, a notice (the value is valid), a NaN readout or a black frame.
+ * Each end is tried alone (others at their defaults), where an entirely black view means NaN
+ * or nothing drawn; then all lower ends and all upper ends together, where black can be right
+ * (k_a = k_d = k_s = 0), so only errors, notices and readouts are checked.
+ */
+describe('every parameter at the ends of its range', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/', { width: 480, height: 360 });
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  for (const { meta, schema } of PANEL_INFO) {
+    it(`#/${meta.id}`, async () => {
+      const routes: string[] = [];
+      const own = schema.filter((s) => s.name !== 'embed');
+      for (const s of own) for (const v of ends(s)) routes.push(`#/${meta.id}?${s.name}=${encodeURIComponent(v)}`);
+      const single = routes.length;
+      for (const k of [0, 1]) routes.push(`#/${meta.id}?${own.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
+      const problems: string[] = [];
+      for (const [index, route] of routes.entries()) {
+        await navigate(p.page, route);
+        const alerts = await notices(p.page);
+        if (alerts.length) problems.push(`${route}: notice ${JSON.stringify(alerts)}`);
+        const bad = await p.page.$$eval('[data-readout]', (els) => els.map((e) => [e.getAttribute('data-readout'), (e as HTMLElement).dataset.value ?? ''] as const).filter(([, v]) => !Number.isFinite(Number(v))));
+        if (bad.length) problems.push(`${route}: readouts ${JSON.stringify(bad)}`);
+        if (index >= single) continue;
+        const views = await p.page.$$eval('canvas[data-view]', (els) => els.map((e) => (e as HTMLElement).dataset.view!));
+        for (const name of views) {
+          const f = await readView(p.page, name);
+          let lit = false;
+          for (let i = 0; i < f.data.length && !lit; i += 4) lit = f.data[i]! + f.data[i + 1]! + f.data[i + 2]! > 0;
+          if (!lit) problems.push(`${route}: view ${name} is entirely black`);
+        }
+      }
+      expect(problems).toEqual([]);
+      expect(p.errors).toEqual([]);
+      expect(routes.length).toBeGreaterThanOrEqual(2);
+    });
+  }
+});
+
+describe('honesty notes next to the control', () => {
+  it('#/lambert says when the centre is lit below one 8-bit level, and only then', async () => {
+    const p = await openPage('#/lambert?theta=89.95&kd=1&intensity=1', { width: 800, height: 600 });
+    try {
+      const note = (): Promise<string[]> => p.page.$$eval('.control[data-param="theta"] [data-honesty="below-8bit"]', (els) => els.map((e) => e.textContent ?? ''));
+      const first = await note();
+      expect(first.length).toBe(1);
+      expect(first[0]).toMatch(/below one 8-bit level/);
+      // cos 89.95° = 8.7e-4: the readout is positive, its 8-bit level is 0
+      const d = await readout(p.page, 'diffuse');
+      expect(d).toBeGreaterThan(0);
+      expect(toByte(d)).toBe(0);
+      await navigate(p.page, '#/lambert?theta=89.7&kd=1&intensity=1'); // cos = 5.2e-3: level 1
+      expect(await note()).toEqual([]);
+      await navigate(p.page, '#/lambert?theta=89.95&kd=1&intensity=1&gamma=1'); // gamma lifts it
+      expect(await note()).toEqual([]);
+      expect(p.errors).toEqual([]);
+    } finally {
+      await p.close();
+    }
+  });
+});
