@@ -99,6 +99,7 @@ float attenuationFactor(vec3 kclq, float r) {
 // α the angle between the axis and the direction from the light to the point.
 // Matches spotFactor() in src/model/lights.ts.
 float spotFactor(float cosAlpha, float cosCutoff, float e) {
+  if (cosCutoff <= -1.0) return 1.0;      // cutoff 180°: no cone, and OpenGL ignores the exponent
   if (cosAlpha < cosCutoff) return 0.0;   // outside the cone: no light at all
   if (e == 0.0) return 1.0;               // exponent 0: uniform inside the cone
   if (cosAlpha <= 0.0) return 0.0;
@@ -118,12 +119,13 @@ vec3 saturationColour(vec3 c) {
 #endif
 
 #if NUM_POINT_LIGHTS > 0 || NUM_SPOT_LIGHTS > 0
-// Direction to a light at lightPos and its distance; a light on the surface itself is treated
-// as overhead (L = N) rather than dividing by zero.
-vec3 toLightDir(vec3 lightPos, vec3 posView, vec3 N, out float r) {
+// Direction to a light at lightPos and its distance. A light exactly on the shaded point has
+// no direction: L = 0, so n·l = 0 and it adds no diffuse or specular light (its ambient part
+// stays), as normalize() in src/model/vec.ts and shade() in src/model/lighting.ts say.
+vec3 toLightDir(vec3 lightPos, vec3 posView, out float r) {
   vec3 toLight = lightPos - posView;
   r = length(toLight);
-  return r > 0.0 ? toLight / r : N;
+  return r > 0.0 ? toLight / r : vec3(0.0);
 }
 #endif
 
@@ -137,7 +139,7 @@ vec3 toLightDir(vec3 lightPos, vec3 posView, vec3 N, out float r) {
 #else
 #define POINT_ATTEN(i) 1.0
 #endif
-#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, N, r); c += lightTerm(N, V, L, u_pointLightColour[i], POINT_ATTEN(i)); }
+#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, r); c += lightTerm(N, V, L, u_pointLightColour[i], POINT_ATTEN(i)); }
 #endif
 #if NUM_SPOT_LIGHTS > 0
 #if defined(USE_ATTENUATION)
@@ -145,7 +147,7 @@ vec3 toLightDir(vec3 lightPos, vec3 posView, vec3 N, out float r) {
 #else
 #define SPOT_ATTEN(i) 1.0
 #endif
-#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, N, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += lightTerm(N, V, L, u_spotLightColour[i], k * SPOT_ATTEN(i)); }
+#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += lightTerm(N, V, L, u_spotLightColour[i], k * SPOT_ATTEN(i)); }
 #endif
 
 // N: unit normal in view space; posView: the shaded point in view space.

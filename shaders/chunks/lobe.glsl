@@ -8,6 +8,7 @@ uniform float u_lobeNormalization;
 #endif
 
 float specularLobe(float c, float n) {
+  if (!(n >= 0.0)) return 0.0;      // a negative n is no lobe (rejected at input; 1/c otherwise)
   float base = clamp(c, 0.0, 1.0);  // a base a rounding error above 1 grows without bound at large n
   if (base <= 0.0) return 0.0;      // pow of a negative base is undefined
   if (n == 0.0 || base == 1.0) return 1.0;  // the n → 0⁺ limit; never pow(0, 0)

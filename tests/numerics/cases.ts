@@ -112,8 +112,6 @@ function blinnAt(phiDeg: number): { N: Vec3; V: Vec3; L: Vec3 } {
   return { N: v3(0, 0, 1), L: v3(Math.sin(p + a), 0, Math.cos(p + a)), V: v3(Math.sin(p - a), 0, Math.cos(p - a)) };
 }
 
-const GUARD_LOBE = 'needs guard in shaders/chunks/lobe.glsl specularLobe(): `if (!(n >= 0.0)) return 0.0;` before the pow (negative n is rejected at input, the chunk does not know)';
-const GUARD_LIGHT_AT_POINT = 'needs guard in shaders/chunks/lights.glsl shadeSurface(): `vec3 L = r > 0.0 ? toLight / r : N;` lights the point fully from overhead; the model says a light with no direction contributes nothing: skip the light when r == 0 (or change the model, but one rule for both)';
 const FP16_COLLAPSE = 'fp16 cannot resolve this lobe with plain pow: cos φ rounds to 1 (step 2⁻¹¹) within about 1.3°, the lobe collapses to 1; resolvesLobe() says so, the robust lobe is the fix';
 const FP16_STEPS = 'fp16 plain pow at n = 10⁴: cos φ moves in steps of 2⁻¹¹, each a factor e^(−n·2⁻¹¹) ≈ 0.0076 of the lobe: a staircase, wrong by several 8-bit levels; resolvesLobe() says so';
 const FP32_STAIRCASE = 'fp32 plain pow at n = 10⁶: the lobe base moves in steps of 2⁻²⁴, so the lobe is a staircase (about a dozen levels); resolvesLobe() says so, the robust lobe is the fix';
@@ -126,7 +124,7 @@ export const CASES: Case[] = [
   { id: 'exp/n0-behind', family: 'exponent', what: 'c = −0.5, n = 0', risk: 'pow of a negative base is undefined', input: { op: 'lobe', c: -0.5, n: 0 }, expected: [0], why: 'the viewer is outside the lobe: max(0, c) = 0' },
   { id: 'exp/n-half', family: 'exponent', what: 'c = 0.25, n = 0.5', risk: 'none (0 < n < 1 is a broad lobe)', input: { op: 'lobe', c: 0.25, n: 0.5 }, expected: [0.5], why: '√0.25' },
   { id: 'exp/n-tenth-tiny-c', family: 'exponent', what: 'c = 1e-6, n = 0.1', risk: 'log2 of a tiny base is large: n·log2 c must not lose it', input: { op: 'lobe', c: f(1e-6), n: f(0.1) }, expected: [Math.exp(f(0.1) * Math.log(f(1e-6)))], why: 'exp(n ln c) in double' },
-  { id: 'exp/n-negative', family: 'exponent', what: 'c = 0.5, n = −1', risk: 'a negative n turns the lobe into 1/c (2 here, up to ∞ at the rim)', input: { op: 'lobe', c: 0.5, n: -1 }, expected: [0], why: 'not a lobe: rejected at input, 0 in the model', known: { highp: GUARD_LOBE, fp16: GUARD_LOBE } },
+  { id: 'exp/n-negative', family: 'exponent', what: 'c = 0.5, n = −1', risk: 'a negative n turns the lobe into 1/c (2 here, up to ∞ at the rim)', input: { op: 'lobe', c: 0.5, n: -1 }, expected: [0], why: 'not a lobe: rejected at input, 0 in the model' },
   { id: 'exp/base-above-1', family: 'exponent', what: 'c = 1 + 2⁻²³, n = 10⁶', risk: 'without the clamp (1 + 2⁻²³)^10⁶ ≈ 1.13: a highlight brighter than k_s', input: { op: 'lobe', c: 1 + 2 ** -23, n: 1e6 }, expected: [1], why: 'a cosine is at most 1: the base is clamped' },
   { id: 'exp/base-below-0', family: 'exponent', what: 'c = −2⁻²⁴, n = 10', risk: 'pow of a negative base is undefined (NaN)', input: { op: 'lobe', c: -(2 ** -24), n: 10 }, expected: [0], why: 'max(0, c) = 0' },
   { id: 'exp/base-below-0-n-half', family: 'exponent', what: 'c = −2⁻²⁴, n = 0.5', risk: 'pow(−ε, 0.5) is NaN', input: { op: 'lobe', c: -(2 ** -24), n: 0.5 }, expected: [0], why: 'max(0, c) = 0' },
@@ -140,7 +138,7 @@ export const CASES: Case[] = [
   { id: 'exp/robust-wide', family: 'exponent', what: 'robust Phong lobe, n = 5, φ = 60°', risk: 'the series/log switch must be right far from the peak', input: { op: 'robust', ...phongAt(60), n: 5 }, expected: [phongOracle(phongAt(60).N, phongAt(60).V, phongAt(60).L, 5)], why: '0.5⁵ = 1/32 (from the rounded vectors)' },
 
   // ---- degenerate vectors -------------------------------------------------------------------
-  { id: 'deg/light-at-point', family: 'degenerate', what: 'point light exactly at the shaded point, n = 10', risk: 'l = 0/0: NaN, or a guess', input: { op: 'shade', N: v3(0, 0, 1), P: v3(0, 0, -5), light: v3(0, 0, -5), kc: 1, kl: 0, kq: 0, n: 10 }, expected: [0, 0, 0], why: 'a light with no direction contributes nothing (src/model/vec.ts normalize)', known: { highp: GUARD_LIGHT_AT_POINT, fp16: GUARD_LIGHT_AT_POINT } },
+  { id: 'deg/light-at-point', family: 'degenerate', what: 'point light exactly at the shaded point, n = 10', risk: 'l = 0/0: NaN, or a guess', input: { op: 'shade', N: v3(0, 0, 1), P: v3(0, 0, -5), light: v3(0, 0, -5), kc: 1, kl: 0, kq: 0, n: 10 }, expected: [0, 0, 0], why: 'a light with no direction contributes nothing (src/model/vec.ts normalize)' },
   { id: 'deg/l-minus-v', family: 'degenerate', model: 'blinn', what: 'Blinn, l = −v', risk: 'h = 0/0', input: { op: 'term', N: v3(0, 0, 1), V: v3(0.6, 0, 0.8), L: v3(-0.6, 0, -0.8), n: 10 }, expected: [0], why: 'no halfway direction: no highlight' },
   { id: 'deg/l-minus-v-robust', family: 'degenerate', model: 'blinn', what: 'robust Blinn, l = −v', risk: 'h = 0/0', input: { op: 'robust', N: v3(0, 0, 1), V: v3(0.6, 0, 0.8), L: v3(-0.6, 0, -0.8), n: 10 }, expected: [0], why: 'no halfway direction: no highlight' },
   { id: 'deg/crease', family: 'degenerate', model: 'blinn', what: 'opposite vertex normals, midway (interpolated normal 0)', risk: 'normalize(0) is NaN', input: { op: 'interp', n0: v3(0, 0, 1), n1: v3(0, 0, -1), t: 0.5, L: v3(0, 0, 1), V: v3(0, 0, 1), n: 10, renormalise: true }, expected: [0, 0], why: 'no normal, no light (the model\'s zero vector); surface.frag instead faces such a pixel to the viewer' },
@@ -212,11 +210,9 @@ export const CHUNK_ROBUST_CASES: Case[] = [
  * The spot cases again through lights.glsl's own spotFactor(cos α, cos cutoff, e) (written on
  * the lights panel's branch), where the chunks in use have it.
  */
-const GUARD_SPOT_NO_CONE = 'needs guard in shaders/chunks/lights.glsl spotFactor() (lights branch): `if (cosCutoff <= -1.0) return 1.0;` first: with no cone (cutoff 180°, cos −2) OpenGL ignores the exponent, as spotFactor() in src/model/lights.ts does; the chunk instead returns 0 behind the axis (cos α ≤ 0 with e > 0)';
 export const CHUNK_SPOT_CASES: Case[] = CASES.filter((c) => c.input.op === 'spot').map((c) => ({
   ...c,
   id: c.id.replace('spot/', 'spot/lights.glsl-'),
   what: `lights.glsl spotFactor: ${c.what}`,
   defines: { NUM_SPOT_LIGHTS: 1, PROBE_CHUNK_SPOT: 1 },
-  ...(c.id === 'spot/cut180' ? { known: { highp: GUARD_SPOT_NO_CONE, fp16: GUARD_SPOT_NO_CONE } } : {}),
 }));
