@@ -1,14 +1,85 @@
-import { defineConfig } from 'vite';
+import { resolve } from 'node:path';
+import { defineConfig, type Plugin } from 'vite';
+
+const root = import.meta.dirname;
+
+/**
+ * `vite build --mode single`: inline the one script and the one stylesheet into the HTML and
+ * drop the files, so that dist-single/shading-lab.html works opened straight from disk (file://
+ * cannot load module scripts from other files). Needs a single-chunk build (codeSplitting: false),
+ * so that every lazy import() — panels, GLSL chunks — is inside that one script.
+ */
+function inlineIntoHtml(fileName: string): Plugin {
+  return {
+    name: 'shading-lab:inline-into-html',
+    apply: 'build',
+    enforce: 'post',
+    generateBundle: {
+      order: 'post',
+      handler(_options, bundle) {
+        const html = Object.values(bundle).find((f) => f.type === 'asset' && f.fileName.endsWith('.html'));
+        if (!html || html.type !== 'asset') throw new Error('inline-into-html: no HTML in the bundle');
+        let text = String(html.source);
+        const take = (ref: string): string => {
+          const name = ref.replace(/^\.?\//, '');
+          const f = bundle[name];
+          if (!f) throw new Error(`inline-into-html: ${name} is not in the bundle`);
+          delete bundle[name];
+          return f.type === 'chunk' ? f.code : String(f.source);
+        };
+        text = text.replace(/<script type="module"[^>]*\ssrc="([^"]+)"[^>]*><\/script>/g, (_m, src: string) => {
+          // "</script" or "<!--" inside the code would end or confuse the inline script element
+          const code = take(src).replace(/<\/(script)/gi, '<\\/$1').replace(/<!--/g, '<\\!--');
+          return `<script type="module">${code}</script>`;
+        });
+        text = text.replace(/<link rel="stylesheet"[^>]*\shref="([^"]+)"[^>]*>/g, (_m, href: string) => `<style>${take(href).replace(/<\/(style)/gi, '<\\/$1')}</style>`);
+        text = text.replace(/<link rel="modulepreload"[^>]*>/g, '');
+        const left = Object.keys(bundle).filter((k) => k !== html.fileName);
+        if (left.length) throw new Error(`inline-into-html: files left outside the HTML: ${left.join(', ')}`);
+        html.source = text;
+        html.fileName = fileName;
+      },
+    },
+  };
+}
 
 // base './': the built site works from any sub-folder of any static host.
-export default defineConfig({
-  base: './',
-  build: {
-    outDir: 'dist',
-    target: 'es2022',
-    assetsInlineLimit: 0,
-    modulePreload: { polyfill: false },
-  },
-  server: { host: '127.0.0.1', port: 5173 },
-  preview: { host: '127.0.0.1', port: 4173 },
+export default defineConfig(({ mode }) => {
+  if (mode === 'single') {
+    return {
+      base: './',
+      plugins: [inlineIntoHtml('shading-lab.html')],
+      build: {
+        outDir: 'dist-single',
+        target: 'es2022',
+        assetsInlineLimit: Number.MAX_SAFE_INTEGER,
+        cssCodeSplit: false,
+        modulePreload: false,
+        rolldownOptions: { input: resolve(root, 'index.html'), output: { codeSplitting: false } },
+      },
+    };
+  }
+  return {
+    base: './',
+    build: {
+      outDir: 'dist',
+      target: 'es2022',
+      assetsInlineLimit: 0,
+      modulePreload: { polyfill: false },
+      rolldownOptions: {
+        // the lab (index.html) and the custom element's script, dist/shading-lab.js
+        input: { index: resolve(root, 'index.html'), 'shading-lab': resolve(root, 'src/embed.ts') },
+        output: {
+          entryFileNames: (c) => (c.name === 'shading-lab' ? 'shading-lab.js' : 'assets/[name]-[hash].js'),
+          // panel chunks named after their panel: a test checks an element loads only its own
+          chunkFileNames: (c) => {
+            const m = /[/\\]src[/\\]panels[/\\]([^/\\]+)[/\\]index\.ts$/.exec(c.facadeModuleId ?? '');
+            return m ? `assets/panel-${m[1]}-[hash].js` : 'assets/[name]-[hash].js';
+          },
+        },
+      },
+    },
+    server: { host: '127.0.0.1', port: 5173 },
+    preview: { host: '127.0.0.1', port: 4173 },
+  };
 });

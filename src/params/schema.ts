@@ -59,7 +59,11 @@ export type Schema = readonly ParamSpec[];
 export const COMMON_PARAMS: Schema = [
   { name: 'gamma', label: 'Display gamma correction (γ = 2.2)', type: 'boolean', default: false, help: 'off: values are written to the framebuffer as computed, as OpenGL does' },
   { name: 'embed', label: 'Embedded (no navigation)', type: 'boolean', default: false, help: 'the bare panel, for an iframe in a course page' },
+  { name: 'theme', label: 'Theme', type: 'enum', options: ['default', 'projector'], default: 'default', help: 'projector: high contrast on a light background, thick lines, large readouts, for bright rooms' },
 ];
+
+/** Common parameters the shell offers in its toolbar, not among the panel's controls. */
+export const SHELL_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme']);
 
 /** A panel's schema followed by the common parameters. */
 export function withCommon(schema: Schema): Schema {

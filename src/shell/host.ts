@@ -1,6 +1,7 @@
 import { GLView } from '../gl/view.ts';
 import { parseQuery, serializeQuery, type Notice } from '../params/url.ts';
 import { withCommon, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
+import { Announcer } from '../ui/announce.ts';
 import { buildControls, type ControlSet } from '../ui/controls.ts';
 import { h } from '../ui/dom.ts';
 import type { NoticeArea } from '../ui/notices.ts';
@@ -11,6 +12,8 @@ export interface MountOptions {
   /** the address should follow the state (the page's own panel; not an embedded element) */
   onQueryChange?: (query: string) => void;
   notices: NoticeArea;
+  /** after each frame, with the values it shows (the page follows the theme) */
+  onFrame?: (values: ParamValues) => void;
 }
 
 export interface MountedPanel {
@@ -20,6 +23,12 @@ export interface MountedPanel {
   values(): ParamValues;
   /** apply a new query (the address changed, an attribute changed) */
   setQuery(query: string): void;
+  /** change parameters as a control would (the toolbar's theme switch); the address follows */
+  set(changes: Record<string, ParamValue>): void;
+  /** the current state as a query: the values that differ from the defaults */
+  query(): string;
+  /** the aria-live region of key readouts */
+  readonly announcer: Announcer;
   dispose(): void;
 }
 
@@ -40,13 +49,22 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   const side = h('div', { class: 'side' });
   const gammaNote = h('p', { class: 'gamma-note', text: 'Display gamma correction is on: each channel is shown as value^(1/2.2), not as computed.' });
   const controlsBox = h('div', { class: 'panel-controls' });
-  root.append(header, h('div', { class: 'panel-body' }, figures, h('aside', { class: 'panel-side' }, controlsBox, side, gammaNote)));
+  const announcer = new Announcer();
+  root.append(header, h('div', { class: 'panel-body' }, figures, h('aside', { class: 'panel-side' }, controlsBox, side, gammaNote)), announcer.element);
   container.append(root);
 
   let pending = new Set<string>(schema.map((p) => p.name));
   let scheduled = false;
   let disposed = false;
   let instance: PanelInstance | null = null;
+  let announceNext = false;
+
+  // the panel's own sentence, or the first readouts as "label: text"
+  const spoken = (): string => {
+    const own = instance?.announce?.();
+    if (own) return own;
+    return readouts.slice(0, 3).map((r) => `${r.element.getAttribute('aria-label') ?? r.name}: ${r.element.textContent ?? ''}`).join('; ');
+  };
 
   const showNotices = (ns: Notice[]): void => {
     for (const n of ns) o.notices.show(n.message);
@@ -61,13 +79,21 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     pending = new Set();
     gammaNote.hidden = values.gamma !== true;
     root.classList.toggle('embedded', values.embed === true);
+    root.dataset.theme = String(values.theme ?? 'default');
     try {
       await instance.update(values, changed);
     } catch (e) {
       console.error(e);
       o.notices.show(`Something went wrong while drawing: ${e instanceof Error ? e.message : String(e)}`, 'draw-error');
     }
-    if (!scheduled && !disposed) root.setAttribute('data-ready', '');
+    if (disposed) return;
+    if (announceNext) {
+      announceNext = false;
+      const text = spoken();
+      if (text) announcer.say(text);
+    }
+    o.onFrame?.(values);
+    if (!scheduled) root.setAttribute('data-ready', '');
   };
 
   const invalidate = (names: Iterable<string> = []): void => {
@@ -88,6 +114,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       names.push(k);
     }
     values = next;
+    announceNext = true;
     if (!fromControl) controls.show(values);
     writeQuery();
     invalidate(names);
@@ -145,12 +172,17 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       const changed = schema.filter((p) => JSON.stringify(r.values[p.name]) !== JSON.stringify(values[p.name])).map((p) => p.name);
       if (!changed.length) return;
       values = r.values;
+      announceNext = true;
       controls.show(values);
       invalidate(changed);
     },
+    set: (changes) => apply(changes, false),
+    query: () => serializeQuery(values, schema),
+    announcer,
     dispose() {
       if (disposed) return;
       disposed = true;
+      announcer.dispose();
       instance?.dispose();
       for (const v of views.values()) v.dispose();
       views.clear();

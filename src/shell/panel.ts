@@ -36,6 +36,11 @@ export interface PanelHost {
 export interface PanelInstance {
   /** show the current state everywhere; `changed` names what changed since the last call */
   update(values: ParamValues, changed: ReadonlySet<string>): void | Promise<void>;
+  /**
+   * Optional: the key readouts in words for screen readers ("n·l = 0.50, 60 degrees from the
+   * normal"), spoken (throttled) after a change. Without it the shell reads the first readouts.
+   */
+  announce?(): string;
   dispose(): void;
 }
 

@@ -1,5 +1,5 @@
 import { colourToHex, formatValue, parseColour, parseNumber } from '../params/url.ts';
-import type { NumberParam, ParamSpec, ParamValue, ParamValues, Schema } from '../params/schema.ts';
+import { SHELL_PARAMS, type NumberParam, type ParamSpec, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
 import { h, uid } from './dom.ts';
 
 /** Slider positions of a logarithmic slider: 0 is the parameter's min, 1..LOG_STEPS span logMin..max. */
@@ -46,7 +46,7 @@ export function buildControls(schema: Schema, o: ControlOptions): ControlSet {
   form.addEventListener('submit', (e) => e.preventDefault());
   const updaters: Array<(v: ParamValues) => void> = [];
   for (const p of schema) {
-    if (p.name === 'embed') continue;
+    if (SHELL_PARAMS.has(p.name)) continue;
     const row = h('div', { class: `control control-${p.type}`, 'data-param': p.name });
     const id = uid(`c-${p.name}`);
     const unit = 'unit' in p && p.unit ? ` (${p.unit})` : '';
