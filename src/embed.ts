@@ -21,7 +21,7 @@ import { buildToolbar } from './shell/toolbar.ts';
 import { h } from './ui/dom.ts';
 import { NoticeArea } from './ui/notices.ts';
 
-const BASE = new URL('./', import.meta.url).href;
+const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
 
 /** How far outside the viewport a panel is still kept (and mounted ahead of scrolling). */
 const MARGIN = '200px';

@@ -42,9 +42,11 @@ function mount(host: PanelHost): PanelInstance {
   host.side.append(table);
   host.side.append(h('p', { class: 'note', text: 'Why only 0° to 90°? Beyond 90° the light is behind the surface and n·l is negative. Turn the clamp off to see that “negative light”, drawn in blue in the view and below zero in the plot.' }));
 
+  let spoken = '';
   return {
     async update(values) {
       const s = stateOf(values);
+      spoken = `n·l = ${readouts(s).ratio.toFixed(2).replace('-', '−')}, ${formatNumber(Math.abs(s.theta))} degrees from the normal${s.theta < 0 ? ' on the other side' : ''}`;
       beam.update(s.theta);
       const r = readouts(s);
       ratio.set(r.ratio);
@@ -65,6 +67,7 @@ function mount(host: PanelHost): PanelInstance {
       await shaders;
       view.draw();
     },
+    announce: () => spoken,
     dispose() {
       // the view (and its scene) is disposed by the host
     },
