@@ -14,7 +14,18 @@ export interface GoldenMeta {
   height: number;
 }
 
+const infoCache = new WeakMap<Page, { browser: string; renderer: string }>();
+
+/** Browser version and WebGL renderer (once per page: each probe costs a WebGL context). */
 export async function rendererInfo(page: Page): Promise<{ browser: string; renderer: string }> {
+  const known = infoCache.get(page);
+  if (known) return known;
+  const info = await probeRenderer(page);
+  infoCache.set(page, info);
+  return info;
+}
+
+async function probeRenderer(page: Page): Promise<{ browser: string; renderer: string }> {
   const renderer = await page.evaluate(() => {
     const gl = document.createElement('canvas').getContext('webgl2');
     const ext = gl?.getExtension('WEBGL_debug_renderer_info');
