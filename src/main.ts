@@ -151,6 +151,7 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
   });
   const mounted = mountPanel(main, meta, mod, query, {
     notices,
+    headingLevel: lecture ? 2 : 1, // in lecture mode the state's name is the page's heading
     onQueryChange: (q) => {
       if (!lecture) history.replaceState(null, '', formatRoute(meta.id, q));
     },

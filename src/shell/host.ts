@@ -14,6 +14,8 @@ export interface MountOptions {
   notices: NoticeArea;
   /** after each frame, with the values it shows (the page follows the theme) */
   onFrame?: (values: ParamValues) => void;
+  /** the title's heading level: 1 where the panel is the page, 2 (default) inside another page */
+  headingLevel?: 1 | 2;
 }
 
 export interface MountedPanel {
@@ -44,7 +46,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   const readouts: Readout[] = [];
 
   const root = h('section', { 'data-panel': meta.id, class: 'panel', 'aria-labelledby': `title-${meta.id}` });
-  const header = h('header', { class: 'panel-header' }, h('h2', { id: `title-${meta.id}`, text: meta.title }), h('p', { class: 'panel-summary', text: meta.summary }));
+  const header = h('header', { class: 'panel-header' }, h(o.headingLevel === 1 ? 'h1' : 'h2', { id: `title-${meta.id}`, text: meta.title }), h('p', { class: 'panel-summary', text: meta.summary }));
   const figures = h('div', { class: 'figures' });
   const side = h('div', { class: 'side' });
   const gammaNote = h('p', { class: 'gamma-note', text: 'Display gamma correction is on: each channel is shown as value^(1/2.2), not as computed.' });

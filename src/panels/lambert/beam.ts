@@ -23,7 +23,7 @@ export class BeamDiagram {
   private theta = 0;
 
   constructor(private readonly onTheta: (thetaDeg: number) => void) {
-    const s = svg('svg', { 'data-plot': 'beam', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'img', 'aria-label': 'Cross-section: a beam of light meeting the surface' });
+    const s = svg('svg', { 'data-plot': 'beam', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'group', 'aria-label': 'Cross-section: a beam of light meeting the surface' }); // group, not img: it holds a slider
     const clipId = `above-${Math.random().toString(36).slice(2, 8)}`;
     s.append(svg('defs', {}, svg('clipPath', { id: clipId }, svg('rect', { x: 0, y: 0, width: W, height: O.y }))));
     this.beam = svg('polygon', { fill: '#ffcf66', 'fill-opacity': 0.55, stroke: '#b35900', 'stroke-width': 1, 'clip-path': `url(#${clipId})` });

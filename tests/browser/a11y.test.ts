@@ -1,0 +1,151 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'puppeteer';
+import { describe, expect, inject, it } from 'vitest';
+import { SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
+import { PANEL_INFO } from '../unit/panels.ts';
+import { connect, openPage, waitReady } from './harness.ts';
+
+const AXE = resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js');
+
+interface AxeViolation {
+  id: string;
+  help: string;
+  nodes: Array<{ target: unknown; failureSummary?: string }>;
+}
+
+/** Run axe-core (WCAG 2.x A and AA, best practices) on the page, shadow roots included. */
+async function axe(page: Page): Promise<string[]> {
+  await page.addScriptTag({ path: AXE });
+  const v = await page.evaluate(async () => {
+    const w = window as unknown as { axe: { run(ctx: unknown, o: unknown): Promise<{ violations: AxeViolation[] }> } };
+    const r = await w.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'] }, resultTypes: ['violations'] });
+    return r.violations.map((x) => ({ id: x.id, help: x.help, nodes: x.nodes.map((n) => ({ target: n.target, failureSummary: n.failureSummary })) }));
+  });
+  return v.map((x) => `${x.id}: ${x.help} — ${x.nodes.map((n) => `${JSON.stringify(n.target)} ${n.failureSummary ?? ''}`).join(' | ')}`);
+}
+
+const THEMES = ['default', 'projector'] as const;
+
+describe('axe-core finds no violations', () => {
+  for (const { meta } of PANEL_INFO) {
+    for (const theme of THEMES) {
+      it(`#/${meta.id} in the ${theme} theme`, async () => {
+        const p = await openPage(`#/${meta.id}?theme=${theme}`);
+        expect(await p.page.evaluate(() => document.documentElement.dataset.theme ?? 'default')).toBe(theme);
+        expect(await axe(p.page)).toEqual([]);
+        expect(p.errors).toEqual([]);
+        await p.close();
+      });
+    }
+  }
+  it('(axe is live: it does report a low-contrast paragraph)', async () => {
+    const p = await openPage('#/');
+    await p.page.evaluate(() => document.querySelector('main')!.append(Object.assign(document.createElement('p'), { textContent: 'too faint', style: 'color:#b0b0b0;background:#ffffff' })));
+    expect((await axe(p.page)).some((v) => v.startsWith('color-contrast'))).toBe(true);
+    await p.close();
+  });
+
+  it('#/lambert with the toolbar’s snippet and lecture forms open, after switching to the projector theme by its button', async () => {
+    const p = await openPage('#/lambert');
+    await p.page.click('[data-action=theme]');
+    await p.page.waitForFunction(() => location.hash.includes('theme=projector') && document.documentElement.dataset.theme === 'projector', { polling: 'mutation' });
+    await waitReady(p.page);
+    await p.page.click('[data-action=embed]');
+    await p.page.click('[data-action=add-to-lecture]');
+    expect(await p.page.$eval('[data-action=embed]', (e) => e.getAttribute('aria-expanded'))).toBe('true');
+    expect(await axe(p.page)).toEqual([]);
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+
+  for (const theme of THEMES) {
+    it(`a course page with <shading-lab> elements (shadow DOM), ${theme} theme`, async () => {
+      const dir = resolve(inject('distDir'), 'course');
+      mkdirSync(dir, { recursive: true });
+      const tags = PANEL_INFO.map(({ meta }) => `<shading-lab panel="${meta.id}" params="theme=${theme}" style="--view-size:160px"></shading-lab>`).join('\n');
+      writeFileSync(resolve(dir, `a11y-${theme}.html`), `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Course page</title><link rel="icon" href="data:,"><script type="module" src="../shading-lab.js"></script></head><body><main><h1>Course page</h1>${tags}</main></body></html>`);
+      const b = await connect();
+      const page = await b.newPage();
+      await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+      await page.goto(`${inject('baseUrl')}/course/a11y-${theme}.html`, { waitUntil: 'load' });
+      await page.waitForFunction(() => !!document.querySelector('shading-lab')?.shadowRoot?.querySelector('[data-panel][data-ready]'), { polling: 50 });
+      expect(await axe(page)).toEqual([]);
+      await page.close();
+    });
+  }
+
+  for (const route of ['#/', '#/lecture?step=1', '#/lecture?step=1&theme=projector']) {
+    it(`${route}`, async () => {
+      const p = await openPage(route);
+      expect(await axe(p.page)).toEqual([]);
+      expect(p.errors).toEqual([]);
+      await p.close();
+    });
+  }
+});
+
+/** The panel's main control: its first parameter with a control of its own. */
+function mainControl(schema: readonly ParamSpec[]): ParamSpec {
+  return withCommon(schema).find((p) => !SHELL_PARAMS.has(p.name))!;
+}
+
+/** The key that changes a control of this type from the keyboard. */
+function keyFor(p: ParamSpec): 'ArrowRight' | 'ArrowDown' | 'Space' {
+  if (p.type === 'boolean') return 'Space';
+  if (p.type === 'enum') return 'ArrowDown';
+  return 'ArrowRight';
+}
+
+describe('keyboard only', () => {
+  for (const { meta, schema } of PANEL_INFO) {
+    const p0 = mainControl(schema);
+    it(`#/${meta.id}: Tab reaches ${p0.name} with a visible focus ring, a key changes it, the address follows, the change is announced`, async () => {
+      const p = await openPage(`#/${meta.id}`);
+      const before = await p.page.evaluate(() => location.hash);
+      let found = false;
+      for (let i = 0; i < 60 && !found; i++) {
+        await p.page.keyboard.press('Tab');
+        found = await p.page.evaluate((n) => {
+          const a = document.activeElement as HTMLInputElement | null;
+          return !!a && a.name === n && a.type !== 'number' && a.type !== 'text';
+        }, p0.name);
+      }
+      expect(found, `Tab never reached the ${p0.name} control`).toBe(true);
+      const ring = await p.page.evaluate(() => {
+        const s = getComputedStyle(document.activeElement!);
+        return { style: s.outlineStyle, width: parseFloat(s.outlineWidth), visible: document.activeElement!.matches(':focus-visible') };
+      });
+      expect(ring.visible).toBe(true);
+      expect(ring.style).not.toBe('none');
+      expect(ring.width).toBeGreaterThanOrEqual(2);
+      await p.page.keyboard.press(keyFor(p0));
+      await p.page.waitForFunction((b) => location.hash !== b, { polling: 'mutation' }, before);
+      await waitReady(p.page);
+      expect(await p.page.evaluate(() => location.hash)).toContain(`${p0.name}=`);
+      // screen readers hear the key readouts, in words, once the change settles
+      await p.page.waitForFunction(() => (document.querySelector('[data-announce]')?.textContent ?? '') !== '', { polling: 'mutation', timeout: 5000 });
+      const said = await p.page.$eval('[data-announce]', (e) => ({ text: e.textContent ?? '', live: e.getAttribute('aria-live') }));
+      expect(said.live).toBe('polite');
+      expect(said.text).not.toMatch(/NaN|undefined/);
+      expect(p.errors).toEqual([]);
+      await p.close();
+    });
+  }
+
+  it('#/lambert: the diagram’s light handle moves with the arrow keys, Shift for fine steps, and says so in words', async () => {
+    const p = await openPage('#/lambert?theta=60');
+    await p.page.$eval('[data-plot=beam] [role=slider]', (e) => (e as SVGElement).focus());
+    await p.page.keyboard.press('ArrowRight');
+    await p.page.waitForFunction(() => location.hash.includes('theta=65'), { polling: 'mutation' });
+    await p.page.keyboard.down('Shift');
+    await p.page.keyboard.press('ArrowLeft');
+    await p.page.keyboard.up('Shift');
+    await p.page.waitForFunction(() => location.hash.includes('theta=64.5'), { polling: 'mutation' });
+    await waitReady(p.page);
+    // throttled: the last value of the burst is the one spoken
+    await p.page.waitForFunction(() => document.querySelector('[data-announce]')?.textContent === 'n·l = 0.43, 64.5 degrees from the normal', { polling: 'mutation', timeout: 5000 });
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+});
