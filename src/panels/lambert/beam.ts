@@ -1,5 +1,6 @@
 import { cosDeg } from '../../model/lambert.ts';
 import { svg, h } from '../../ui/dom.ts';
+import { ROLE_COLOURS } from '../../ui/palette.ts';
 
 const W = 380, H = 300;
 const O = { x: W / 2, y: 210 }; // where the beam's axis meets the surface
@@ -29,9 +30,9 @@ export class BeamDiagram {
     this.beam = svg('polygon', { fill: '#ffcf66', 'fill-opacity': 0.55, stroke: '#b35900', 'stroke-width': 1, 'clip-path': `url(#${clipId})` });
     this.axis = svg('line', { stroke: '#b35900', 'stroke-dasharray': '5 4', 'clip-path': `url(#${clipId})` });
     const surface = svg('g', {}, svg('rect', { x: 20, y: O.y, width: W - 40, height: 14, fill: '#d9d4c7' }), svg('line', { x1: 20, x2: W - 20, y1: O.y, y2: O.y, stroke: '#555', 'stroke-width': 2 }));
-    this.footprint = svg('line', { y1: O.y, y2: O.y, stroke: '#c0392b', 'stroke-width': 6, 'stroke-linecap': 'butt' });
+    this.footprint = svg('line', { y1: O.y, y2: O.y, stroke: ROLE_COLOURS.mark, 'stroke-width': 6, 'stroke-linecap': 'butt' });
     this.footLabel = svg('text', { y: O.y + 32, 'text-anchor': 'middle' });
-    const normal = svg('g', {}, svg('line', { x1: O.x, y1: O.y, x2: O.x, y2: O.y - 120, stroke: '#1b7f3b', 'stroke-width': 3 }), svg('polygon', { points: `${O.x - 6},${O.y - 112} ${O.x + 6},${O.y - 112} ${O.x},${O.y - 126}`, fill: '#1b7f3b' }), svg('text', { x: O.x + 8, y: O.y - 118, fill: '#1b7f3b' }, 'n'));
+    const normal = svg('g', {}, svg('line', { x1: O.x, y1: O.y, x2: O.x, y2: O.y - 120, stroke: ROLE_COLOURS.normal, 'stroke-width': 3 }), svg('polygon', { points: `${O.x - 6},${O.y - 112} ${O.x + 6},${O.y - 112} ${O.x},${O.y - 126}`, fill: ROLE_COLOURS.normal }), svg('text', { x: O.x + 8, y: O.y - 118, fill: '#00664a' }, 'n'));
     this.handleDot = svg('circle', { r: 12, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2 });
     this.handle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Light direction θ (drag, or use the arrow keys; Shift for fine steps)', 'aria-valuemin': -180, 'aria-valuemax': 180 }, this.handleDot, svg('text', { 'text-anchor': 'middle', dy: -16 }, 'light'));
     s.append(this.beam, this.axis, surface, this.footprint, this.footLabel, normal, this.handle);

@@ -5,6 +5,7 @@ import { sampleUniform } from '../../plot/sample.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
 import { formatNumber, formatPercent } from '../../ui/format.ts';
+import { ROLE_COLOURS } from '../../ui/palette.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { BeamDiagram } from './beam.ts';
 import { LECTURE_TABLE, readouts, stateOf } from './model.ts';
@@ -52,7 +53,7 @@ function mount(host: PanelHost): PanelInstance {
       ratio.set(r.ratio);
       diffuse.set(r.diffuse);
       const curve = sampleUniform((t) => lambertRatio(t, s.clamp), -180, 180, 720);
-      plot.line('curve', curve, { stroke: '#0b5cad', 'stroke-width': 2.5 });
+      plot.line('curve', curve, { stroke: ROLE_COLOURS.curve, 'stroke-width': 2.5 });
       if (!s.clamp) {
         // the negative lobe on its own, in the false colour of the view (NaN breaks the line)
         const neg = sampleUniform((t) => (lambertRatio(t, false) < 0 ? lambertRatio(t, false) : NaN), -180, 180, 720);
@@ -61,7 +62,7 @@ function mount(host: PanelHost): PanelInstance {
       else plot.remove('negative');
       LECTURE_TABLE.forEach(([deg, pct], i) => plot.point(`table${i}`, deg, pct / 100, `${pct} %`, { fill: '#555' }));
       plot.vline('theta', s.theta, `θ = ${formatNumber(s.theta)}°`);
-      plot.point('current', s.theta, r.ratio, '', { fill: '#b35900', r: 6 });
+      plot.point('current', s.theta, r.ratio, '', { fill: ROLE_COLOURS.mark, r: 6 });
       scene.state = s;
       scene.gamma = values.gamma === true;
       await shaders;
