@@ -8,10 +8,12 @@
  * styles and ids do not leak in or out), sizes to its container (set --view-size on the element
  * for the canvas size), and follows changes of its `panel` and `params` attributes.
  *
- * Browsers keep only about 16 live WebGL contexts per page. An element mounts its panel only
- * while it is on (or near) the screen and releases it, GL contexts included, when it leaves;
- * the element keeps its height meanwhile so the page does not jump, and the state (with the
- * reader's own changes) is restored when it comes back.
+ * Browsers keep only about 16 live WebGL contexts per page. An element mounts its panel when it
+ * first comes near the screen. Its views hold GL contexts only while it is on (or near) the
+ * screen, and at most `ShadingLabElement.maxLive` elements hold them at once: an element off
+ * screen, or the least recently used one beyond that budget, suspends its views (GLView.suspend:
+ * the context is released and a picture of the frame stays on screen) and resumes them when it
+ * comes back, is touched or changes.
  */
 import css from './style.css?inline';
 import type { ParamValues } from './params/schema.ts';
@@ -26,8 +28,13 @@ const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
 /** How far outside the viewport a panel is still kept (and mounted ahead of scrolling). */
 const MARGIN = '200px';
 
+/** Elements whose views hold GL contexts now, least recently used first. */
+const live: ShadingLabElement[] = [];
+
 export class ShadingLabElement extends HTMLElement {
   static readonly observedAttributes = ['panel', 'params'];
+  /** elements allowed to hold GL contexts at once (the page may need some of the ~16 itself) */
+  static maxLive = 12;
 
   private readonly shadow: ShadowRoot;
   private readonly container: HTMLElement;
@@ -45,9 +52,11 @@ export class ShadingLabElement extends HTMLElement {
     this.shadow = this.attachShadow({ mode: 'open' });
     this.container = h('div', { class: 'shading-lab-root' });
     this.shadow.append(h('style', { text: css }), this.notices.element, this.container);
+    // the reader reaches for a suspended panel: give it its contexts back
+    for (const type of ['pointerenter', 'pointerdown', 'focusin', 'wheel'] as const) this.addEventListener(type, () => this.wake(), { passive: true });
   }
 
-  /** the mounted panel, or null while the element is off screen */
+  /** the mounted panel, or null before it first came on screen */
   get mounted(): MountedPanel | null {
     return this.current;
   }
@@ -57,9 +66,14 @@ export class ShadingLabElement extends HTMLElement {
     return this.current?.query() ?? this.state;
   }
 
+  /** whether its views hold GL contexts now */
+  get live(): boolean {
+    return live.includes(this);
+  }
+
   connectedCallback(): void {
     this.state = this.getAttribute('params') ?? '';
-    if (!this.style.minHeight && !this.current) this.style.minHeight = '20rem'; // a placeholder until the first mount
+    if (!this.current) this.style.minHeight = '20rem'; // a placeholder until the first frame
     this.observer = new IntersectionObserver((entries) => this.onIntersect(entries), { rootMargin: MARGIN });
     this.observer.observe(this);
   }
@@ -68,17 +82,20 @@ export class ShadingLabElement extends HTMLElement {
     this.observer?.disconnect();
     this.observer = null;
     this.visible = false;
-    this.release();
+    this.unmount();
   }
 
   attributeChangedCallback(name: string, old: string | null, value: string | null): void {
     if (old === value || !this.observer) return;
     if (name === 'params') {
       this.state = value ?? '';
-      if (this.current) this.current.setQuery(this.state);
+      if (this.current) {
+        if (this.visible) this.wake();
+        this.current.setQuery(this.state);
+      }
     } else if (name === 'panel') {
       this.state = this.getAttribute('params') ?? '';
-      this.release();
+      this.unmount();
       if (this.visible) void this.mount();
     }
   }
@@ -87,8 +104,37 @@ export class ShadingLabElement extends HTMLElement {
     const e = entries[entries.length - 1];
     if (!e) return;
     this.visible = e.isIntersecting;
-    if (this.visible && !this.current) void this.mount();
-    else if (!this.visible) this.release();
+    if (this.visible) {
+      if (this.current) this.wake();
+      else void this.mount();
+    } else this.sleep();
+  }
+
+  /** Make room for one more element's contexts: suspend the least recently used. */
+  private static makeRoom(): void {
+    while (live.length >= ShadingLabElement.maxLive) live[0]!.sleep();
+  }
+
+  /** Resume the views (or mark this one the most recently used). */
+  private wake(): void {
+    if (!this.current) return;
+    const i = live.indexOf(this);
+    if (i >= 0) {
+      live.splice(i, 1);
+      live.push(this);
+      return;
+    }
+    ShadingLabElement.makeRoom();
+    for (const v of this.current.views.values()) v.resume();
+    live.push(this);
+  }
+
+  /** Suspend the views: their contexts are released, a picture of each frame stays. */
+  private sleep(): void {
+    const i = live.indexOf(this);
+    if (i < 0) return;
+    live.splice(i, 1);
+    for (const v of this.current?.views.values() ?? []) v.suspend();
   }
 
   private async mount(): Promise<void> {
@@ -97,6 +143,7 @@ export class ShadingLabElement extends HTMLElement {
     const meta = findPanel(id);
     if (!meta) {
       this.notices.show(id ? `There is no panel “${id.slice(0, 40)}” (the panel attribute of <shading-lab>).` : '<shading-lab> needs a panel attribute, e.g. panel="lambert".', 'panel');
+      this.style.minHeight = '';
       return;
     }
     this.notices.show(null, 'panel');
@@ -109,6 +156,7 @@ export class ShadingLabElement extends HTMLElement {
     }
     if (token !== this.token || !this.visible || this.current) return; // scrolled away or replaced meanwhile
     let settled = false;
+    ShadingLabElement.makeRoom();
     const toolbar = buildToolbar({ meta, mounted: () => this.current, base: BASE, fullscreenTarget: () => this });
     const m = mountPanel(this.container, meta, mod, this.state, {
       notices: this.notices,
@@ -127,14 +175,15 @@ export class ShadingLabElement extends HTMLElement {
     m.root.querySelector('.panel-header')?.after(toolbar.element);
     this.current = m;
     this.currentId = id;
+    live.push(this);
   }
 
-  /** Dispose the panel (its GL contexts are lost on purpose) and keep the element's height. */
-  private release(): void {
+  /** Dispose the panel and its contexts (the element left the page, or shows another panel). */
+  private unmount(): void {
     this.token++;
+    const i = live.indexOf(this);
+    if (i >= 0) live.splice(i, 1);
     if (!this.current) return;
-    const height = this.getBoundingClientRect().height;
-    if (height > 0) this.style.minHeight = `${height}px`;
     this.state = this.current.query();
     this.current.dispose();
     this.current = null;
@@ -150,7 +199,7 @@ export class ShadingLabElement extends HTMLElement {
     return { width: px.width, height: px.height, base64: btoa(s) };
   }
 
-  /** which panel is mounted now ('' while off screen) */
+  /** which panel is mounted ('' before it first came on screen) */
   get mountedPanel(): string {
     return this.currentId;
   }

@@ -42,6 +42,13 @@ export class GLView {
   private lastSize = '';
   private resizeObserver: ResizeObserver | null = null;
   private disposed = false;
+  private loseExt: WEBGL_lose_context | null = null;
+  private snapshot: HTMLCanvasElement | null = null;
+  /** suspend()/resume(): 'resuming' waits for the browser's webglcontextrestored */
+  private hold: 'live' | 'suspended' | 'resuming' = 'live';
+  private restoreInFlight = false;
+  /** a frame has been drawn since the scene was created (the panel's shaders are loaded) */
+  private drawn = false;
 
   constructor(
     parent: HTMLElement,
@@ -67,6 +74,7 @@ export class GLView {
       return;
     }
     this.programs = new ProgramCache(this.gl);
+    this.loseExt = this.gl.getExtension('WEBGL_lose_context'); // kept: a lost context returns null
     this.canvas.addEventListener('webglcontextlost', this.onLost);
     this.canvas.addEventListener('webglcontextrestored', this.onRestored);
     this.resizeObserver = new ResizeObserver(() => {
@@ -98,11 +106,18 @@ export class GLView {
     e.preventDefault(); // allow restoration
     this.lost = true;
     this.created = false;
+    if (this.hold !== 'live') return; // on purpose: the snapshot shows the frame meanwhile
     this.showMessage(`The graphics context of the ${this.label} was lost (the GPU was reset or is busy). The lab will redraw it when the browser gives it back.`);
   };
 
   private onRestored = (): void => {
     this.lost = false;
+    this.restoreInFlight = false;
+    if (this.hold === 'suspended') {
+      this.loseExt?.loseContext(); // suspended again while the restore was on its way
+      return;
+    }
+    this.hold = 'live'; // the snapshot stays until the next frame is drawn
     this.programs?.restore();
     this.showMessage(null);
     this.events.invalidate();
@@ -135,6 +150,11 @@ export class GLView {
       }
       gl.viewport(0, 0, w, h);
       this.scene.render(gl, w, h);
+      this.drawn = true;
+      if (this.snapshot) {
+        this.snapshot.remove();
+        this.snapshot = null;
+      }
       return true;
     } catch (e) {
       if (e instanceof ShaderCompileError) {
@@ -160,6 +180,62 @@ export class GLView {
     return { width: w, height: h, data };
   }
 
+  /** The context is released (suspend) and a picture of the last frame is shown instead. */
+  get suspended(): boolean {
+    return this.hold !== 'live';
+  }
+
+  /**
+   * Release the GL context but keep the current frame on screen as a 2D picture, for pages with
+   * more views than the browser has contexts (~16). resume() gets the context back and redraws.
+   * Returns false when there was nothing to suspend.
+   */
+  suspend(): boolean {
+    if (!this.gl || !this.loseExt || this.disposed || this.failed || this.hold === 'suspended') return false;
+    if (this.hold === 'resuming') {
+      this.hold = 'suspended'; // not drawn since: the snapshot is still there
+      return true;
+    }
+    if (this.lost) return false;
+    // a view that never drew has nothing to keep (and its panel may still be loading shaders)
+    const px = this.drawn ? this.readPixels() : null;
+    if (px) {
+      const c = document.createElement('canvas');
+      c.width = px.width;
+      c.height = px.height;
+      c.className = 'view-snapshot';
+      c.dataset.snapshot = this.name;
+      c.setAttribute('role', 'img');
+      c.setAttribute('aria-label', this.label);
+      c.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(px.data.buffer as ArrayBuffer, px.data.byteOffset, px.data.byteLength), px.width, px.height), 0, 0);
+      this.snapshot = c;
+      this.canvas.after(c); // laid over the canvas (.view-snapshot), which keeps its size
+    }
+    // delete GL objects while the context is valid; draw() creates them again after resume()
+    this.scene?.dispose();
+    this.programs?.dispose();
+    this.created = false;
+    this.hold = 'suspended';
+    this.loseExt.loseContext();
+    return true;
+  }
+
+  /** Get the context back after suspend(); the view redraws when the browser restores it. */
+  resume(): void {
+    if (this.hold !== 'suspended' || this.disposed) return;
+    this.hold = 'resuming';
+    if (!this.restoreInFlight) {
+      this.restoreInFlight = true;
+      this.loseExt?.restoreContext();
+    }
+    this.events.invalidate(); // not showing the current state until the context is back
+  }
+
+  /** resume() was called and the browser has not given the context back yet */
+  get restoring(): boolean {
+    return this.hold === 'resuming';
+  }
+
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
@@ -169,7 +245,7 @@ export class GLView {
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
     // release the context now rather than at garbage collection: browsers keep only ~16
-    this.gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    if (!this.lost) (this.loseExt ?? this.gl?.getExtension('WEBGL_lose_context'))?.loseContext();
     this.element.remove();
   }
 }

@@ -95,7 +95,9 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       if (text) announcer.say(text);
     }
     o.onFrame?.(values);
-    if (!scheduled) root.setAttribute('data-ready', '');
+    // a view waiting for its context (GLView.resume) is not showing this state yet: the
+    // restored event invalidates again
+    if (!scheduled && ![...views.values()].some((v) => v.restoring)) root.setAttribute('data-ready', '');
   };
 
   const invalidate = (names: Iterable<string> = []): void => {

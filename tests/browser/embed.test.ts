@@ -67,9 +67,15 @@ async function open(url: string): Promise<Opened> {
   return { page, errors, warnings, requests };
 }
 
-/** Wait until element i has its panel mounted and drawn. */
-async function elementReady(page: Page, i: number): Promise<void> {
-  await page.waitForFunction((k) => !!document.querySelectorAll('shading-lab')[k]?.shadowRoot?.querySelector('[data-panel][data-ready]'), { polling: 50, timeout: 60_000 }, i);
+/**
+ * Wait until element i has its panel mounted and drawn. `live` (its views hold contexts) is
+ * needed too: a suspended panel is ready as a picture, until it comes back on screen.
+ */
+async function elementReady(page: Page, i: number, live = true): Promise<void> {
+  await page.waitForFunction((k, l) => {
+    const e = document.querySelectorAll('shading-lab')[k];
+    return !!e?.shadowRoot?.querySelector('[data-panel][data-ready]') && (!l || e.live);
+  }, { polling: 50, timeout: 60_000 }, i, live);
 }
 
 async function readElementView(page: Page, i: number, view: string): Promise<Frame> {
@@ -82,8 +88,26 @@ async function elementReadout(page: Page, i: number, name: string): Promise<numb
   return page.evaluate((k, n) => Number(document.querySelectorAll('shading-lab')[k]!.shadowRoot!.querySelector(`[data-readout="${n}"]`)?.getAttribute('data-value')), i, name);
 }
 
-async function mountedCount(page: Page): Promise<number> {
-  return page.evaluate(() => [...document.querySelectorAll('shading-lab')].filter((e) => e.mountedPanel !== '').length);
+/** elements whose views hold GL contexts now */
+async function liveCount(page: Page): Promise<number> {
+  return page.evaluate(() => [...document.querySelectorAll('shading-lab')].filter((e) => e.live).length);
+}
+
+/** The picture a suspended view leaves on screen, or null when the view is live. */
+async function readSnapshot(page: Page, i: number, view: string): Promise<Frame | null> {
+  const r = await page.evaluate(
+    (k, v) => {
+      const c = document.querySelectorAll('shading-lab')[k]!.shadowRoot!.querySelector(`canvas[data-snapshot="${v}"]`) as HTMLCanvasElement | null;
+      if (!c) return null;
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      let s = '';
+      for (let j = 0; j < d.length; j += 0x8000) s += String.fromCharCode(...d.subarray(j, j + 0x8000));
+      return { width: c.width, height: c.height, base64: btoa(s) };
+    },
+    i,
+    view,
+  );
+  return r && { width: r.width, height: r.height, data: new Uint8Array(Buffer.from(r.base64, 'base64')) };
 }
 
 describe('a course page with 20 <shading-lab> elements', () => {
@@ -117,7 +141,7 @@ describe('a course page with 20 <shading-lab> elements', () => {
         for (let ch = 0; ch < 3; ch++) expect(Math.abs(f.data[centre + ch]! - toByte(want[ch]!)), `element ${i} channel ${ch}`).toBeLessThanOrEqual(1);
       }
       expect(await elementReadout(o.page, i, 'ratio')).toBe(lambertRatio(c.theta, c.clamp));
-      most = Math.max(most, await mountedCount(o.page));
+      most = Math.max(most, await liveCount(o.page));
     }
     expect(most).toBeLessThanOrEqual(8);
     expect(most).toBeGreaterThanOrEqual(1);
@@ -128,7 +152,39 @@ describe('a course page with 20 <shading-lab> elements', () => {
     await elementReady(o.page, 0);
     const f = await readElementView(o.page, 0, 'sphere');
     expect((await compareGolden(o.page, 'embed-00', f)).badPixels).toBe(0);
-    expect(await o.page.evaluate(() => document.querySelectorAll('shading-lab')[19]!.mountedPanel)).toBe('');
+    expect(await o.page.evaluate(() => document.querySelectorAll('shading-lab')[19]!.live)).toBe(false);
+  });
+
+  it('over the context budget, an on-screen panel shows a correct picture and comes back live when touched', async () => {
+    await o.page.evaluate(() => {
+      (customElements.get('shading-lab') as unknown as { maxLive: number }).maxLive = 2;
+    });
+    await o.page.setViewport({ width: 1100, height: 3300, deviceScaleFactor: 1 }); // four panels on screen at once
+    await o.page.evaluate(() => window.scrollTo(0, 0));
+    await o.page.waitForFunction(() => [...document.querySelectorAll('shading-lab')].filter((e) => e.live).length === 2, { polling: 50 });
+    const onScreen = await o.page.evaluate(() => [...document.querySelectorAll('shading-lab')].map((e, i) => [i, e.getBoundingClientRect()] as const).filter(([, r]) => r.bottom > 0 && r.top < innerHeight).map(([i]) => i));
+    expect(onScreen.length).toBeGreaterThanOrEqual(3);
+    let pictures = 0;
+    for (const i of onScreen) {
+      await elementReady(o.page, i, false);
+      const live = await o.page.evaluate((k) => document.querySelectorAll('shading-lab')[k]!.live, i);
+      const f = live ? await readElementView(o.page, i, 'sphere') : await readSnapshot(o.page, i, 'sphere');
+      expect(f, `element ${i} shows neither a view nor a picture`).not.toBeNull();
+      if (!live) pictures++;
+      const r = await compareGolden(o.page, `embed-${String(i).padStart(2, '0')}`, f!);
+      expect(r.badPixels, `element ${i} (${live ? 'live' : 'picture'}): ${r.message}`).toBe(0);
+    }
+    expect(pictures).toBeGreaterThanOrEqual(1);
+    // touch a suspended one: it gets a context back (another one gives its up) and is still right
+    const sleeping = await o.page.evaluate((ids) => ids.find((k) => !document.querySelectorAll('shading-lab')[k]!.live) ?? -1, onScreen);
+    expect(sleeping).toBeGreaterThanOrEqual(0);
+    await o.page.evaluate((k) => document.querySelectorAll('shading-lab')[k]!.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true })), sleeping);
+    await o.page.waitForFunction((k) => document.querySelectorAll('shading-lab')[k]!.live && !document.querySelectorAll('shading-lab')[k]!.shadowRoot!.querySelector('canvas[data-snapshot]'), { polling: 50 }, sleeping);
+    await elementReady(o.page, sleeping);
+    const f = await readElementView(o.page, sleeping, 'sphere');
+    expect((await compareGolden(o.page, `embed-${String(sleeping).padStart(2, '0')}`, f)).badPixels).toBe(0);
+    expect(await liveCount(o.page)).toBe(2);
+    await o.page.setViewport({ width: 1100, height: 800, deviceScaleFactor: 1 });
   });
 
   it('never ran out of WebGL contexts and had no errors', () => {
@@ -193,7 +249,7 @@ describe('one <shading-lab> element driven by the page’s script', () => {
     await elementReady(o.page, 0);
     expect(await elementReadout(o.page, 0, 'ratio')).toBe(lambertRatio(45));
     await o.page.evaluate(() => document.getElementById('end')!.scrollIntoView());
-    await o.page.waitForFunction(() => document.querySelector('shading-lab')!.mountedPanel === '', { polling: 50 });
+    await o.page.waitForFunction(() => !document.querySelector('shading-lab')!.live, { polling: 50 });
     const height = await o.page.evaluate(() => document.querySelector('shading-lab')!.getBoundingClientRect().height);
     expect(height).toBeGreaterThan(200); // it kept its place on the page
     await o.page.evaluate(() => window.scrollTo(0, 0));
