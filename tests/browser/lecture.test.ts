@@ -138,3 +138,36 @@ describe('my lecture', () => {
     await q.close();
   });
 });
+
+describe('the shell in a lecture hall', () => {
+  it('F toggles full screen (not while typing in a box)', async () => {
+    const p = await openPage('#/lambert');
+    await p.page.keyboard.press('f');
+    await p.page.waitForFunction(() => document.fullscreenElement === document.documentElement, { timeout: 5000 });
+    await p.page.keyboard.press('f');
+    await p.page.waitForFunction(() => document.fullscreenElement === null, { timeout: 5000 });
+    await p.page.focus('input[type=number][name=theta]');
+    await p.page.keyboard.press('f');
+    await new Promise((r) => setTimeout(r, 200));
+    expect(await p.page.evaluate(() => document.fullscreenElement)).toBeNull();
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+
+  it('text scales with the window', async () => {
+    const p = await openPage('#/lambert', { width: 900, height: 700 });
+    const small = await p.page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize));
+    await p.page.setViewport({ width: 1600, height: 1000, deviceScaleFactor: 1 });
+    const large = await p.page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize));
+    expect(large).toBeGreaterThan(small);
+    await p.close();
+  });
+
+  it('embed=1 is the bare panel: no navigation', async () => {
+    const p = await openPage('#/lambert?embed=1&theta=10');
+    expect(await p.page.$eval('.site-nav', (e) => getComputedStyle(e).display)).toBe('none');
+    expect(await readout(p.page, 'ratio')).toBe(lambertRatio(10));
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+});
