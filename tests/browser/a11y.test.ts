@@ -136,6 +136,28 @@ describe('keyboard only', () => {
   it('#/lambert: the diagram’s light handle moves with the arrow keys, Shift for fine steps, and says so in words', async () => {
     const p = await openPage('#/lambert?theta=60');
     await p.page.$eval('[data-plot=beam] [role=slider]', (e) => (e as SVGElement).focus());
+    // count what the live region says during a burst of key presses
+    await p.page.evaluate(() => {
+      const w = window as unknown as { __said: string[] };
+      w.__said = [];
+      const region = document.querySelector('[data-announce]')!;
+      new MutationObserver(() => w.__said.push(region.textContent ?? '')).observe(region, { childList: true, characterData: true, subtree: true });
+    });
+    for (let t = 55; t >= 10; t -= 5) {
+      await p.page.keyboard.press('ArrowLeft');
+      // (θ = 30 is the default: the address then has no theta at all)
+      await p.page.waitForFunction((x) => document.querySelector('[data-plot=beam] [role=slider]')?.getAttribute('aria-valuenow') === String(x), { polling: 'mutation' }, t);
+      await waitReady(p.page);
+    }
+    await p.page.waitForFunction(() => document.querySelector('[data-announce]')?.textContent === 'n·l = 0.98, 10 degrees from the normal', { polling: 'mutation', timeout: 5000 });
+    const said = await p.page.evaluate(() => (window as unknown as { __said: string[] }).__said);
+    expect(said.length, said.join(' / ')).toBeLessThan(10); // throttled: not one announcement per key
+    await p.page.$eval('input[type=number][name=theta]', (e) => {
+      (e as HTMLInputElement).value = '60';
+      e.dispatchEvent(new Event('change'));
+    });
+    await p.page.waitForFunction(() => location.hash.includes('theta=60'), { polling: 'mutation' });
+    await p.page.$eval('[data-plot=beam] [role=slider]', (e) => (e as SVGElement).focus());
     await p.page.keyboard.press('ArrowRight');
     await p.page.waitForFunction(() => location.hash.includes('theta=65'), { polling: 'mutation' });
     await p.page.keyboard.down('Shift');
