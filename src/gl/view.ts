@@ -113,7 +113,7 @@ export class GLView {
   private onRestored = (): void => {
     this.lost = false;
     this.restoreInFlight = false;
-    if (this.hold === 'suspended') {
+    if (this.disposed || this.hold === 'suspended') {
       this.loseExt?.loseContext(); // suspended again while the restore was on its way
       return;
     }
@@ -243,9 +243,10 @@ export class GLView {
     this.scene?.dispose();
     this.programs?.dispose();
     this.canvas.removeEventListener('webglcontextlost', this.onLost);
-    this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
+    // a restore on its way (resume()) must still be answered with loseContext: keep listening
+    if (!this.restoreInFlight) this.canvas.removeEventListener('webglcontextrestored', this.onRestored);
     // release the context now rather than at garbage collection: browsers keep only ~16
-    if (!this.lost) (this.loseExt ?? this.gl?.getExtension('WEBGL_lose_context'))?.loseContext();
+    if (this.gl && !this.gl.isContextLost()) (this.loseExt ?? this.gl.getExtension('WEBGL_lose_context'))?.loseContext();
     this.element.remove();
   }
 }
