@@ -141,6 +141,7 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
     base: folderOf(location.href),
     fullscreenTarget: () => document.documentElement,
     lecture: true,
+    fullscreenKey: true,
     onTheme: (t) => {
       if (lecture) {
         lecture.theme = t;

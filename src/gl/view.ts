@@ -49,6 +49,8 @@ export class GLView {
   private restoreInFlight = false;
   /** a frame has been drawn since the scene was created (the panel's shaders are loaded) */
   private drawn = false;
+  /** suspend() before the first frame: suspend right after it, so the picture shows something */
+  private suspendAfterDraw = false;
 
   constructor(
     parent: HTMLElement,
@@ -155,6 +157,10 @@ export class GLView {
         this.snapshot.remove();
         this.snapshot = null;
       }
+      if (this.suspendAfterDraw) {
+        this.suspendAfterDraw = false;
+        queueMicrotask(() => this.suspend());
+      }
       return true;
     } catch (e) {
       if (e instanceof ShaderCompileError) {
@@ -182,7 +188,7 @@ export class GLView {
 
   /** The context is released (suspend) and a picture of the last frame is shown instead. */
   get suspended(): boolean {
-    return this.hold !== 'live';
+    return this.hold !== 'live' || this.suspendAfterDraw;
   }
 
   /**
@@ -197,8 +203,12 @@ export class GLView {
       return true;
     }
     if (this.lost) return false;
-    // a view that never drew has nothing to keep (and its panel may still be loading shaders)
-    const px = this.drawn ? this.readPixels() : null;
+    if (!this.drawn) {
+      // nothing to keep yet (its panel may still be loading shaders): after the first frame
+      this.suspendAfterDraw = true;
+      return true;
+    }
+    const px = this.readPixels();
     if (px) {
       const c = document.createElement('canvas');
       c.width = px.width;
@@ -222,6 +232,7 @@ export class GLView {
 
   /** Get the context back after suspend(); the view redraws when the browser restores it. */
   resume(): void {
+    this.suspendAfterDraw = false;
     if (this.hold !== 'suspended' || this.disposed) return;
     this.hold = 'resuming';
     if (!this.restoreInFlight) {

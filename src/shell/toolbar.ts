@@ -17,6 +17,8 @@ export interface ToolbarOptions {
   onTheme?: (theme: 'default' | 'projector') => void;
   /** offer "Add to my lecture" (the lab's own page, not an embedded element) */
   lecture?: boolean;
+  /** the page binds the F key to full screen (the lab's own page) */
+  fullscreenKey?: boolean;
 }
 
 export interface Toolbar {
@@ -49,7 +51,7 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
     statusEl.textContent = t;
   };
 
-  const full = h('button', { type: 'button', 'data-action': 'fullscreen', title: 'Full screen (key F)', text: 'Full screen (F)' });
+  const full = h('button', { type: 'button', 'data-action': 'fullscreen', title: o.fullscreenKey ? 'Full screen (key F)' : 'Full screen', text: o.fullscreenKey ? 'Full screen (F)' : 'Full screen' });
   full.addEventListener('click', () => void toggleFullscreen(o.fullscreenTarget(), status));
 
   const theme = h('button', { type: 'button', 'data-action': 'theme', 'aria-pressed': 'false', text: 'Projector theme' });
