@@ -157,6 +157,7 @@ describe('keyboard only', () => {
       e.dispatchEvent(new Event('change'));
     });
     await p.page.waitForFunction(() => location.hash.includes('theta=60'), { polling: 'mutation' });
+    await waitReady(p.page); // the handle steps from the value it shows
     await p.page.$eval('[data-plot=beam] [role=slider]', (e) => (e as SVGElement).focus());
     await p.page.keyboard.press('ArrowRight');
     await p.page.waitForFunction(() => location.hash.includes('theta=65'), { polling: 'mutation' });
