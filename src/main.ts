@@ -174,21 +174,24 @@ function writeLectureAddress(): void {
   history.replaceState(null, '', `#/lecture?${formatLectureQuery(lecture)}`);
 }
 
+// the lecture bar's parts persist, so that screen readers hear the title change (aria-live)
+const lecturePrev = h('button', { type: 'button', 'data-action': 'previous', 'aria-label': 'Previous state', text: '← Previous' });
+const lectureNext = h('button', { type: 'button', 'data-action': 'next', 'aria-label': 'Next state', text: 'Next →' });
+const lectureTitle = h('h1', { class: 'lecture-title', 'data-lecture-title': '', 'aria-live': 'polite' });
+const lectureCount = h('span', { class: 'lecture-count', 'data-lecture-count': '' });
+const lectureLeave = h('a', { text: 'Leave lecture mode' });
+lecturePrev.addEventListener('click', () => void goStep(-1));
+lectureNext.addEventListener('click', () => void goStep(1));
+lectureBar.append(lecturePrev, lectureTitle, lectureCount, lectureNext, lectureLeave, h('p', { class: 'lecture-help', text: '→, ↓, Page Down or Space: next · ←, ↑, Page Up: previous · F: full screen' }));
+
 function renderLectureBar(): void {
   const l = lecture!;
   const s = l.steps[l.step]!;
-  const prev = h('button', { type: 'button', 'data-action': 'previous', 'aria-label': 'Previous state', text: '← Previous', disabled: l.step === 0 });
-  const next = h('button', { type: 'button', 'data-action': 'next', 'aria-label': 'Next state', text: 'Next →', disabled: l.step === l.steps.length - 1 });
-  prev.addEventListener('click', () => void goStep(-1));
-  next.addEventListener('click', () => void goStep(1));
-  lectureBar.replaceChildren(
-    prev,
-    h('h1', { class: 'lecture-title', 'data-lecture-title': '', 'aria-live': 'polite', text: s.name }),
-    h('span', { class: 'lecture-count', 'data-lecture-count': '', text: `${l.step + 1} / ${l.steps.length}` }),
-    next,
-    h('a', { href: formatRoute(s.panel, s.query), text: 'Leave lecture mode' }),
-    h('p', { class: 'lecture-help', text: '→, ↓, Page Down or Space: next · ←, ↑, Page Up: previous · F: full screen' }),
-  );
+  lecturePrev.disabled = l.step === 0;
+  lectureNext.disabled = l.step === l.steps.length - 1;
+  lectureTitle.textContent = s.name;
+  lectureCount.textContent = `${l.step + 1} / ${l.steps.length}`;
+  lectureLeave.href = formatRoute(s.panel, s.query);
   lectureBar.hidden = false;
 }
 
