@@ -161,6 +161,7 @@ describe('keyboard only', () => {
     await p.page.$eval('[data-plot=beam] [role=slider]', (e) => (e as SVGElement).focus());
     await p.page.keyboard.press('ArrowRight');
     await p.page.waitForFunction(() => location.hash.includes('theta=65'), { polling: 'mutation' });
+    await waitReady(p.page);
     await p.page.keyboard.down('Shift');
     await p.page.keyboard.press('ArrowLeft');
     await p.page.keyboard.up('Shift');
