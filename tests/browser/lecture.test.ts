@@ -171,3 +171,38 @@ describe('the shell in a lecture hall', () => {
     await p.close();
   });
 });
+
+describe('motion', () => {
+  it('prefers-reduced-motion: reduce turns transitions and animations off', async () => {
+    const p = await openPage('#/lambert');
+    const probe = (): Promise<string> =>
+      p.page.evaluate(() => {
+        const e = document.createElement('div');
+        e.style.transition = 'opacity 2s';
+        document.body.append(e);
+        const d = getComputedStyle(e).transitionDuration;
+        e.remove();
+        return d;
+      });
+    expect(await probe()).toBe('2s');
+    await p.page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+    expect(parseFloat(await probe())).toBeLessThan(0.001);
+    await p.close();
+  });
+});
+
+describe('lecture buttons', () => {
+  it('Next and Previous step like the keys', async () => {
+    const p = await openPage('#/lecture?step=1');
+    expect(await p.page.$eval('[data-action=previous]', (e) => (e as HTMLButtonElement).disabled)).toBe(true);
+    await p.page.click('[data-action=next]');
+    await p.page.waitForFunction(() => location.hash === '#/lecture?step=2', { polling: 'mutation' });
+    await waitReady(p.page);
+    expect(await title(p.page)).toBe(steps[1]!.name);
+    await p.page.click('[data-action=previous]');
+    await p.page.waitForFunction(() => location.hash === '#/lecture?step=1', { polling: 'mutation' });
+    expect(await title(p.page)).toBe(steps[0]!.name);
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+});
