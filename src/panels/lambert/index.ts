@@ -7,6 +7,7 @@ import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts
 import { h } from '../../ui/dom.ts';
 import { showHonestyNotes } from '../../ui/honesty.ts';
 import { formatNumber, formatPercent } from '../../ui/format.ts';
+import { ROLE_COLOURS } from '../../ui/palette.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { BeamDiagram } from './beam.ts';
 import { LECTURE_TABLE, readouts, stateOf } from './model.ts';
@@ -44,9 +45,11 @@ function mount(host: PanelHost): PanelInstance {
   host.side.append(table);
   host.side.append(h('p', { class: 'note', text: 'Why only 0° to 90°? Beyond 90° the light is behind the surface and n·l is negative. Turn the clamp off to see that “negative light”, drawn in blue in the view and below zero in the plot.' }));
 
+  let spoken = '';
   return {
     async update(values) {
       const s = stateOf(values);
+      spoken = `n·l = ${readouts(s).ratio.toFixed(2).replace('-', '−')}, ${formatNumber(Math.abs(s.theta))} degrees from the normal${s.theta < 0 ? ' on the other side' : ''}`;
       beam.update(s.theta);
       const r = readouts(s);
       ratio.set(r.ratio);
@@ -55,7 +58,7 @@ function mount(host: PanelHost): PanelInstance {
       const lit = r.diffuse * Math.max(s.light[0] * s.surface[0], s.light[1] * s.surface[1], s.light[2] * s.surface[2]);
       showHonestyNotes(host.root, ['theta'], [belowOneLevelNote('theta', lit, 'The centre', values.gamma === true)]);
       const curve = sampleUniform((t) => lambertRatio(t, s.clamp), -180, 180, 720);
-      plot.line('curve', curve, { stroke: '#0b5cad', 'stroke-width': 2.5 });
+      plot.line('curve', curve, { stroke: ROLE_COLOURS.curve, 'stroke-width': 2.5 });
       if (!s.clamp) {
         // the negative lobe on its own, in the false colour of the view (NaN breaks the line)
         const neg = sampleUniform((t) => (lambertRatio(t, false) < 0 ? lambertRatio(t, false) : NaN), -180, 180, 720);
@@ -64,12 +67,13 @@ function mount(host: PanelHost): PanelInstance {
       else plot.remove('negative');
       LECTURE_TABLE.forEach(([deg, pct], i) => plot.point(`table${i}`, deg, pct / 100, `${pct} %`, { fill: '#555' }));
       plot.vline('theta', s.theta, `θ = ${formatNumber(s.theta)}°`);
-      plot.point('current', s.theta, r.ratio, '', { fill: '#b35900', r: 6 });
+      plot.point('current', s.theta, r.ratio, '', { fill: ROLE_COLOURS.mark, r: 6 });
       scene.state = s;
       scene.gamma = values.gamma === true;
       await shaders;
       view.draw();
     },
+    announce: () => spoken,
     dispose() {
       // the view (and its scene) is disposed by the host
     },
