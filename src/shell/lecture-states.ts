@@ -24,4 +24,22 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 55, name: 'Lambert: 85° gives 9 %', panel: 'lambert', query: 'theta=85&kd=1' },
   { slide: 57, name: 'Why only 0° to 90°? Beyond 90°, n·l < 0', panel: 'lambert', query: 'theta=120&kd=1&clamp=0' },
   { slide: 79, name: 'Red light on a green surface is black', panel: 'lambert', query: 'theta=0&kd=1&light=1,0,0&surface=0,1,0' },
+  // Lighting II: specular reflection, Phong and Blinn-Phong (slides 59–75)
+  { slide: 59, name: 'Specular: a highlight on a shiny sphere', panel: 'phong', query: 'n=10&theta=45&phi=0' },
+  { slide: 66, name: 'n_shiny = 1: a broad, dull lobe', panel: 'phong', query: 'n=1' },
+  { slide: 66, name: 'n_shiny = 10', panel: 'phong', query: 'n=10' },
+  { slide: 66, name: 'n_shiny = 100: a small, sharp highlight', panel: 'phong', query: 'n=100' },
+  { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
+  // Light sources (slides 43–46, 77) and OpenGL's model (slides 79–80)
+  { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
+  { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
+  { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },
+  { slide: 80, name: 'OpenGL materials: brass', panel: 'lights', query: 'preset=brass' },
+  // Shading (slides 85–99)
+  { slide: 85, name: 'Flat shading: one colour per polygon', panel: 'mach', query: 'shading=flat' },
+  { slide: 89, name: 'Gouraud shading: lighting at the vertices', panel: 'mach', query: 'shading=gouraud' },
+  { slide: 90, name: 'Gouraud loses the highlight between vertices', panel: 'mach', query: 'shading=gouraud&turn=15' },
+  { slide: 91, name: 'Mach bands: the eye sees the slope change', panel: 'mach', query: 'shading=gouraud&wire=1' },
+  { slide: 95, name: 'Phong shading keeps the highlight', panel: 'mach', query: 'shading=phong&turn=15' },
+  { slide: 101, name: 'Error against run time: which shading wins where', panel: 'accuracy', query: '' },
 ];
