@@ -57,6 +57,10 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
 
   let pending = new Set<string>(schema.map((p) => p.name));
   let scheduled = false;
+  // one update at a time: an update that awaits (shaders loading, a measurement sweep) must
+  // not overlap the next, or data-ready could be set while a later state is still drawing
+  let running = false;
+  let rerun = false;
   let disposed = false;
   let instance: PanelInstance | null = null;
   let announceNext = false;
@@ -77,6 +81,11 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   const frame = async (): Promise<void> => {
     scheduled = false;
     if (disposed || !instance) return;
+    if (running) {
+      rerun = true;
+      return;
+    }
+    running = true;
     const changed = pending;
     pending = new Set();
     gammaNote.hidden = values.gamma !== true;
@@ -88,7 +97,16 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       console.error(e);
       o.notices.show(`Something went wrong while drawing: ${e instanceof Error ? e.message : String(e)}`, 'draw-error');
     }
+    running = false;
     if (disposed) return;
+    if (rerun) {
+      rerun = false;
+      if (!scheduled) {
+        scheduled = true;
+        requestAnimationFrame(() => void frame());
+      }
+      return;
+    }
     if (announceNext) {
       announceNext = false;
       const text = spoken();
