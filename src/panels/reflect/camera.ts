@@ -67,7 +67,7 @@ export function project(viewProjection: Mat4, p: Vec3, width: number, height: nu
 }
 
 /** The 3D view's camera: above, in front and to the right of the plane of incidence. */
-export const CAMERA = { azimuth: 28, elevation: 24, distance: 5.6, fovy: 36, target: [0, 0.7, 0] as Vec3 };
+export const CAMERA = { azimuth: 28, elevation: 24, distance: 6, fovy: 36, target: [0, 0.75, 0] as Vec3 };
 
 export function cameraPosition(): Vec3 {
   const az = (CAMERA.azimuth * Math.PI) / 180, el = (CAMERA.elevation * Math.PI) / 180;

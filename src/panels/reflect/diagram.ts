@@ -328,7 +328,10 @@ export class ReflectDiagram {
       t.setAttribute('y', f2(Y(v) - off * uy));
       t.setAttribute('visibility', visible ? 'visible' : 'hidden');
     };
-    place(this.labels.n, d.N, true, 20);
+    // N's label beside its tip, on the side away from L (2P and P run along N)
+    const nl = this.labels.n;
+    nl.setAttribute('x', f2(X(d.N) - 16 * side * tHat[0] + 6 * nHat[0]));
+    nl.setAttribute('y', f2(Y(d.N) + 16 * side * tHat[1] - 6 * nHat[1]));
     place(this.labels.l, d.L, true, 22);
     // P sits on N: label it beside the line, not on it
     const pLen = length(pVec);

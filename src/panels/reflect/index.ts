@@ -6,21 +6,12 @@ import { readoutList } from '../../ui/readout.ts';
 import { project, viewProjection } from './camera.ts';
 import { applyStep, ReflectDiagram, StepButtons } from './diagram.ts';
 import { Equations, STEP_TITLES } from './equations.ts';
-import { checks, derive, stateOf, VIEWER_ANGLE, type Step } from './model.ts';
+import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type Step } from './model.ts';
 import './reflect.css';
 import { ReflectScene } from './scene.ts';
 import { schema } from './schema.ts';
 
 const SHADERS = ['programs/reflect.vert', 'programs/reflect.frag', 'programs/reflect-arrow.frag', 'programs/reflect-probe.vert'];
-/** The line the panel shows is read from the shader itself; this is what it says. */
-export const GLSL_LINE = 'vec3 R = reflect(-L, N);';
-
-/** The line of the loaded fragment shader that computes R (so the panel shows the real code). */
-export function shaderLine(src: string | undefined): string {
-  const line = src?.split('\n').find((l) => l.includes('reflect(-L, N)'));
-  return line ? line.trim() : GLSL_LINE;
-}
-
 function mount(host: PanelHost): PanelInstance {
   const shaders = loadChunks(SHADERS);
   const current = (): Step => stateOf(host.values()).step;
@@ -57,7 +48,7 @@ function mount(host: PanelHost): PanelInstance {
   const gpuRz = host.readout('gpu_rz', 'R.z from the shader', (x) => formatNumber(x, 6));
   const gpuSpec = host.readout('gpu_spec', '(v·r)^n from the shader', (x) => formatNumber(x, 6));
   const gpuFormat = h('span', { class: 'gpu-format' });
-  const gpuBox = h('div', { class: 'gpu-readback' }, h('p', { class: 'note' }, 'Read back from the shader at the marked point (', gpuFormat, '):'), readoutList([['R = reflect(−L, N): x', gpuRx], ['y', gpuRy], ['z', gpuRz], ['(v·r)^n', gpuSpec]]));
+  const gpuBox = h('div', { class: 'gpu-readback' }, h('p', { class: 'note' }, 'R = reflect(−L, N) and (v·r)^n, read back from the shader at the dot (', gpuFormat, '):'), readoutList([['R.x', gpuRx], ['R.y', gpuRy], ['R.z', gpuRz], ['(v·r)^n', gpuSpec]]));
   gpuBox.hidden = true;
   view.element.append(
     h('figcaption', { text: `A surface point (black dot) lit along L and seen by an eye (blue ball) ${-VIEWER_ANGLE}° to the right of the untilted normal, at V. The highlight on the surface is where the eye looks along the mirror image of the light; at the marked point its strength is the Phong term (v·r)^n.` }),
@@ -186,15 +177,19 @@ function mount(host: PanelHost): PanelInstance {
         }
         const w = view.canvas.clientWidth, hgt = view.canvas.clientHeight;
         const vp = viewProjection(w / Math.max(1, hgt));
+        const placed: Array<[number, number]> = [];
         for (const t of scene.tips()) {
           const at = project(vp, [t.world[0] * 1.12, t.world[1] * 1.12, t.world[2] * 1.12], w, hgt);
           const el = labels[t.name];
           el.hidden = !at;
           if (at) {
+            // two tips in one place (R = V at the highlight's peak): stack the labels
+            while (placed.some(([x, y]) => Math.abs(x - at[0]) < 22 && Math.abs(y - at[1]) < 16)) at[1] += 16;
+            placed.push(at);
             el.style.left = `${at[0].toFixed(1)}px`;
             el.style.top = `${at[1].toFixed(1)}px`;
           }
-          el.textContent = t.cut ? `${t.name} (cut short)` : t.name;
+          el.textContent = t.name + (t.cut ? ' (cut short)' : '') + (t.below ? ' (below the surface)' : '');
         }
       } else gpuBox.hidden = true;
     },

@@ -1,6 +1,6 @@
 import { specularLobe } from '../../model/phong.ts';
 import { angleBetweenDeg, mirrorDirection, reflectGlsl, reflectVector } from '../../model/reflect.ts';
-import { cross, dot, length, rad, scale, sub, type Vec3 } from '../../model/vec.ts';
+import { cross, dot, length, rad, scale, type Vec3 } from '../../model/vec.ts';
 import type { ParamValues } from '../../params/schema.ts';
 
 export type Step = 1 | 2 | 3 | 4;
@@ -126,11 +126,6 @@ export function derive(s: ReflectState): Derivation {
 /** |R| and |L| agree, the angles agree: the tolerance of the live checks (double rounding). */
 export const CHECK_TOL = 1e-9;
 
-export interface Check {
-  name: string;
-  ok: boolean;
-}
-
 export function checks(d: Derivation): { angles: boolean; plane: boolean; length: boolean } {
   return {
     angles: Math.abs(d.angleIn - d.angleOut) <= CHECK_TOL * 180,
@@ -139,7 +134,12 @@ export function checks(d: Derivation): { angles: boolean; plane: boolean; length
   };
 }
 
-/** The vector from a to b. */
-export function between(a: Vec3, b: Vec3): Vec3 {
-  return sub(b, a);
+/** The line the panel shows is read from the shader itself; this is what it says. */
+export const GLSL_LINE = 'vec3 R = reflect(-L, N);';
+
+/** The line of the loaded fragment shader that computes R (so the panel shows the real code). */
+export function shaderLine(src: string | undefined): string {
+  const line = src?.split('\n').find((l) => /^\s*vec3 R = reflect\(/.test(l));
+  return line ? line.trim() : GLSL_LINE;
 }
+

@@ -3,7 +3,7 @@ import type { Program, ProgramCache } from '../../gl/program.ts';
 import { track } from '../../gl/stats.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { icosphere } from '../../mesh/mesh.ts';
-import { length, normalize, scale, type Vec3 } from '../../model/vec.ts';
+import { dot, length, normalize, scale, type Vec3 } from '../../model/vec.ts';
 import type { Defines } from '../../shaderlib/assemble.ts';
 import { alignY, cameraPosition, normalMatrix, trs, viewProjection, type Mat4 } from './camera.ts';
 import { patch, shaft } from './geometry.ts';
@@ -12,7 +12,7 @@ import { EYE, KD, KS, type Derivation, type ReflectState } from './model.ts';
 /** Half the side of the surface patch (world units; L is 1 long). */
 export const PATCH_HALF = 1.25;
 /** Arrows longer than this are cut short in the 3D view (|R| reaches 17 at |N| = 3). */
-export const ARROW_MAX = 2.6;
+export const ARROW_MAX = 2;
 const SHAFT_RADIUS = 0.028, HEAD_RADIUS = 0.075, HEAD_LENGTH = 0.2;
 
 export const ARROW_COLOURS = {
@@ -40,6 +40,8 @@ export interface Tip {
   name: 'L' | 'N' | 'R' | 'V';
   world: Vec3;
   cut: boolean;
+  /** the arrow points into the surface (hidden under the patch) */
+  below: boolean;
 }
 
 /**
@@ -99,7 +101,7 @@ export class ReflectScene implements ViewScene {
     const tip = (name: Tip['name'], v: Vec3): Tip => {
       const len = length(v);
       const cut = len > ARROW_MAX;
-      return { name, world: cut ? scale(v, ARROW_MAX / len) : v, cut };
+      return { name, world: cut ? scale(v, ARROW_MAX / len) : v, cut, below: dot(v, d.N) < 0 };
     };
     return [tip('L', d.L), tip('N', d.N), tip('R', d.R), tip('V', normalize(EYE))];
   }
@@ -140,6 +142,9 @@ export class ReflectScene implements ViewScene {
       draw(m.shaft, alignY(t.world, [0, 0, 0], [SHAFT_RADIUS, len - head, SHAFT_RADIUS]), ARROW_COLOURS[t.name]);
       if (head > 0) draw(m.head, alignY(t.world, scale(t.world, (len - head) / len), [HEAD_RADIUS, head, HEAD_RADIUS]), ARROW_COLOURS[t.name]);
     }
+    // a thread from V's tip to the eye it points at
+    const eyeDir = normalize(EYE);
+    draw(m.shaft, alignY(eyeDir, eyeDir, [0.008, length(EYE) - 1, 0.008]), [0.45, 0.6, 0.8]);
     // markers: the surface point, the eye (where V points), the light (far along L)
     draw(m.ball, trs([0, 0, 0], 0, [0.05, 0.05, 0.05]), [0.15, 0.15, 0.18]);
     draw(m.ball, trs(EYE, 0, [0.11, 0.11, 0.11]), ARROW_COLOURS.V);
