@@ -1,4 +1,5 @@
-import { length, type Vec3 } from '../../model/vec.ts';
+import { length, scale, type Vec3 } from '../../model/vec.ts';
+import { formatNumber } from '../../ui/format.ts';
 import { h, svg } from '../../ui/dom.ts';
 import type { Derivation, ReflectState, Step } from './model.ts';
 
@@ -133,7 +134,7 @@ export class ReflectDiagram {
   private parallelogram: SVGPolygonElement;
   private arcIn: SVGPathElement;
   private arcOut: SVGPathElement;
-  private labels: Record<'n' | 'l' | 'p' | 'twoP' | 'r' | 'mirror' | 'thetaIn' | 'thetaOut', SVGTextElement>;
+  private labels: Record<'n' | 'l' | 'p' | 'twoP' | 'r' | 'mirror' | 'thetaIn' | 'thetaOut' | 'minusL', SVGTextElement>;
   private nHandle: SVGGElement;
   private nDot: SVGCircleElement;
   private lHandle: SVGGElement;
@@ -160,6 +161,7 @@ export class ReflectDiagram {
       mirror: text(COLOURS.mirror, 'mirror', { 'font-size': 13, 'font-weight': 400 }),
       thetaIn: text(COLOURS.l, 'θ', { 'font-size': 14 }),
       thetaOut: text(COLOURS.r, 'θ', { 'font-size': 14 }),
+      minusL: text(COLOURS.l, '−L', { 'font-size': 14 }),
     };
     this.nDot = svg('circle', { r: 9, fill: COLOURS.n, 'fill-opacity': 0.25, stroke: COLOURS.n, 'stroke-width': 2 });
     this.nHandle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Normal N: left and right tilt it, up and down change its length', 'aria-valuemin': -45, 'aria-valuemax': 45 }, this.nDot);
@@ -182,6 +184,7 @@ export class ReflectDiagram {
       this.l.g,
       this.trueFoot,
       ...Object.values(this.labels),
+      svg('rect', { x: 0.5, y: 0.5, width: W - 1, height: H - 1, fill: 'none', stroke: '#c9ccd2', 'pointer-events': 'none' }),
       this.nHandle,
       this.lHandle,
     );
@@ -318,8 +321,12 @@ export class ReflectDiagram {
 
     // angle arcs: θ between N and L always; between N and R in step 4
     const arcR = Math.max(26, Math.min(48, fit.u * 0.38));
-    this.arc(this.arcIn, this.labels.thetaIn, nHat, d.L, arcR, true);
-    this.arc(this.arcOut, this.labels.thetaOut, nHat, d.R, arcR + 6, step === 4);
+    // with |N| ≠ 1 the angle out is not θ: step 4 shows the numbers instead, further out
+    const numeric = !unitN && step === 4;
+    this.labels.thetaIn.textContent = numeric ? `${formatNumber(d.angleIn, 3)}°` : 'θ';
+    this.labels.thetaOut.textContent = numeric ? `${formatNumber(d.angleOut, 3)}°` : 'θ';
+    this.arc(this.arcIn, this.labels.thetaIn, nHat, d.L, arcR, true, numeric ? 24 : 11);
+    this.arc(this.arcOut, this.labels.thetaOut, nHat, d.R, arcR + 6, step === 4, numeric ? 24 : 11);
 
     const place = (t: SVGTextElement, v: Vec3, visible: boolean, off = 15): void => {
       const len = length(v);
@@ -328,19 +335,44 @@ export class ReflectDiagram {
       t.setAttribute('y', f2(Y(v) - off * uy));
       t.setAttribute('visibility', visible ? 'visible' : 'hidden');
     };
-    // N's label beside its tip, on the side away from L (2P and P run along N)
-    const nl = this.labels.n;
-    nl.setAttribute('x', f2(X(d.N) - 16 * side * tHat[0] + 6 * nHat[0]));
-    nl.setAttribute('y', f2(Y(d.N) + 16 * side * tHat[1] - 6 * nHat[1]));
+    // labels beside N (P, 2P and N itself run along it) go on the side away from L
+    const away = -side;
+    const awayAnchor = away * tHat[0] < 0 ? 'end' : 'start';
+    const beside = (t: SVGTextElement, v: Vec3, px: number, visible: boolean, label: string): void => {
+      t.setAttribute('x', f2(X(v) + away * px * tHat[0]));
+      t.setAttribute('y', f2(Y(v) - away * px * tHat[1]));
+      t.setAttribute('text-anchor', awayAnchor);
+      t.setAttribute('visibility', visible ? 'visible' : 'hidden');
+      t.textContent = label;
+    };
+    const nText = step === 2 ? `N, |N| = ${formatNumber(s.nlen, 3)}` : 'N';
+    beside(this.labels.n, d.N, 14, true, nText);
+    this.labels.n.setAttribute('fill', step === 2 && !unitN ? COLOURS.r : COLOURS.n);
     place(this.labels.l, d.L, true, 22);
-    // P sits on N: label it beside the line, not on it
+    this.labels.l.textContent = step === 2 ? 'L, |L| = 1' : 'L';
+    this.labels.l.setAttribute('text-anchor', step === 2 ? (d.L[0] < 0 ? 'end' : 'start') : 'middle');
     const pLen = length(pVec);
-    const pMid: Vec3 = [pVec[0] * 0.5 - (16 / fit.u) * tHat[0] * side, pVec[1] * 0.5 - (16 / fit.u) * tHat[1] * side, 0];
-    place(this.labels.p, pMid, step <= 3 && pLen * fit.u > 10, 0);
-    const twoPLabel: Vec3 = [d.twoP[0] - (18 / fit.u) * tHat[0] * side, d.twoP[1] - (18 / fit.u) * tHat[1] * side, 0];
-    place(this.labels.twoP, twoPLabel, step >= 3, 0);
+    beside(this.labels.p, scale(pVec, 0.5), 10, step <= 3 && pLen * fit.u > 10, step === 1 ? 'P = N cos θ' : step === 2 ? 'P = N(N·L)' : 'P');
+    if (step === 3) beside(this.labels.twoP, d.twoP, 12, true, '2P = R + L');
+    else {
+      place(this.labels.twoP, d.twoP, step === 4, 14); // above the tip: −L leaves it sideways
+      this.labels.twoP.setAttribute('text-anchor', 'middle');
+      this.labels.twoP.textContent = '2P';
+    }
+    // R's label on R's side of the line of N
+    const rSide = Math.sign(d.R[0] * tHat[0] + d.R[1] * tHat[1]) || 1;
     place(this.labels.r, d.R, step >= 3, 16);
+    this.labels.r.textContent = step === 4 ? 'R = 2P − L' : 'R';
+    this.labels.r.setAttribute('text-anchor', step === 4 ? (rSide * tHat[0] < 0 ? 'end' : 'start') : 'middle');
+    // −L beside the middle of its dashed arrow, on the side away from N
+    const seg: Vec3 = [d.R[0] - d.twoP[0], d.R[1] - d.twoP[1], 0];
+    const segLen = length(seg);
+    let perp: Vec3 = segLen > 0 ? [-seg[1] / segLen, seg[0] / segLen, 0] : tHat;
+    if (perp[0] * tHat[0] + perp[1] * tHat[1] < 0 === rSide > 0) perp = [-perp[0], -perp[1], 0];
+    const mid: Vec3 = [(d.twoP[0] + d.R[0]) / 2 + (14 / fit.u) * perp[0], (d.twoP[1] + d.R[1]) / 2 + (14 / fit.u) * perp[1], 0];
+    place(this.labels.minusL, mid, step === 4 && segLen * fit.u > 24, 0);
     place(this.labels.mirror, d.mirror, step === 4 && !unitN, 30);
+    for (const t of Object.values(this.labels)) keepInside(t);
 
     this.nDot.setAttribute('cx', f2(X(d.N)));
     this.nDot.setAttribute('cy', f2(Y(d.N)));
@@ -353,7 +385,7 @@ export class ReflectDiagram {
   }
 
   /** An arc from the direction of a to that of b (unit n̂ and any vector), radius in pixels. */
-  private arc(path: SVGPathElement, label: SVGTextElement, a: Vec3, b: Vec3, radius: number, visible: boolean): void {
+  private arc(path: SVGPathElement, label: SVGTextElement, a: Vec3, b: Vec3, radius: number, visible: boolean, labelOffset: number): void {
     const fit = this.fit;
     const aa = Math.atan2(a[1], a[0]), ab = Math.atan2(b[1], b[0]);
     let delta = ab - aa;
@@ -368,9 +400,22 @@ export class ReflectDiagram {
     const sweep = delta > 0 ? 0 : 1; // counter-clockwise in model space is anticlockwise on screen
     path.setAttribute('d', `M${f2(p0x)},${f2(p0y)} A${f2(radius)},${f2(radius)} 0 0 ${sweep} ${f2(p1x)},${f2(p1y)}`);
     const mid = aa + delta / 2;
-    label.setAttribute('x', f2(fit.ox + (radius + 11) * Math.cos(mid)));
-    label.setAttribute('y', f2(fit.oy - (radius + 11) * Math.sin(mid)));
+    label.setAttribute('x', f2(fit.ox + (radius + labelOffset) * Math.cos(mid)));
+    label.setAttribute('y', f2(fit.oy - (radius + labelOffset) * Math.sin(mid)));
   }
+}
+
+/** Shift a label so that its (estimated) extent stays inside the diagram. */
+function keepInside(t: SVGTextElement): void {
+  const size = Number(t.getAttribute('font-size') ?? 15);
+  const w = 0.6 * size * (t.textContent ?? '').length; // a bold sans-serif averages ~0.6 em per character
+  const anchor = t.getAttribute('text-anchor') ?? 'middle';
+  const x = Number(t.getAttribute('x') ?? 0), y = Number(t.getAttribute('y') ?? 0);
+  const left = anchor === 'start' ? x : anchor === 'end' ? x - w : x - w / 2;
+  const shift = left < 4 ? 4 - left : left + w > W - 4 ? W - 4 - (left + w) : 0;
+  if (shift !== 0) t.setAttribute('x', f2(x + shift));
+  if (y < size / 2 + 2) t.setAttribute('y', f2(size / 2 + 2));
+  else if (y > H - size / 2 - 2) t.setAttribute('y', f2(H - size / 2 - 2));
 }
 
 function wrap(a: number): number {
