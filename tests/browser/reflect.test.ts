@@ -46,6 +46,17 @@ async function press(page: Page, key: KeyInput): Promise<void> {
 async function diagramFrame(page: Page): Promise<Frame> {
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.mouse.move(1, 1);
+  // Repaint the whole diagram before the capture: after a change Chromium re-rasterises only
+  // the damaged region, and an anti-aliased edge crossing that region's border (the long surface
+  // line) then differs by a few levels in a pixel or two, depending on frame timing.
+  await page.evaluate(async () => {
+    const s = document.querySelector<SVGSVGElement>('svg[data-plot="construction"]')!;
+    const frames = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+    s.style.visibility = 'hidden';
+    await frames();
+    s.style.visibility = '';
+    await frames();
+  });
   const el = (await page.$('svg[data-plot="construction"]'))!;
   return decodePng(await el.screenshot({ type: 'png' }));
 }
@@ -288,6 +299,33 @@ describe('#/reflect', () => {
       expect(r.count, route(s)).toBeGreaterThanOrEqual(100);
       expect(r.maxErr, route(s)).toBeLessThanOrEqual(1 / 255);
     }
+  });
+
+  it('frees every GL object it made when the panel closes', async () => {
+    await navigate(p.page, route(state({ nlen: 1.6 })));
+    await navigate(p.page, '#/');
+    const live = await p.page.evaluate(() => (window as unknown as { __shadingLab: { stats: { live: Record<string, number> } } }).__shadingLab.stats.live);
+    expect(live).toEqual({ buffer: 0, vertexArray: 0, program: 0, shader: 0, texture: 0, framebuffer: 0, renderbuffer: 0, query: 0 });
+    await navigate(p.page, '#/reflect');
+  });
+
+  it('draws again, probe included, after a lost context is restored', async () => {
+    const s = state({ theta: -30, ntilt: 20, nlen: 1 });
+    await navigate(p.page, route(s));
+    await p.page.evaluate(async () => {
+      const gl = document.querySelector<HTMLCanvasElement>('canvas[data-view="scene3d"]')!.getContext('webgl2')!;
+      const ext = gl.getExtension('WEBGL_lose_context')!;
+      ext.loseContext();
+      await new Promise((r) => setTimeout(r, 50));
+      ext.restoreContext();
+    });
+    await new Promise((r) => setTimeout(r, 100));
+    await waitReady(p.page);
+    const R = closedR(s);
+    expect(Math.abs((await readout(p.page, 'gpu_rx')) - R[0])).toBeLessThanOrEqual(2e-6);
+    const r = checkSurface(await readView(p.page, 'scene3d'), s);
+    expect(r.count).toBeGreaterThanOrEqual(100);
+    expect(r.maxErr).toBeLessThanOrEqual(1 / 255);
   });
 
   it('has no console errors', () => {

@@ -120,7 +120,7 @@ export class ReflectDiagram {
   private frozen: Fit | null = null;
   private state: ReflectState | null = null;
   private surface: SVGPolygonElement;
-  private surfaceLine: SVGLineElement;
+  private surfaceLine: SVGPolygonElement;
   private n = new Arrow(COLOURS.n, 3);
   private l = new Arrow(COLOURS.l, 3);
   private p = new Arrow(COLOURS.p, 4);
@@ -145,7 +145,7 @@ export class ReflectDiagram {
     this.element = s;
     s.append(svg('rect', { x: 0, y: 0, width: W, height: H, fill: '#ffffff' }));
     this.surface = svg('polygon', { fill: COLOURS.surface });
-    this.surfaceLine = svg('line', { stroke: '#555', 'stroke-width': 2 });
+    this.surfaceLine = svg('polygon', { fill: '#555' });
     this.parallelogram = svg('polygon', { fill: COLOURS.p, 'fill-opacity': 0.08, stroke: COLOURS.p, 'stroke-width': 1, 'stroke-dasharray': '4 3' });
     this.drop = svg('line', { stroke: '#666', 'stroke-width': 1.5, 'stroke-dasharray': '4 3' });
     this.rightAngle = svg('polyline', { fill: 'none', stroke: '#666', 'stroke-width': 1.2 });
@@ -274,15 +274,18 @@ export class ReflectDiagram {
     const nHat: Vec3 = [d.N[0] / s.nlen, d.N[1] / s.nlen, 0];
     const tHat: Vec3 = [nHat[1], -nHat[0], 0];
 
-    // the surface: a band below the tangent line through O
-    const reach = 260;
-    const sx0 = ox - reach * tHat[0], sy0 = oy + reach * tHat[1], sx1 = ox + reach * tHat[0], sy1 = oy - reach * tHat[1];
-    const depth = 12;
-    this.surface.setAttribute('points', `${f2(sx0)},${f2(sy0)} ${f2(sx1)},${f2(sy1)} ${f2(sx1 - depth * nHat[0])},${f2(sy1 + depth * nHat[1])} ${f2(sx0 - depth * nHat[0])},${f2(sy0 + depth * nHat[1])}`);
-    this.surfaceLine.setAttribute('x1', f2(sx0));
-    this.surfaceLine.setAttribute('y1', f2(sy0));
-    this.surfaceLine.setAttribute('x2', f2(sx1));
-    this.surfaceLine.setAttribute('y2', f2(sy1));
+    // the surface: a band below the tangent line through O, and the line itself as a thin band
+    // (filled polygons clipped to the diagram: long strokes crossing the edge rasterised
+    // differently from run to run on SwiftShader, two pixels at a time)
+    const band = (from: number, to: number): string => {
+      const reach = 600;
+      const corner = (a: number, b: number): [number, number] => [ox + a * tHat[0] - b * nHat[0], oy - a * tHat[1] + b * nHat[1]];
+      return clipToDiagram([corner(-reach, from), corner(reach, from), corner(reach, to), corner(-reach, to)])
+        .map(([x, y]) => `${f2(x)},${f2(y)}`)
+        .join(' ');
+    };
+    this.surface.setAttribute('points', band(0, 12));
+    this.surfaceLine.setAttribute('points', band(-1, 1));
 
     const step: Step = s.step;
     const unitN = Math.abs(s.nlen - 1) < 1e-12;
@@ -403,6 +406,26 @@ export class ReflectDiagram {
     label.setAttribute('x', f2(fit.ox + (radius + labelOffset) * Math.cos(mid)));
     label.setAttribute('y', f2(fit.oy - (radius + labelOffset) * Math.sin(mid)));
   }
+}
+
+/** Sutherland–Hodgman: a convex polygon (pixels) clipped to the diagram's rectangle. */
+export function clipToDiagram(poly: Array<[number, number]>): Array<[number, number]> {
+  const edges: Array<[(p: [number, number]) => number]> = [[(p) => p[0]], [(p) => W - p[0]], [(p) => p[1]], [(p) => H - p[1]]];
+  let out = poly;
+  for (const [inside] of edges) {
+    const input = out;
+    out = [];
+    for (let i = 0; i < input.length; i++) {
+      const a = input[i]!, b = input[(i + 1) % input.length]!;
+      const da = inside(a), db = inside(b);
+      if (da >= 0) out.push(a);
+      if ((da >= 0) !== (db >= 0)) {
+        const t = da / (da - db);
+        out.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+      }
+    }
+  }
+  return out;
 }
 
 /** Shift a label so that its (estimated) extent stays inside the diagram. */
