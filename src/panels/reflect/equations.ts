@@ -22,7 +22,7 @@ export class Equations {
   private items: Array<{ li: HTMLLIElement; live: HTMLElement; warn: HTMLElement }> = [];
 
   constructor() {
-    this.element = h('ol', { class: 'reflect-steps', 'aria-live': 'polite' });
+    this.element = h('ol', { class: 'reflect-steps' });
     STEP_TITLES.forEach((t, i) => {
       const live = h('div', { class: 'eq-live', 'data-eq': String(i + 1) });
       const warn = h('div', { class: 'eq-warn' });

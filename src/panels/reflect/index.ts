@@ -51,7 +51,7 @@ function mount(host: PanelHost): PanelInstance {
   const gpuBox = h('div', { class: 'gpu-readback' }, h('p', { class: 'note' }, 'R = reflect(−L, N) and (v·r)^n, read back from the shader at the dot (', gpuFormat, '):'), readoutList([['R.x', gpuRx], ['R.y', gpuRy], ['R.z', gpuRz], ['(v·r)^n', gpuSpec]]));
   gpuBox.hidden = true;
   view.element.append(
-    h('figcaption', { text: `A surface point (black dot) lit along L and seen by an eye (blue ball) ${-VIEWER_ANGLE}° to the right of the untilted normal, at V. The highlight on the surface is where the eye looks along the mirror image of the light; at the marked point its strength is the Phong term (v·r)^n.` }),
+    h('figcaption', { text: `A surface point (black dot) lit along L and seen by an eye (blue ball) ${-VIEWER_ANGLE}° to the right of the untilted normal, at V. The highlight on the surface is where the eye looks along the mirror image of the light; at the marked point its strength is the Phong term (v·r)^n. N goes into the shader as given: with |N| ≠ 1 the highlight and the shading are wrong too.` }),
     readoutList([['v·r at the dot', vdotr], ['(v·r)^n', spec]]),
     gpuBox,
   );
@@ -181,15 +181,16 @@ function mount(host: PanelHost): PanelInstance {
         for (const t of scene.tips()) {
           const at = project(vp, [t.world[0] * 1.12, t.world[1] * 1.12, t.world[2] * 1.12], w, hgt);
           const el = labels[t.name];
+          el.textContent = t.name + (t.cut ? ' (cut short)' : '') + (t.below ? ' (below the surface)' : '');
           el.hidden = !at;
           if (at) {
             // two tips in one place (R = V at the highlight's peak): stack the labels
             while (placed.some(([x, y]) => Math.abs(x - at[0]) < 22 && Math.abs(y - at[1]) < 16)) at[1] += 16;
             placed.push(at);
-            el.style.left = `${at[0].toFixed(1)}px`;
-            el.style.top = `${at[1].toFixed(1)}px`;
+            const half = el.offsetWidth / 2 + 2; // keep the whole label inside the view
+            el.style.left = `${Math.min(w - half, Math.max(half, at[0])).toFixed(1)}px`;
+            el.style.top = `${Math.min(hgt - 10, Math.max(10, at[1])).toFixed(1)}px`;
           }
-          el.textContent = t.name + (t.cut ? ' (cut short)' : '') + (t.below ? ' (below the surface)' : '');
         }
       } else gpuBox.hidden = true;
     },
