@@ -8,7 +8,7 @@ import { fitFor } from '../../src/panels/reflect/diagram.ts';
 import { derive, EYE, KD, KS, type ReflectState } from '../../src/panels/reflect/model.ts';
 import { ARROW_MAX, PATCH_HALF } from '../../src/panels/reflect/scene.ts';
 import { compareGolden } from './golden.ts';
-import { navigate, notices, openPage, readout, readView, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
 import { decodePng } from './png.ts';
 
 const D = Math.PI / 180;
@@ -330,6 +330,40 @@ describe('#/reflect', () => {
 
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
+  });
+});
+
+describe('#/reflect without EXT_color_buffer_float', () => {
+  it('reads R back through the 8-bit encoding, within its stated tolerance', async () => {
+    const b = await connect();
+    const page = await b.newPage();
+    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    // a GPU that cannot render to float targets
+    await page.evaluateOnNewDocument(() => {
+      const proto = WebGL2RenderingContext.prototype as unknown as { getExtension(name: string): unknown };
+      const get = proto.getExtension;
+      proto.getExtension = function (this: unknown, name: string) {
+        return name === 'EXT_color_buffer_float' ? null : get.call(this, name);
+      };
+    });
+    for (const s of [state({ theta: 40, ntilt: 15 }), state({ theta: -70, ntilt: 30, nlen: 2.5 }), state({ theta: 10, ntilt: -45, nlen: 0.3 })]) {
+      await page.goto(url(route(s)), { waitUntil: 'load' });
+      await waitReady(page);
+      expect(await page.$eval('.gpu-format', (e) => e.textContent)).toContain('8-bit');
+      const scaleR = Math.max(2, 2 * s.nlen * s.nlen + 1);
+      const tol = scaleR / 255; // one level of 0.5 + 0.5·x/scale is 2·scale/255; rounding to nearest halves it
+      const R = closedR(s);
+      const gpu: Vec3 = [await readout(page, 'gpu_rx'), await readout(page, 'gpu_ry'), await readout(page, 'gpu_rz')];
+      for (let k = 0; k < 3; k++) expect(Math.abs(gpu[k]! - R[k]!), `${route(s)} R[${k}]`).toBeLessThanOrEqual(tol);
+      expect(Math.abs((await readout(page, 'gpu_spec')) - derive(s).spec)).toBeLessThanOrEqual(tol);
+    }
+    expect(errors).toEqual([]);
+    await page.close();
   });
 });
 
