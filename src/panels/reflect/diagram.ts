@@ -274,9 +274,8 @@ export class ReflectDiagram {
     const nHat: Vec3 = [d.N[0] / s.nlen, d.N[1] / s.nlen, 0];
     const tHat: Vec3 = [nHat[1], -nHat[0], 0];
 
-    // the surface: a band below the tangent line through O, and the line itself as a thin band
-    // (filled polygons clipped to the diagram: long strokes crossing the edge rasterised
-    // differently from run to run on SwiftShader, two pixels at a time)
+    // the surface: a band below the tangent line through O, and the line itself as a thin band,
+    // both clipped to the diagram so that nothing is drawn outside it
     const band = (from: number, to: number): string => {
       const reach = 600;
       const corner = (a: number, b: number): [number, number] => [ox + a * tHat[0] - b * nHat[0], oy - a * tHat[1] + b * nHat[1]];
@@ -293,7 +292,7 @@ export class ReflectDiagram {
 
     this.n.set(ox, oy, X(d.N), Y(d.N));
     this.l.set(ox, oy, X(d.L), Y(d.L));
-    this.p.set(ox, oy, X(pVec), Y(pVec), step <= 2 || step === 3);
+    this.p.set(ox, oy, X(pVec), Y(pVec), step <= 3);
     this.twoP.set(ox, oy, X(d.twoP), Y(d.twoP), step >= 3);
     this.r.set(ox, oy, X(d.R), Y(d.R), step >= 3);
     this.r.g.setAttribute('opacity', step === 3 ? '0.55' : '1');

@@ -4,7 +4,6 @@ import { cross, dot, length, rad, scale, type Vec3 } from '../../model/vec.ts';
 import type { ParamValues } from '../../params/schema.ts';
 
 export type Step = 1 | 2 | 3 | 4;
-export const STEPS: readonly Step[] = [1, 2, 3, 4];
 
 export interface ReflectState {
   /** degrees, angle from N to L, counter-clockwise */
