@@ -30,6 +30,12 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 66, name: 'n_shiny = 10', panel: 'phong', query: 'n=10' },
   { slide: 66, name: 'n_shiny = 100: a small, sharp highlight', panel: 'phong', query: 'n=100' },
   { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
+  // The reflection vector, derived (slides 68–72)
+  { slide: 69, name: 'R, step 1: P = N cos θ, the projection of L onto N', panel: 'reflect', query: 'theta=40&step=1' },
+  { slide: 71, name: 'R, step 2: P = N(N·L), since |N| = |L| = 1', panel: 'reflect', query: 'theta=40&step=2' },
+  { slide: 72, name: 'R, step 3: 2P = R + L', panel: 'reflect', query: 'theta=40&step=3' },
+  { slide: 72, name: 'R = 2N(N·L) − L', panel: 'reflect', query: 'theta=40&step=4' },
+  { slide: 72, name: 'Always normalise: |N| = 1.5 gives a wrong R', panel: 'reflect', query: 'theta=40&step=4&nlen=1.5' },
   // Light sources (slides 43–46, 77) and OpenGL's model (slides 79–80)
   { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
   { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
