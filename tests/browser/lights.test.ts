@@ -123,7 +123,8 @@ describe('#/lights', () => {
       expect(hit, route).not.toBeNull();
       expect(await readout(p.page, 'hit')).toBe(1);
       const l0 = hit.result.lights[0]!;
-      expect(await readout(p.page, 'distance'), route).toBeCloseTo(l0.distance, 12);
+      if (Number.isFinite(l0.distance)) expect(await readout(p.page, 'distance'), route).toBeCloseTo(l0.distance, 12);
+      else expect(await p.page.$eval('[data-readout="distance"]', (e) => (e as HTMLElement).hidden && !('value' in (e as HTMLElement).dataset)), route).toBe(true);
       expect(await readout(p.page, 'attenuation'), route).toBeCloseTo(l0.attenuation, 12);
       expect(await readout(p.page, 'spot'), route).toBeCloseTo(l0.spot, 12);
       expect(await readout(p.page, 'ndotl'), route).toBeCloseTo(l0.nDotL, 12);

@@ -112,7 +112,7 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
         }
         done.push(desc);
         if (!(await ready())) return { done, error: 'data-ready never came back' };
-        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
+        const bad = [...document.querySelectorAll('[data-readout]:not([hidden])')].filter((e) => !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
         if (bad.length) return { done, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
       }
       return { done };

@@ -16,15 +16,30 @@ import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts'
 import { LightsScene } from './scene.ts';
 import { LIGHT_FIELDS, lightPrefix, MAX_LIGHTS, schema } from './schema.ts';
 
-/** `<output data-readout>` for a value that may be infinite (a directional light's distance). */
+/**
+ * The distance readout. A directional or ambient light has no position, so there is no distance
+ * to show: the readout is hidden (a readout never carries Infinity) and the cell says why.
+ */
 class DistanceReadout {
-  readonly element: HTMLOutputElement;
+  readonly element: HTMLElement;
+  private output: HTMLOutputElement;
+  private none: HTMLElement;
   constructor(name: string, label: string) {
-    this.element = h('output', { 'data-readout': name, 'aria-label': label });
+    this.output = h('output', { 'data-readout': name, 'aria-label': label });
+    this.none = h('span', { class: 'no-distance', text: '∞ (no position)' });
+    this.element = h('span', {}, this.output, this.none);
   }
   set(x: number): void {
-    this.element.dataset.value = String(Number.isNaN(x) ? 0 : x);
-    this.element.textContent = x === Infinity ? '∞ (no position)' : formatNumber(x, 4);
+    const finite = Number.isFinite(x);
+    this.output.hidden = !finite;
+    this.none.hidden = finite;
+    if (finite) {
+      this.output.dataset.value = String(x);
+      this.output.textContent = formatNumber(x, 4);
+    } else {
+      delete this.output.dataset.value;
+      this.output.textContent = '';
+    }
   }
 }
 
