@@ -1,4 +1,5 @@
 import './accuracy.css';
+import type { summarize } from '../../gl/timer.ts';
 import { Plot } from '../../plot/plot.ts';
 import type { ParamValues } from '../../params/schema.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
@@ -188,6 +189,7 @@ function mount(host: PanelHost): PanelInstance {
    * latest state is on screen, so data-ready never shows an older frame.
    */
   let chain: Promise<void> = Promise.resolve();
+  const times = new Map<string, ReturnType<typeof summarize>>();
   let requestedKey = '';
   const keyOf = (s: AccuracyState): string => `${s.model}|${s.n}|${s.light}|${s.size}`;
   const update = async (values: ParamValues): Promise<void> => {
@@ -221,6 +223,7 @@ function mount(host: PanelHost): PanelInstance {
         const result = await scene.measure(s.size, MESH_IDS, METHODS, {
           repeats: REPEATS,
           batch: BATCH,
+          times,
           onProgress: (done, total) => {
             status.textContent = `Measuring ${done + 1} of ${total}…`;
             return gen === generation;
@@ -234,7 +237,7 @@ function mount(host: PanelHost): PanelInstance {
       status.textContent =
         (sw.source === 'gpu-timer' ? 'Times: GPU time of one draw (EXT_disjoint_timer_query_webgl2), disjoint frames discarded.' : 'Times: CPU time around a batch of draws ended by a 1-pixel readPixels (this browser has no GPU timer), so they include driver overhead.') +
         (sw.float ? ' Errors from a 32-bit float readback.' : ' Errors from an 8-bit readback (no EXT_color_buffer_float): steps below 1/255 are not resolved.') +
-        ` ${REPEATS} samples per point; medians.`;
+        ` ${REPEATS} samples per point; medians. Times are measured once per size and model: n and the light change the picture, not the work.`;
       const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh)!;
       rmse.set(sel.rmse);
       maxerr.set(sel.maxerr);

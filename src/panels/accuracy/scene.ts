@@ -170,7 +170,12 @@ export class AccuracyScene implements ViewScene {
    * Every method at every tessellation: error against the exact sphere, and draw time.
    * `onProgress` may return false to abandon the sweep (the state changed meanwhile).
    */
-  async measure(size: number, meshes: readonly string[], methods: readonly Method[], o: { repeats: number; batch: number; onProgress?: (done: number, total: number) => boolean }): Promise<Sweep | null> {
+  /**
+   * Errors of every point against the reference, and their draw times. `times` caches timings
+   * by size, model, method and mesh: n and the light change the picture, not the work, so a
+   * change of either re-measures errors only.
+   */
+  async measure(size: number, meshes: readonly string[], methods: readonly Method[], o: { repeats: number; batch: number; onProgress?: (done: number, total: number) => boolean; times?: Map<string, ReturnType<typeof summarize>> }): Promise<Sweep | null> {
     const gl = this.gl!;
     const ref = this.readFloat(size, size, 'reference');
     const cpuRef = referenceImage(size, size, { model: this.state.model, n: this.state.n, l: lightDirView(this.state.light) });
@@ -185,10 +190,15 @@ export class AccuracyScene implements ViewScene {
         if (gl.isContextLost()) return null;
         const img = this.readFloat(size, size, { method, mesh });
         const e = compareImages(img, ref, size, size, cpuRef.highlight);
-        t.bind();
-        const timing = await timer.time(() => this.drawMethod(method, mesh, size, size), { repeats: o.repeats, batch: o.batch, warmup: 1 });
-        t.unbind();
-        const s = summarize(timing.samples);
+        const key = `${size}|${this.state.model}|${method}|${mesh}`;
+        let s = o.times?.get(key);
+        if (!s) {
+          t.bind();
+          const timing = await timer.time(() => this.drawMethod(method, mesh, size, size), { repeats: o.repeats, batch: o.batch, warmup: 1 });
+          t.unbind();
+          s = summarize(timing.samples);
+          o.times?.set(key, s);
+        }
         points.push({ ...e, method, mesh, triangles: triangles(meshSpec(mesh)), ms: s.median, msIqr: s.iqr, msMin: s.min, msMax: s.max });
       }
     }
