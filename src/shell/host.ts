@@ -152,6 +152,8 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       o.notices.show(`${p.label}: “${given.slice(0, 40)}” cannot be used; using ${Array.isArray(used) ? used.join(',') : String(used)} instead.`);
     },
   });
+  // one landmark per panel: several panels on one course page must be told apart
+  controls.element.setAttribute('aria-label', `Parameters of ${meta.title}`);
   controlsBox.append(controls.element);
   controls.show(values);
 

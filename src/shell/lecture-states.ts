@@ -1,8 +1,8 @@
 /**
  * The lecture's own sequence of named states, in slide order. Lecture mode (`#/lecture`) steps
  * through them; states of panels that do not exist in this build are left out, so a panel's
- * states may be listed here before its folder lands. Append new states anywhere: they are
- * sorted by slide (stable, so states of one slide keep the order written here).
+ * states may be listed here before its folder lands. Keep the list in slide order (a test checks
+ * it); states of one slide keep the order written here.
  *
  * `query` follows the panel's URL schema (CONTRACT.md); it is the whole state (unlisted
  * parameters take their defaults).
@@ -17,31 +17,28 @@ export interface LectureState {
 }
 
 export const LECTURE_STATES: readonly LectureState[] = [
-  // Lighting I: Lambert's cosine law (slides 54–57) and the colour of light (slide 79)
+  // in slide order: light sources (43–47), Lambert (54–57), specular and Phong (59–75),
+  // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101)
+  { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
+  { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
+  { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },
   { slide: 54, name: 'Lambert: light along the normal, 100 %', panel: 'lambert', query: 'theta=0&kd=1' },
   { slide: 55, name: 'Lambert: 30° gives 87 %', panel: 'lambert', query: 'theta=30&kd=1' },
   { slide: 55, name: 'Lambert: 60° gives 50 %', panel: 'lambert', query: 'theta=60&kd=1' },
   { slide: 55, name: 'Lambert: 85° gives 9 %', panel: 'lambert', query: 'theta=85&kd=1' },
   { slide: 57, name: 'Why only 0° to 90°? Beyond 90°, n·l < 0', panel: 'lambert', query: 'theta=120&kd=1&clamp=0' },
-  { slide: 79, name: 'Red light on a green surface is black', panel: 'lambert', query: 'theta=0&kd=1&light=1,0,0&surface=0,1,0' },
-  // Lighting II: specular reflection, Phong and Blinn-Phong (slides 59–75)
   { slide: 59, name: 'Specular: a highlight on a shiny sphere', panel: 'phong', query: 'n=10&theta=45&phi=0' },
   { slide: 66, name: 'n_shiny = 1: a broad, dull lobe', panel: 'phong', query: 'n=1' },
   { slide: 66, name: 'n_shiny = 10', panel: 'phong', query: 'n=10' },
   { slide: 66, name: 'n_shiny = 100: a small, sharp highlight', panel: 'phong', query: 'n=100' },
-  { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
-  // The reflection vector, derived (slides 68–72)
   { slide: 69, name: 'R, step 1: P = N cos θ, the projection of L onto N', panel: 'reflect', query: 'theta=40&step=1' },
   { slide: 71, name: 'R, step 2: P = N(N·L), since |N| = |L| = 1', panel: 'reflect', query: 'theta=40&step=2' },
   { slide: 72, name: 'R, step 3: 2P = R + L', panel: 'reflect', query: 'theta=40&step=3' },
   { slide: 72, name: 'R = 2N(N·L) − L', panel: 'reflect', query: 'theta=40&step=4' },
   { slide: 72, name: 'Always normalise: |N| = 1.5 gives a wrong R', panel: 'reflect', query: 'theta=40&step=4&nlen=1.5' },
-  // Light sources (slides 43–46, 77) and OpenGL's model (slides 79–80)
-  { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
-  { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
-  { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },
+  { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
+  { slide: 79, name: 'Red light on a green surface is black', panel: 'lambert', query: 'theta=0&kd=1&light=1,0,0&surface=0,1,0' },
   { slide: 80, name: 'OpenGL materials: brass', panel: 'lights', query: 'preset=brass' },
-  // Shading (slides 85–99)
   { slide: 85, name: 'Flat shading: one colour per polygon', panel: 'mach', query: 'shading=flat' },
   { slide: 89, name: 'Gouraud shading: lighting at the vertices', panel: 'mach', query: 'shading=gouraud' },
   { slide: 90, name: 'Gouraud loses the highlight between vertices', panel: 'mach', query: 'shading=gouraud&turn=15' },

@@ -89,3 +89,35 @@ export async function compareGolden(page: Page, name: string, frame: Frame): Pro
   }
   return { maxDiff, badPixels, message };
 }
+
+/**
+ * A golden of an SVG diagram's markup (tests/golden/<name>.svg): the geometry and labels it
+ * draws, numbers rounded to 0.01 and generated ids renumbered. Screenshots of SVG in this
+ * Chromium differ by an anti-aliased pixel or two between identical runs; the markup does not.
+ * UPDATE_GOLDENS=1 writes it; a missing golden fails.
+ */
+export function compareMarkupGolden(name: string, markup: string): { equal: boolean; message: string } {
+  const ids = new Map<string, string>();
+  const norm = markup
+    .replace(/\bid="([^"]+)"/g, (_m, id: string) => {
+      if (!ids.has(id)) ids.set(id, `id${ids.size}`);
+      return `id="${ids.get(id)}"`;
+    })
+    .replace(/url\(#([^)]+)\)/g, (_m, id: string) => `url(#${ids.get(id) ?? id})`)
+    .replace(/-?\d+\.\d+/g, (x) => String(Math.round(Number(x) * 100) / 100))
+    .replace(/></g, '>\n<');
+  const file = resolve(GOLDEN_DIR, `${name}.svg`);
+  if (process.env.UPDATE_GOLDENS === '1') {
+    mkdirSync(GOLDEN_DIR, { recursive: true });
+    writeFileSync(file, norm + '\n');
+    return { equal: true, message: `wrote golden ${name}.svg` };
+  }
+  if (!existsSync(file)) return { equal: false, message: `golden ${name}.svg is missing: run \`npm run test:golden\`` };
+  const want = readFileSync(file, 'utf8').replace(/\n$/, '');
+  if (want === norm) return { equal: true, message: `golden ${name}.svg: equal` };
+  const a = want.split('\n'), b = norm.split('\n');
+  const i = a.findIndex((l, k) => l !== b[k]);
+  mkdirSync(OUT_DIR, { recursive: true });
+  writeFileSync(resolve(OUT_DIR, `${name}.actual.svg`), norm + '\n');
+  return { equal: false, message: `golden ${name}.svg differs first at line ${i + 1}: want ${a[i]?.slice(0, 160)} got ${b[i]?.slice(0, 160)}` };
+}

@@ -75,11 +75,16 @@ describe('lecture mode', () => {
   });
 
   it('leaves arrow keys to a focused slider', async () => {
+    const k = steps.findIndex((s) => s.panel === 'lambert') + 1;
+    await p.page.evaluate((k) => {
+      location.hash = `#/lecture?step=${k}`;
+    }, k);
+    await p.page.waitForFunction((k) => location.hash === `#/lecture?step=${k}` && !!document.querySelector('[data-panel="lambert"][data-ready]'), { polling: 'mutation' }, k);
     await p.page.focus('input[type=range][name=theta]');
     const before = await readout(p.page, 'ratio');
     await p.page.keyboard.press('ArrowRight');
     await p.page.waitForFunction((b) => document.querySelector('[data-readout=ratio]')?.getAttribute('data-value') !== String(b), { polling: 'mutation' }, before);
-    expect(await hash(p.page)).toBe('#/lecture?step=2');
+    expect(await hash(p.page)).toBe(`#/lecture?step=${k}`);
     await p.page.evaluate(() => (document.activeElement as HTMLElement).blur());
   });
 

@@ -47,8 +47,12 @@ describe('every parameter at the ends of its range', () => {
       for (const k of [0, 1]) routes.push(`#/${meta.id}?${own.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
       const problems: string[] = [];
       for (const [index, route] of routes.entries()) {
+        // notices of the previous route are not this route's
+        await p.page.$$eval('[role="alert"] .notice', (els) => els.forEach((e) => e.remove()));
         await navigate(p.page, route);
-        const alerts = await notices(p.page);
+        // a value that is valid alone but not with the others at their defaults (the issue's
+        // "k_c, k_l, k_q not all zero") is fixed with a notice that says "… with …": allowed
+        const alerts = (await notices(p.page)).filter((m) => !/ with /.test(m));
         if (alerts.length) problems.push(`${route}: notice ${JSON.stringify(alerts)}`);
         const bad = await p.page.$$eval('[data-readout]', (els) => els.map((e) => [e.getAttribute('data-readout'), (e as HTMLElement).dataset.value ?? ''] as const).filter(([, v]) => !Number.isFinite(Number(v))));
         if (bad.length) problems.push(`${route}: readouts ${JSON.stringify(bad)}`);

@@ -340,6 +340,20 @@ describe('#/phong', () => {
     await fresh.close();
   });
 
+  it('says next to the n control when the view cannot show the lobe honestly', async () => {
+    const notes = (): Promise<string[]> => p.page.$$eval('.control[data-param="n"] .honesty-note', (els) => els.map((e) => (e as HTMLElement).dataset.honesty ?? ''));
+    await navigate(p.page, '#/phong?n=10');
+    expect(await notes()).toEqual([]);
+    await navigate(p.page, '#/phong?n=1e6');
+    expect(await notes()).toContain('subpixel');
+    await navigate(p.page, '#/phong?n=1e6&magnify=1000');
+    expect(await notes()).not.toContain('subpixel');
+    await navigate(p.page, '#/phong?n=1000&precision=mediump&lobe=pow');
+    expect(await notes()).toContain('precision');
+    await navigate(p.page, '#/phong?n=10&ks=0.001');
+    expect(await notes()).toContain('below-8bit');
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
   });

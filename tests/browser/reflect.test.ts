@@ -7,9 +7,8 @@ import { CAMERA, cameraPosition, project, viewProjection } from '../../src/panel
 import { fitFor } from '../../src/panels/reflect/diagram.ts';
 import { derive, EYE, KD, KS, type ReflectState } from '../../src/panels/reflect/model.ts';
 import { ARROW_MAX, PATCH_HALF } from '../../src/panels/reflect/scene.ts';
-import { compareGolden } from './golden.ts';
+import { compareGolden, compareMarkupGolden } from './golden.ts';
 import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
-import { decodePng } from './png.ts';
 
 const D = Math.PI / 180;
 
@@ -42,23 +41,9 @@ async function press(page: Page, key: KeyInput): Promise<void> {
   await waitReady(page);
 }
 
-/** A screenshot of the construction diagram, decoded (puppeteer's PNG may be RGB or RGBA). */
-async function diagramFrame(page: Page): Promise<Frame> {
-  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-  await page.mouse.move(1, 1);
-  // Repaint the whole diagram before the capture: after a change Chromium re-rasterises only
-  // the damaged region, and an anti-aliased edge crossing that region's border (the long surface
-  // line) then differs by a few levels in a pixel or two, depending on frame timing.
-  await page.evaluate(async () => {
-    const s = document.querySelector<SVGSVGElement>('svg[data-plot="construction"]')!;
-    const frames = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
-    s.style.visibility = 'hidden';
-    await frames();
-    s.style.visibility = '';
-    await frames();
-  });
-  const el = (await page.$('svg[data-plot="construction"]'))!;
-  return decodePng(await el.screenshot({ type: 'png' }));
+/** The construction diagram's markup, for a markup golden (compareMarkupGolden). */
+async function diagramMarkup(page: Page): Promise<string> {
+  return page.$eval('svg[data-plot="construction"]', (e) => e.outerHTML);
 }
 
 /**
@@ -152,8 +137,8 @@ describe('#/reflect', () => {
       expect(eq).toContain(step === 1 ? 'P = N cos θ' : step === 2 ? 'P = N (N·L)' : step === 3 ? '2P = R + L' : 'R = 2P − L');
       const hidden = await p.page.$$eval('.reflect-steps li', (els) => els.map((e) => (e as HTMLElement).hidden));
       expect(hidden).toEqual([1, 2, 3, 4].map((k) => k > step));
-      const r = await compareGolden(p.page, `reflect-step${step}`, await diagramFrame(p.page));
-      expect(r.badPixels, r.message).toBe(0);
+      const r = compareMarkupGolden(`reflect-step${step}`, await diagramMarkup(p.page));
+      expect(r.equal, r.message).toBe(true);
     }
     // the live numbers of step 4 at τ = 15°: R at τ − θ = −25°
     const eq4 = await p.page.$eval('li[data-step="4"] .eq-live', (e) => e.textContent ?? '');
@@ -170,8 +155,8 @@ describe('#/reflect', () => {
     expect(await readout(p.page, 'mirror_x')).toBeCloseTo(Math.sin(25 * D), 14);
     expect(await readout(p.page, 'r_error')).toBeGreaterThan(20);
     expect(await p.page.$$eval('[data-check]', (els) => els.map((e) => (e as HTMLElement).dataset.ok))).toEqual(['false', 'true', 'false']);
-    const r = await compareGolden(p.page, 'reflect-pitfall', await diagramFrame(p.page));
-    expect(r.badPixels, r.message).toBe(0);
+    const r = compareMarkupGolden('reflect-pitfall', await diagramMarkup(p.page));
+    expect(r.equal, r.message).toBe(true);
   });
 
   it('steps with the arrow keys on the diagram and on the step buttons, and leaves sliders alone', async () => {

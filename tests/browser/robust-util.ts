@@ -23,8 +23,9 @@ export async function panelIds(page: Page): Promise<string[]> {
 
 /** Readouts whose data-value is missing, NaN or infinite. */
 export async function badReadouts(page: Page): Promise<string[]> {
-  return page.$$eval('[data-readout]:not([hidden])', (els) =>
+  return page.$$eval('[data-readout]', (els) =>
     els
+      .filter((e) => !e.closest('[hidden]')) // a hidden readout shows no number
       .map((e) => [e.getAttribute('data-readout') ?? '?', e.getAttribute('data-value')] as const)
       .filter(([, v]) => v === null || !Number.isFinite(Number(v)))
       .map(([n, v]) => `${n}=${v}`),

@@ -112,7 +112,7 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
         }
         done.push(desc);
         if (!(await ready())) return { done, error: 'data-ready never came back' };
-        const bad = [...document.querySelectorAll('[data-readout]:not([hidden])')].filter((e) => !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
+        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !e.closest('[hidden]') && !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
         if (bad.length) return { done, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
       }
       return { done };
@@ -136,7 +136,13 @@ describe('UI fuzzer', () => {
     let count = 0;
     const fail = (what: string): string => `seed ${seed}, action ${count}: ${what}\nlast actions:\n${log.slice(-8).join('\n')}`;
     await navigate(p.page, `#/${ids[0]}`);
+    const started = Date.now();
+    let reported = 0;
     while (count < actions) {
+      if (count - reported >= 500) {
+        reported = count;
+        console.log(`fuzz: ${count} actions, ${((Date.now() - started) / 1000).toFixed(0)} s`);
+      }
       const kind = r();
       let desc = '';
       if (kind < 0.7) {
@@ -229,14 +235,18 @@ describe('no leaks', () => {
       await cdp.send('HeapProfiler.collectGarbage');
       return (await cdp.send('Runtime.getHeapUsage')).usedSize;
     };
-    const cycle = async (): Promise<void> => {
-      for (const id of ids) await navigate(p.page, `#/${id}`);
-      await navigate(p.page, '#/');
+    // one switch opens the next panel in turn (round-robin over all of them, with the home page
+    // between rounds), so every panel is opened and closed many times
+    let k = 0;
+    const switches = async (n: number): Promise<void> => {
+      for (let i = 0; i < n; i++, k++) await navigate(p.page, k % (ids.length + 1) === ids.length ? '#/' : `#/${ids[k % (ids.length + 1)]}`);
     };
-    for (let i = 0; i < 10; i++) await cycle(); // warm up: caches, JIT
+    await switches(2 * (ids.length + 1)); // warm up: caches, JIT
+    await navigate(p.page, '#/');
     const heap0 = await heap();
     const live0 = await stats(p.page);
-    for (let i = 0; i < 100; i++) await cycle();
+    await switches(100);
+    await navigate(p.page, '#/');
     const heap1 = await heap();
     const live1 = await stats(p.page);
     console.log(`heap before ${(heap0 / 1e6).toFixed(2)} MB, after 100 more switches ${(heap1 / 1e6).toFixed(2)} MB; live GL objects ${liveTotal(live0)} → ${liveTotal(live1)}`);
@@ -255,7 +265,8 @@ describe('a shader that fails to compile', () => {
     const assets = join(dist, 'assets');
     const file = readdirSync(assets).find((f) => f.endsWith('.js') && readFileSync(join(assets, f), 'utf8').includes('float lambertTerm'));
     expect(file, 'the lambert chunk module').toBeDefined();
-    const broken = readFileSync(join(assets, file!), 'utf8').replace('return max(NoL, 0.0);', 'return max(NoL, 0.0) + notDeclared;');
+    const broken = readFileSync(join(assets, file!), 'utf8').replace('return NoL > 0.0 ? NoL : 0.0;', 'return NoL > 0.0 ? NoL : notDeclared;');
+    expect(broken, 'the test must actually break the chunk').toContain('notDeclared');
     const b = await connect();
     const page = await b.newPage();
     await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
@@ -271,7 +282,7 @@ describe('a shader that fails to compile', () => {
     });
     await page.goto(url('#/lambert?theta=60'));
     await waitReady(page);
-    const msg = await page.$eval('.view-message', (e) => e.textContent ?? '');
+    const msg = (await page.$$eval('.view-message', (els) => els.map((e) => e.textContent ?? ''))).join(' ');
     expect(msg).toMatch(/did not compile/);
     expect(msg).toMatch(/chunks\/lambert\.glsl:\d+/);
     expect(msg).toContain('notDeclared');

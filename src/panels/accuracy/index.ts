@@ -69,9 +69,14 @@ function mount(host: PanelHost): PanelInstance {
     x: { domain: [0.01, 100], label: 'draw time (ms, log)', log: true, format: decade },
     y: { domain: [1e-4, 1], label: 'error (log)', log: true, format: decade },
   });
+  plot.element.setAttribute('role', 'group'); // its points are buttons: not a flat image
   const plotCaption = h('figcaption');
   const legend = h('p', { class: 'legend' });
-  for (const m of METHODS) legend.append(h('span', { class: 'legend-item', style: `color:${COLOURS[m]}`, text: `● ${m}` }), ' ');
+  for (const m of METHODS) {
+    const item = h('span', { class: 'legend-item', text: `● ${m}` });
+    item.style.color = COLOURS[m]; // CSSOM, not a style attribute: allowed under a strict CSP
+    legend.append(item, ' ');
+  }
   legend.append(h('span', { class: 'legend-item', text: '○ icosphere · ● UV sphere · wide band: the Pareto front' }));
   host.figures.append(h('figure', { class: 'plot-figure' }, plot.element, legend, plotCaption));
 
@@ -91,7 +96,10 @@ function mount(host: PanelHost): PanelInstance {
   const p99 = host.readout('p99', '99th percentile error', (x) => formatNumber(x));
   const hl = host.readout('highlight', 'Largest error in the highlight', (x) => formatNumber(x));
   const sil = host.readout('silhouette', 'Silhouette difference', (x) => `${x} px`);
-  host.side.append(readoutList([['RMSE', rmse], ['max error', maxerr], ['draw time (median)', ms], ['triangles', tris], ['99th percentile', p99], ['highlight peak error', hl], ['silhouette area', sil]]));
+  // measured numbers: hidden until a sweep has measured them (never without WebGL2)
+  const measured = readoutList([['RMSE', rmse], ['max error', maxerr], ['draw time (median)', ms], ['triangles', tris], ['99th percentile', p99], ['highlight peak error', hl], ['silhouette area', sil]]);
+  measured.hidden = true;
+  host.side.append(measured);
   const lesson = h('p', { class: 'note lesson', 'data-lesson': '' });
   host.side.append(lesson);
   const status = h('p', { class: 'note', 'data-status': '' });
@@ -163,11 +171,10 @@ function mount(host: PanelHost): PanelInstance {
       const g = plot.element.querySelector(`[data-layer="${id}"]`);
       if (!g) return;
       g.setAttribute('data-point', `${p.method}:${p.mesh}`);
-      g.append(svg('title', {}, `${p.method}, ${p.mesh}: ${p.triangles} triangles, ${formatNumber(p.ms)} ms, ${METRIC_LABEL[s.metric]} ${formatNumber(errorOf(p, s.metric))}`));
+      g.append(svg('title', {}, `${p.method === 'phong' ? `${shortCount(p.triangles)}: ` : ''}${p.method}, ${p.mesh}: ${p.triangles} triangles, ${formatNumber(p.ms)} ms, ${METRIC_LABEL[s.metric]} ${formatNumber(errorOf(p, s.metric))}`));
       g.setAttribute('data-pareto', front.includes(i) ? '1' : '0');
       g.setAttribute('tabindex', '0');
       g.setAttribute('role', 'button');
-      g.setAttribute('aria-label', `${p.method} shading, ${p.mesh}, ${p.triangles} triangles: ${formatNumber(p.ms)} ms, ${METRIC_LABEL[s.metric]} ${formatNumber(errorOf(p, s.metric))}`);
       (g as SVGElement).style.cursor = 'pointer';
       g.addEventListener('click', () => select(p.method, p.mesh));
       g.addEventListener('keydown', (e) => {
@@ -239,6 +246,7 @@ function mount(host: PanelHost): PanelInstance {
         (sw.float ? ' Errors from a 32-bit float readback.' : ' Errors from an 8-bit readback (no EXT_color_buffer_float): steps below 1/255 are not resolved.') +
         ` ${REPEATS} samples per point; medians. Times are measured once per size and model: n and the light change the picture, not the work.`;
       const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh)!;
+      measured.hidden = false;
       rmse.set(sel.rmse);
       maxerr.set(sel.maxerr);
       ms.set(sel.ms);

@@ -164,7 +164,7 @@ function mount(host: PanelHost): PanelInstance {
   termNames.forEach((t, i) => termTable.append(h('tr', {}, h('th', { text: t }), ...termReadouts[i]!.map((r) => h('td', {}, r.element)))));
   termTable.append(h('tr', { class: 'total-row' }, h('th', { text: 'total' }), ...total.map((r) => h('td', {}, r.element))));
   const clampNote = h('p', { class: 'note' });
-  host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h3', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
+  host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
 
   const shaderSummary = h('summary');
   const shaderPre = h('pre', { class: 'gl-code', 'data-shader': 'fragment' });

@@ -19,7 +19,7 @@ const PLANE_DEPS = ['interp', 'pan', 'size'];
 const TURN_SPEED = 10;
 
 function group(title: string): HTMLElement {
-  return h('div', { class: 'mach-group' }, h('h3', { text: title }));
+  return h('div', { class: 'mach-group' }, h('h2', { text: title }));
 }
 
 function mount(host: PanelHost): PanelInstance {
@@ -81,7 +81,10 @@ function mount(host: PanelHost): PanelInstance {
   const maxJump = host.readout('max_slope_jump', 'Largest slope jump along the row', (x) => `${formatNumber(x)} levels/pixel`);
   const edges = host.readout('profile_edges', 'Polygon edges crossed by the row', (x) => String(x));
   const peak = host.readout('row_peak', 'Brightest level on the row', (x) => `${formatNumber(x, 4)} of 255`);
-  host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices], ['max slope jump', maxJump], ['edges crossed by the row', edges], ['brightest on the row', peak]]));
+  // the row's readouts come from the framebuffer: hidden until a frame has been read back
+  const profileReadouts = readoutList([['max slope jump', maxJump], ['edges crossed by the row', edges], ['brightest on the row', peak]]);
+  profileReadouts.hidden = true;
+  host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices]]), profileReadouts);
   const explain = h('p', { class: 'note' });
   const precisionNote = h('p', { class: 'note' });
   host.side.append(explain, precisionNote, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
@@ -187,6 +190,7 @@ function mount(host: PanelHost): PanelInstance {
     const a = analyseProfile(values, cross.spans);
     triangles.set(triangleCount(built));
     vertices.set(meshScene.vertexCount());
+    profileReadouts.hidden = false;
     maxJump.set(a.maxJump);
     edges.set(cross.edges.length);
     peak.set(Math.max(0, ...values.filter((_, i) => a.covered[i])));

@@ -62,7 +62,7 @@ export class ReflectionDiagram {
   private s: PhongState | null = null;
 
   constructor(private readonly onPhi: (phiDeg: number) => void) {
-    const root = svg('svg', { 'data-plot': 'reflection', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'img', 'aria-label': 'The plane of incidence: n, l, r, v and the specular lobe' });
+    const root = svg('svg', { 'data-plot': 'reflection', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'group', 'aria-label': 'The plane of incidence: n, l, r, v and the specular lobe' });
     const surface = svg('g', {}, svg('rect', { x: 10, y: O.y, width: W - 20, height: 16, fill: '#d9d4c7' }), svg('line', { x1: 10, x2: W - 10, y1: O.y, y2: O.y, stroke: '#555', 'stroke-width': 2 }));
     this.lobe = svg('path', { fill: '#0b5cad', 'fill-opacity': 0.12, stroke: '#0b5cad', 'stroke-width': 1.5 });
     this.para = svg('path', { fill: 'none', stroke: '#8a8f99', 'stroke-dasharray': '4 3' });

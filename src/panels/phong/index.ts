@@ -1,3 +1,5 @@
+import { honestyNotes } from '../../model/honesty.ts';
+import { showHonestyNotes } from '../../ui/honesty.ts';
 import { loadChunks } from '../../gl/sources.ts';
 import { halfLobeFirstStep } from '../../model/phong.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
@@ -8,7 +10,7 @@ import { ReflectionDiagram } from './diagram.ts';
 import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
 import { readouts, ROBUST_FROM, stateOf, useRobust } from './model.ts';
-import { PhongScene } from './scene.ts';
+import { PhongScene, SPHERE_FILL } from './scene.ts';
 import { schema } from './schema.ts';
 
 /** Three significant digits: an exponent people can read and type back. */
@@ -79,6 +81,9 @@ function mount(host: PanelHost): PanelInstance {
         ? `mediump (fp16, 11 significant bits): ${robust ? robustNote : powNote}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504); the shader keeps n in float and rounds n · log c.` : ''}`
         : `highp (fp32): the lobe is evaluated ${robust ? 'robustly, from 1 − c = |a × b|² / (1 + c) and log1p' : 'as exp2(n · log2 c)'}${s.lobe === 'auto' ? ` (auto: robust from n = ${ROBUST_FROM})` : ''}. Plain pow steps by about n · 6·10⁻⁸ near the peak: ${formatNumber(s.n * 6e-8 * 100, 2)} % here.`;
       viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
+      // next to the n control: what this view cannot show honestly at this n (src/model/honesty.ts)
+      const radiusPx = (Math.min(view.canvas.width, view.canvas.height) / 2) * SPHERE_FILL * s.magnify;
+      showHonestyNotes(host.root, ['n'], honestyNotes({ model: s.model, n: s.n, radiusPx, precision: s.precision, robust, peak: s.ks * (s.normalized ? r.normalization : 1), gamma: values.gamma === true }));
       scene.state = s;
       scene.gamma = values.gamma === true;
       await shaders;

@@ -458,7 +458,7 @@ export class StepButtons {
   private next: HTMLButtonElement;
 
   constructor(onStep: (c: StepCommand) => void, titles: readonly string[]) {
-    this.back = h('button', { type: 'button', class: 'step-back', 'data-step-button': 'back', 'aria-label': 'Previous step', text: '◀ Back' });
+    this.back = h('button', { type: 'button', class: 'step-back', 'data-step-button': 'back', 'aria-label': 'Back to the previous step', text: '◀ Back' });
     this.next = h('button', { type: 'button', class: 'step-next', 'data-step-button': 'next', 'aria-label': 'Next step', text: 'Next ▶' });
     this.back.addEventListener('click', () => onStep({ by: -1 }));
     this.next.addEventListener('click', () => onStep({ by: 1 }));

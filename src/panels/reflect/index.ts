@@ -68,7 +68,7 @@ function mount(host: PanelHost): PanelInstance {
     angleOut: host.readout('angle_out', 'angle between N and R', (x) => `${formatNumber(x, 4)}°`),
   };
   host.side.append(
-    h('h3', { text: 'The formula as written' }),
+    h('h2', { text: 'The formula as written' }),
     readoutList([
       ['N·L', r.ndotl],
       ['P = N(N·L): x', r.px],
@@ -89,7 +89,7 @@ function mount(host: PanelHost): PanelInstance {
   };
   const coplanar = host.readout('coplanar', 'R·(N×L)', (x) => formatNumber(x, 3));
   host.side.append(
-    h('h3', { text: 'The law of reflection, checked live' }),
+    h('h2', { text: 'The law of reflection, checked live' }),
     h('ul', { class: 'reflect-checks' }, checkItems.angles, checkItems.plane, checkItems.length),
     h('p', { class: 'note' }, 'R·(N×L) = ', coplanar.element, ' (zero: R is a combination of N and L, so it lies in their plane).'),
     h('p', { class: 'note law-note', text: 'The lecture calls this Snell’s law (slide 61). It is the law of reflection: the angle out equals the angle in, and R lies in the plane of N and L. Snell’s law, n₁ sin θ₁ = n₂ sin θ₂, is about refraction: light bending as it enters glass or water.' }),
@@ -101,7 +101,7 @@ function mount(host: PanelHost): PanelInstance {
   const rError = host.readout('r_error', 'angle between R and the mirror direction', (x) => `${formatNumber(x, 4)}°`);
   const pitfall = h('p', { class: 'note pitfall' });
   host.side.append(
-    h('h3', { text: 'Always normalise' }),
+    h('h2', { text: 'Always normalise' }),
     pitfall,
     readoutList([
       ['mirror direction: x', mirrorX],
@@ -115,7 +115,7 @@ function mount(host: PanelHost): PanelInstance {
   const glslX = host.readout('glsl_rx', 'reflect(−L, N).x', (x) => formatNumber(x, 4));
   const glslY = host.readout('glsl_ry', 'reflect(−L, N).y', (x) => formatNumber(x, 4));
   host.side.append(
-    h('h3', { text: 'In GLSL' }),
+    h('h2', { text: 'In GLSL' }),
     h('pre', { class: 'glsl-line' }, code),
     h('p', { class: 'note', text: 'GLSL’s reflect(I, N) returns I − 2(N·I)N for an incident direction I that points at the surface. L points away from the surface, toward the light, so the shader passes −L: reflect(−L, N) = −L + 2(N·L)N = 2N(N·L) − L = R. reflect(L, N) would give −R. Like the formula, reflect() expects a unit N.' }),
     readoutList([
@@ -165,6 +165,7 @@ function mount(host: PanelHost): PanelInstance {
       scene.derivation = d;
       await shaders;
       code.textContent = shaderLine(chunkSource('programs/reflect.frag'));
+      gpuBox.hidden = true; // shown only once the shader has been read back
       if (view.draw()) {
         const p = scene.probe();
         gpuBox.hidden = !p;
