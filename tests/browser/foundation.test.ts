@@ -3,7 +3,7 @@ import { join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { assembleStage } from '../../src/shaderlib/assemble.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
-import { connect, navigate, notices, openPage, readout, url, waitReady } from './harness.ts';
+import { navigate, notices, openPage, readout, recordingPage, url, waitReady } from './harness.ts';
 
 const SHADERS = resolve(import.meta.dirname, '../../shaders');
 function walk(dir: string): string[] {
@@ -133,14 +133,7 @@ describe('the shell', () => {
 
 describe('without WebGL2', () => {
   it('the diagram, plot and readouts still work and the view says in one sentence that it cannot draw', async () => {
-    const b = await connect();
-    const page = await b.newPage();
-    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(String(e)));
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
+    const { page, errors } = await recordingPage();
     await page.evaluateOnNewDocument(() => {
       const orig = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {

@@ -25,8 +25,13 @@ export interface OpenPage {
  * A new page at a fixed size (1280×900, device pixel ratio 1) that records every console
  * error, uncaught exception and request. Tests fail on any error (see expectClean).
  */
-export async function openPage(route: string, o: { width?: number; height?: number; waitReady?: boolean } = {}): Promise<OpenPage> {
-  const b = await connect();
+/**
+ * A new, blank page at a fixed size that records console errors, uncaught exceptions and
+ * requests; in the shared browser unless another is given. Set up interception or init
+ * scripts on it, then navigate.
+ */
+export async function recordingPage(o: { width?: number; height?: number; browser?: Browser } = {}): Promise<OpenPage> {
+  const b = o.browser ?? (await connect());
   const page = await b.newPage();
   await page.setViewport({ width: o.width ?? 1280, height: o.height ?? 900, deviceScaleFactor: 1 });
   const errors: string[] = [];
@@ -36,9 +41,14 @@ export async function openPage(route: string, o: { width?: number; height?: numb
   });
   page.on('pageerror', (e) => errors.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
   page.on('request', (r) => requests.push(r.url()));
-  await page.goto(url(route), { waitUntil: 'load' });
-  if (o.waitReady !== false) await waitReady(page);
   return { page, errors, requests, close: () => page.close() };
+}
+
+export async function openPage(route: string, o: { width?: number; height?: number; waitReady?: boolean } = {}): Promise<OpenPage> {
+  const p = await recordingPage(o);
+  await p.page.goto(url(route), { waitUntil: 'load' });
+  if (o.waitReady !== false) await waitReady(p.page);
+  return p;
 }
 
 /** Wait until the panel (or the home page) says every view shows the current state. */

@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import puppeteer from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
 import { chromiumArgs } from './browser-path.ts';
-import { connect, navigate, notices, openPage, readView, url, waitReady } from './harness.ts';
+import { navigate, notices, openPage, readView, recordingPage, url, waitReady } from './harness.ts';
 import { badReadouts, JUNK, panelIds, pick, rng } from './robust-util.ts';
 import { serveStatic } from './server.ts';
 
@@ -270,14 +270,7 @@ describe('a shader that fails to compile', () => {
     expect(file, 'the lambert chunk module').toBeDefined();
     const broken = readFileSync(join(assets, file!), 'utf8').replace('return NoL > 0.0 ? NoL : 0.0;', 'return NoL > 0.0 ? NoL : notDeclared;');
     expect(broken, 'the test must actually break the chunk').toContain('notDeclared');
-    const b = await connect();
-    const page = await b.newPage();
-    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(String(e)));
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
+    const { page, errors } = await recordingPage();
     await page.setRequestInterception(true);
     page.on('request', (req) => {
       if (req.url().endsWith(`/assets/${file}`)) void req.respond({ status: 200, contentType: 'text/javascript', body: broken });
@@ -307,14 +300,7 @@ describe('strict Content-Security-Policy', () => {
   it('every panel works with no violation', async () => {
     const csp = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:";
     const server = await serveStatic(inject('distDir'), { 'content-security-policy': csp });
-    const b = await connect();
-    const page = await b.newPage();
-    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(String(e)));
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
+    const { page, errors } = await recordingPage();
     await page.evaluateOnNewDocument(() => {
       (window as unknown as { __violations: string[] }).__violations = [];
       document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __violations: string[] }).__violations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
@@ -338,13 +324,7 @@ describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
   it('every panel opens, its plots and diagrams work, each view says it cannot draw here', async () => {
     const browser = await puppeteer.launch({ executablePath: inject('browserPath'), headless: true, args: chromiumArgs(['--disable-webgl', '--disable-webgl2']) });
     try {
-      const page = await browser.newPage();
-      await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-      const errors: string[] = [];
-      page.on('pageerror', (e) => errors.push(String(e)));
-      page.on('console', (m) => {
-        if (m.type() === 'error') errors.push(m.text());
-      });
+      const { page, errors } = await recordingPage({ browser });
       await page.goto(url('#/'));
       await waitReady(page);
       expect(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'))).toBe(false);
