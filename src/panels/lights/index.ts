@@ -166,7 +166,7 @@ function mount(host: PanelHost): PanelInstance {
   const clampNote = h('p', { class: 'note' });
   host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
 
-  const shaderSummary = h('summary');
+  const shaderSummary = h('summary', { text: 'Compiled fragment shader' }); // named before the first frame fills in its size
   const shaderPre = h('pre', { class: 'gl-code', 'data-shader': 'fragment' });
   host.figures.append(h('details', { class: 'shader-source' }, shaderSummary, shaderPre));
   host.side.append(h('p', { class: 'note', text: 'Red light (1,0,0) on a green surface (0,1,0) is black: light and material multiply channel by channel (slide 79). Try light colour 1,0,0 with the emerald preset.' }));
