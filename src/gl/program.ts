@@ -31,33 +31,25 @@ export class Program {
     this.handle = this.build();
   }
 
-  private compile(type: number, stage: StageSource): WebGLShader {
+  private shader(type: number, stage: StageSource): WebGLShader {
     const gl = this.gl;
     const sh = gl.createShader(type)!;
     track('shader', 1);
     gl.shaderSource(sh, stage.source);
     gl.compileShader(sh);
     glStats.compiles++;
-    if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-      const log = gl.getShaderInfoLog(sh) ?? '';
-      gl.deleteShader(sh);
-      track('shader', -1);
-      throw compileErrorFromLog(this.spec.name, log, stage, chunkSource);
-    }
     return sh;
   }
 
+  /**
+   * Compile both stages and link, then ask for the status once: every status query waits for
+   * the driver, so a compile status is read only when the link failed (to name the stage and
+   * line). Three waits become one on the way to the first frame.
+   */
   private build(): WebGLProgram {
     const gl = this.gl;
-    const vs = this.compile(gl.VERTEX_SHADER, this.vertexSource);
-    let fs: WebGLShader;
-    try {
-      fs = this.compile(gl.FRAGMENT_SHADER, this.fragmentSource);
-    } catch (e) {
-      gl.deleteShader(vs);
-      track('shader', -1);
-      throw e;
-    }
+    const vs = this.shader(gl.VERTEX_SHADER, this.vertexSource);
+    const fs = this.shader(gl.FRAGMENT_SHADER, this.fragmentSource);
     const p = gl.createProgram()!;
     track('program', 1);
     gl.attachShader(p, vs);
@@ -65,16 +57,23 @@ export class Program {
     gl.bindAttribLocation(p, 0, 'a_position');
     gl.bindAttribLocation(p, 1, 'a_normal');
     gl.linkProgram(p);
+    const linked = gl.getProgramParameter(p, gl.LINK_STATUS) || gl.isContextLost();
+    let error: Error | null = null;
+    if (!linked) {
+      for (const [sh, stage] of [[vs, this.vertexSource], [fs, this.fragmentSource]] as const) {
+        if (!error && !gl.getShaderParameter(sh, gl.COMPILE_STATUS)) error = compileErrorFromLog(this.spec.name, gl.getShaderInfoLog(sh) ?? '', stage, chunkSource);
+      }
+      error ??= new ShaderCompileError(this.spec.name, `link failed: ${(gl.getProgramInfoLog(p) ?? '').trim()}`, this.spec.fragment, 0, '');
+    }
     // shaders are no longer needed once linked
     gl.deleteShader(vs);
     gl.deleteShader(fs);
     track('shader', -1);
     track('shader', -1);
-    if (!gl.getProgramParameter(p, gl.LINK_STATUS) && !gl.isContextLost()) {
-      const log = gl.getProgramInfoLog(p) ?? '';
+    if (error) {
       gl.deleteProgram(p);
       track('program', -1);
-      throw new ShaderCompileError(this.spec.name, `link failed: ${log.trim()}`, this.spec.fragment, 0, '');
+      throw error;
     }
     const n = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS) as number;
     for (let i = 0; i < n; i++) {
