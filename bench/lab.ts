@@ -1,15 +1,16 @@
 /** The lab's renderer on the benchmark scene: the accuracy panel's scene, no panel around it. */
 import { ProgramCache } from '../src/gl/program.ts';
-import { loadAccuracyChunks } from '../src/panels/accuracy/chunks.ts';
+import { provideAccuracyShaders } from '../src/panels/accuracy/chunks.ts';
 import { AccuracyScene } from '../src/panels/accuracy/scene.ts';
 import { meshSpec, triangles } from '../src/panels/accuracy/model.ts';
 import { benchCanvas, configFromQuery, expose, LIGHT_ANGLE, SHININESS } from './common.ts';
 
 const cfg = configFromQuery(location.search);
 const canvas = benchCanvas(cfg);
-const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false })!;
 performance.mark('script');
-await loadAccuracyChunks();
+const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false })!;
+performance.mark('context');
+provideAccuracyShaders();
 performance.mark('chunks');
 const scene = new AccuracyScene();
 scene.create(gl, new ProgramCache(gl));

@@ -1,34 +1,25 @@
-import { includesOf } from '../shaderlib/preprocess.ts';
-
 /**
- * GLSL sources under shaders/, each its own lazily loaded module: a panel downloads only the
- * chunks its programs include.
+ * The GLSL sources the assembler reads, by name ("chunks/lambert.glsl"). A panel brings its own
+ * with its code: `src/panels/<id>/shaders.ts` imports exactly the files its programs use, with
+ * their includes, so they arrive in the panel's chunk instead of in a second round of requests
+ * after it (tests/unit/panel-shaders.test.ts checks that each list is closed under #include).
  */
-const loaders = import.meta.glob('../../shaders/**/*.{glsl,vert,frag}', { query: '?raw', import: 'default' }) as Record<string, () => Promise<string>>;
-
 const cache = new Map<string, string>();
 
-function keyOf(path: string): string {
-  return path.replace(/^\.\.\/\.\.\/shaders\//, '');
+/** "chunks/lambert.glsl" from an import path such as "../../../shaders/chunks/lambert.glsl". */
+export function chunkName(path: string): string {
+  return path.replace(/^(\.\.\/)+shaders\//, '');
 }
 
-const byName = new Map(Object.entries(loaders).map(([path, load]) => [keyOf(path), load]));
-
-/** Load an entry chunk and everything it includes, transitively. */
-export async function loadChunks(entries: readonly string[]): Promise<void> {
-  const pending = [...entries];
-  while (pending.length) {
-    const name = pending.pop()!;
-    if (cache.has(name)) continue;
-    const load = byName.get(name);
-    if (!load) continue; // reported by the assembler as a missing chunk, with its includer
-    const src = await load();
-    cache.set(name, src);
-    pending.push(...includesOf(src));
-  }
+/**
+ * Make sources available to the assembler: `modules` as `import.meta.glob(…, { eager: true,
+ * query: '?raw', import: 'default' })` returns them. A chunk already there (an override) stays.
+ */
+export function provideChunks(modules: Record<string, string>): void {
+  for (const [path, src] of Object.entries(modules)) if (!cache.has(chunkName(path))) cache.set(chunkName(path), src);
 }
 
-/** The source of a loaded chunk by name ("chunks/lambert.glsl"), or undefined. */
+/** The source of a provided chunk by name ("chunks/lambert.glsl"), or undefined. */
 export function chunkSource(name: string): string | undefined {
   return cache.get(name);
 }

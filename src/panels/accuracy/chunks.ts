@@ -1,27 +1,18 @@
-import { loadChunks } from '../../gl/sources.ts';
+import { provideChunks } from '../../gl/sources.ts';
+import { SURFACE_SHADERS } from '../surface-shaders.ts';
 
 /**
- * Every GLSL file the surface, exact-sphere and fill programs include, transitively. Each is its
- * own lazily loaded module; asking for all of them at once loads them in parallel instead of one
- * include level after another (loadChunks still follows any include missing here).
+ * The accuracy scene's programs beyond the lit surface: the exact sphere (the reference) and the
+ * benchmark's fill, with the panel's code (see surface-shaders.ts).
  */
-export const ACCURACY_CHUNKS = [
-  'programs/surface.vert',
-  'programs/surface.frag',
-  'programs/exact-sphere.vert',
-  'programs/exact-sphere.frag',
-  'programs/fill.vert',
-  'programs/fill.frag',
-  'chunks/common.glsl',
-  'chunks/fp16.glsl',
-  'chunks/lights.glsl',
-  'chunks/lambert.glsl',
-  'chunks/phong.glsl',
-  'chunks/blinn.glsl',
-  'chunks/lobe.glsl',
-  'chunks/encode.glsl',
-] as const;
+export const ACCURACY_SHADERS = import.meta.glob(['../../../shaders/programs/exact-sphere.vert', '../../../shaders/programs/exact-sphere.frag', '../../../shaders/programs/fill.vert', '../../../shaders/programs/fill.frag'], {
+  eager: true,
+  query: '?raw',
+  import: 'default',
+}) as Record<string, string>;
 
-export function loadAccuracyChunks(names: readonly string[] = ACCURACY_CHUNKS): Promise<void> {
-  return Promise.all(names.map((n) => loadChunks([n]))).then(() => undefined);
+/** Make the accuracy scene's sources available to the assembler (the panel and the benchmark page). */
+export function provideAccuracyShaders(): void {
+  provideChunks(SURFACE_SHADERS);
+  provideChunks(ACCURACY_SHADERS);
 }

@@ -6,7 +6,7 @@ import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts
 import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
-import { loadAccuracyChunks } from './chunks.ts';
+import { provideAccuracyShaders } from './chunks.ts';
 import { paretoFront } from './metrics.ts';
 import { MESH_IDS, METHODS, meshSpec, stateOf, type AccuracyState, type Method } from './model.ts';
 import { AccuracyScene, type Measurement, type Sweep } from './scene.ts';
@@ -59,7 +59,7 @@ export function lessonOf(sw: Sweep, front: readonly Measurement[]): string {
 }
 
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadAccuracyChunks();
+  provideAccuracyShaders();
 
   const plot = new Plot({
     name: 'error-time',
@@ -219,7 +219,6 @@ function mount(host: PanelHost): PanelInstance {
       const s = stateOf(values);
       scene.state = { model: s.model, n: s.n, light: s.light };
       scene.selected = { method: s.method, mesh: s.mesh };
-      await shaders;
       const key = keyOf(s);
       if (!view.available || !view.draw()) {
         status.textContent = 'Nothing can be measured without WebGL2.';

@@ -1,4 +1,5 @@
-import { loadChunks } from '../../gl/sources.ts';
+import { provideChunks } from '../../gl/sources.ts';
+import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { belowOneLevelNote } from '../../model/honesty.ts';
 import { lambertRatio } from '../../model/lambert.ts';
 import { Plot } from '../../plot/plot.ts';
@@ -15,7 +16,7 @@ import { LambertScene } from './scene.ts';
 import { schema } from './schema.ts';
 
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag']);
+  provideChunks(SURFACE_SHADERS);
   const beam = new BeamDiagram((theta) => host.set({ theta }));
 
   const plot = new Plot({
@@ -70,7 +71,6 @@ function mount(host: PanelHost): PanelInstance {
       plot.point('current', s.theta, r.ratio, '', { fill: ROLE_COLOURS.mark, r: 6 });
       scene.state = s;
       scene.gamma = values.gamma === true;
-      await shaders;
       view.draw();
     },
     announce: () => spoken,

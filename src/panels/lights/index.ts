@@ -1,4 +1,5 @@
-import { loadChunks } from '../../gl/sources.ts';
+import { provideChunks } from '../../gl/sources.ts';
+import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { attenuation, spotFactor } from '../../model/lights.ts';
 import type { MaterialPresetName } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
@@ -52,7 +53,7 @@ const FIELDS_OF: Record<string, ReadonlySet<string>> = {
 };
 
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag']);
+  provideChunks(SURFACE_SHADERS);
 
   // ---- the two views ----
   const view = host.view('scene', 'The lit sphere, seen by the camera');
@@ -207,7 +208,6 @@ function mount(host: PanelHost): PanelInstance {
       outsideScene.state = { ...s, terms: 'all' };
       outsideScene.view = outsideView(s, placed);
       outsideScene.gamma = gamma;
-      await shaders;
       view.draw();
       outside.draw();
 

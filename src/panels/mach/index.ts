@@ -1,4 +1,6 @@
-import { loadChunks } from '../../gl/sources.ts';
+import { provideChunks } from '../../gl/sources.ts';
+import { SURFACE_SHADERS } from '../surface-shaders.ts';
+import { MACH_SHADERS } from './shaders.ts';
 import { triangleCount } from '../../mesh/mesh.ts';
 import { lateralInhibition } from '../../model/mach.ts';
 import { Plot } from '../../plot/plot.ts';
@@ -23,7 +25,8 @@ function group(title: string): HTMLElement {
 }
 
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag', 'programs/lines.vert', 'programs/lines.frag', 'programs/fullscreen.vert', 'programs/stimulus.frag', 'programs/plane.vert', 'programs/plane.frag', 'programs/vcolour.vert', 'programs/vcolour.frag']);
+  provideChunks(SURFACE_SHADERS);
+  provideChunks(MACH_SHADERS);
 
   // 1. the shaded mesh and its row profile
   const g1 = group('Shading frequency × lighting model, and the profile of one pixel row');
@@ -249,7 +252,6 @@ function mount(host: PanelHost): PanelInstance {
   return {
     async update(values, changed) {
       const s = stateOf(values);
-      await shaders;
       const any = (deps: string[]): boolean => first || deps.some((d) => changed.has(d));
       if (any(MESH_DEPS)) drawMesh(s);
       if (any(STIMULUS_DEPS)) drawStimulus(s);

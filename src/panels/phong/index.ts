@@ -1,6 +1,7 @@
 import { honestyNotes } from '../../model/honesty.ts';
 import { showHonestyNotes } from '../../ui/honesty.ts';
-import { loadChunks } from '../../gl/sources.ts';
+import { provideChunks } from '../../gl/sources.ts';
+import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { halfLobeFirstStep } from '../../model/phong.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
@@ -17,7 +18,7 @@ import { schema } from './schema.ts';
 const sig3 = (x: number): number => Number(x.toPrecision(3));
 
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadChunks(['programs/surface.vert', 'programs/surface.frag']);
+  provideChunks(SURFACE_SHADERS);
   const diagram = new ReflectionDiagram((phi) => host.set({ phi }));
   const falloff = new FalloffPlot();
   const falloffCaption = h('figcaption');
@@ -86,7 +87,6 @@ function mount(host: PanelHost): PanelInstance {
       showHonestyNotes(host.root, ['n'], honestyNotes({ model: s.model, n: s.n, radiusPx, precision: s.precision, robust, peak: s.ks * (s.normalized ? r.normalization : 1), gamma: values.gamma === true }));
       scene.state = s;
       scene.gamma = values.gamma === true;
-      await shaders;
       view.draw();
     },
     dispose() {

@@ -1,4 +1,4 @@
-import { chunkSource, loadChunks } from '../../gl/sources.ts';
+import { chunkSource, provideChunks } from '../../gl/sources.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
@@ -10,10 +10,10 @@ import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type Step
 import './reflect.css';
 import { ReflectScene } from './scene.ts';
 import { schema } from './schema.ts';
+import { REFLECT_SHADERS } from './shaders.ts';
 
-const SHADERS = ['programs/reflect.vert', 'programs/reflect.frag', 'programs/reflect-arrow.frag', 'programs/reflect-probe.vert'];
 function mount(host: PanelHost): PanelInstance {
-  const shaders = loadChunks(SHADERS);
+  provideChunks(REFLECT_SHADERS);
   const current = (): Step => stateOf(host.values()).step;
 
   // the derivation: step buttons, the construction, the live equations
@@ -163,7 +163,6 @@ function mount(host: PanelHost): PanelInstance {
 
       scene.state = s;
       scene.derivation = d;
-      await shaders;
       code.textContent = shaderLine(chunkSource('programs/reflect.frag'));
       gpuBox.hidden = true; // shown only once the shader has been read back
       if (view.draw()) {
