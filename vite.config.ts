@@ -1,5 +1,7 @@
+import { readFile } from 'node:fs/promises';
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { stripGlslComments } from './src/shaderlib/strip.ts';
 
 const root = import.meta.dirname;
 
@@ -43,12 +45,30 @@ function inlineIntoHtml(fileName: string): Plugin {
   };
 }
 
+/**
+ * Builds ship the GLSL under shaders/ without its comments (every line kept, so a driver's line
+ * number still names the file's line): about half the shader text, gzip, of every panel. The dev
+ * server and the tests read the files as written. The benchmark's build uses this plugin too.
+ */
+export function stripShaderComments(): Plugin {
+  return {
+    name: 'shading-lab:strip-glsl-comments',
+    apply: 'build',
+    enforce: 'pre',
+    async load(id) {
+      const [file, query] = id.split('?');
+      if (query !== 'raw' || !file || !/[/\\]shaders[/\\].+\.(glsl|vert|frag)$/.test(file)) return null;
+      return `export default ${JSON.stringify(stripGlslComments(await readFile(file, 'utf8')))};`;
+    },
+  };
+}
+
 // base './': the built site works from any sub-folder of any static host.
 export default defineConfig(({ mode }) => {
   if (mode === 'single') {
     return {
       base: './',
-      plugins: [inlineIntoHtml('shading-lab.html')],
+      plugins: [stripShaderComments(), inlineIntoHtml('shading-lab.html')],
       build: {
         outDir: 'dist-single',
         target: 'es2022',
@@ -61,6 +81,7 @@ export default defineConfig(({ mode }) => {
   }
   return {
     base: './',
+    plugins: [stripShaderComments()],
     build: {
       outDir: 'dist',
       target: 'es2022',

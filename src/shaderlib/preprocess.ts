@@ -207,6 +207,7 @@ export function preprocess(input: PreprocessInput): { lines: string[]; origins: 
         return;
       }
       if (!active()) return;
+      if (text.trim() === '') return; // a blank line (a comment, in a shipped build) says nothing to the compiler
       if (dir === 'include') {
         const m = INCLUDE.exec(text);
         if (!m) throw new PreprocessError(`bad #include: ${text.trim()}`, file, ln);

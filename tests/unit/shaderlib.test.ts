@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { assembleStage, compileErrorFromLog, defineLines, programKey, ShaderCompileError } from '../../src/shaderlib/assemble.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
 import { evalCondition } from '../../src/shaderlib/preprocess.ts';
+import { stripGlslComments } from '../../src/shaderlib/strip.ts';
 
 const SHADERS = resolve(import.meta.dirname, '../../shaders');
 
@@ -131,5 +132,38 @@ describe('the real shaders', () => {
   it('light counts are whole numbers, at most eight in all', () => {
     expect(() => surfaceDefines({ ...lambertScene, lights: { directional: 5, point: 4, spot: 0 } })).toThrow();
     expect(() => surfaceDefines({ ...lambertScene, lights: { directional: 1.5, point: 0, spot: 0 } })).toThrow();
+  });
+});
+
+describe('stripGlslComments (what a build ships)', () => {
+  it('removes line and block comments and keeps every line, so driver lines still map to the file', () => {
+    const src = 'float a; // one\n/* two\n   three */ float b;\n  // only a comment\nfloat c;   \n';
+    const out = stripGlslComments(src);
+    expect(out).toBe('float a;\n\n float b;\n\nfloat c;\n');
+    expect(out.split('\n').length).toBe(src.split('\n').length);
+  });
+
+  it('leaves every real chunk assembling to the same code lines, each at the same origin', () => {
+    const stripped = (n: string): string | undefined => {
+      const s = real.get(n);
+      return s === undefined ? undefined : stripGlslComments(s);
+    };
+    for (const shading of ['flat', 'gouraud', 'phong'] as const) {
+      const defines = surfaceDefines({ ...lambertScene, specular: 'blinn', shading, ambient: true, lights: { directional: 2, point: 1, spot: 1 }, attenuation: true });
+      for (const entry of ['programs/surface.vert', 'programs/surface.frag']) {
+        const a = assembleStage({ name: 'surface', entry, defines, lookup: lookupReal });
+        const b = assembleStage({ name: 'surface', entry, defines, lookup: stripped });
+        // each line's code (its comment removed) with the file and line it came from; comment-only lines drop out
+        const code = (s: typeof a): string[] =>
+          s.source
+            .split('\n')
+            .map((l, i) => ({ at: `${s.origins[i]?.file}:${s.origins[i]?.line}`, text: l.replace(/\/\/.*$/, '').trimEnd() }))
+            .filter((l) => l.text.trim() !== '')
+            .map((l) => `${l.at} ${l.text}`);
+        expect(code(b)).toEqual(code(a));
+        expect(b.source).not.toMatch(/\/\//);
+        expect(b.source.length).toBeLessThan(a.source.length * 0.8);
+      }
+    }
   });
 });
