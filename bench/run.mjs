@@ -41,48 +41,61 @@ function findBrowser() {
 
 const ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars', '--force-color-profile=srgb'];
 
-/** Build the site and the bench pages into one temporary folder; the manifest gives the JS each page needs. */
+/**
+ * Build each page on its own, as it would ship, into sub-folders of `outDir`: the lab's site
+ * exactly as `npm run build` makes it (vite.config.ts), and each bench page (lab, three, three-min)
+ * as a single-entry build, so that no page's chunks are split or shared for another's sake.
+ */
 export async function buildPages(outDir) {
-  const { build } = await import('vite');
-  await build({
-    root: ROOT,
-    configFile: false,
-    base: './',
-    logLevel: 'warn',
-    build: {
-      outDir,
-      emptyOutDir: true,
-      target: 'es2022',
-      manifest: true,
-      chunkSizeWarningLimit: 4000,
-      assetsInlineLimit: 0,
-      modulePreload: { polyfill: false },
-      rollupOptions: { input: { site: resolve(ROOT, 'index.html'), lab: resolve(ROOT, 'bench/lab.html'), three: resolve(ROOT, 'bench/three.html'), threeMin: resolve(ROOT, 'bench/three-min.html') } },
-    },
-  });
-  return JSON.parse(readFileSync(join(outDir, '.vite/manifest.json'), 'utf8'));
+  const { build, loadConfigFromFile } = await import('vite');
+  const loaded = await loadConfigFromFile({ command: 'build', mode: 'production' }, resolve(ROOT, 'vite.config.ts'), ROOT, 'silent');
+  const shipped = (loaded?.config.plugins ?? []).flat().filter((p) => p && p.name === 'shading-lab:strip-glsl-comments');
+  if (shipped.length !== 1) throw new Error('bench: the build plugin that strips GLSL comments was not found in vite.config.ts');
+  await build({ root: ROOT, logLevel: 'warn', build: { outDir: join(outDir, 'site'), emptyOutDir: true } });
+  for (const page of ['lab', 'three', 'three-min']) {
+    await build({
+      root: ROOT,
+      configFile: false,
+      base: './',
+      logLevel: 'warn',
+      plugins: shipped,
+      build: {
+        outDir: join(outDir, page),
+        emptyOutDir: true,
+        target: 'es2022',
+        chunkSizeWarningLimit: 4000,
+        assetsInlineLimit: 0,
+        modulePreload: { polyfill: false },
+        rollupOptions: { input: resolve(ROOT, `bench/${page}.html`) },
+      },
+    });
+  }
 }
 
-/** gzip bytes of a manifest entry's JavaScript: the file and its static imports, plus the dynamic ones `extra` accepts. */
-export function jsBytes(manifest, dir, keys, extra = () => false) {
+/**
+ * gzip bytes (level 9) of the JavaScript a page downloads until `ready` holds: what the browser
+ * really asked for, files read from `root` (the folder the server serves).
+ */
+export async function jsLoaded(browser, root, url, ready) {
+  const page = await browser.newPage();
   const seen = new Set();
-  const visit = (k) => {
-    const e = manifest[k];
-    if (!e || seen.has(k)) return;
-    seen.add(k);
-    for (const i of e.imports ?? []) visit(i);
-    for (const i of e.dynamicImports ?? []) if (extra(i)) visit(i);
-  };
-  keys.forEach(visit);
-  let gz = 0, raw = 0;
-  for (const k of seen) {
-    const f = manifest[k].file;
-    if (!f.endsWith('.js')) continue;
-    const b = readFileSync(join(dir, f));
-    raw += b.length;
-    gz += gzipSync(b, { level: 9 }).length;
+  page.on('request', (r) => {
+    const path = new URL(r.url()).pathname;
+    if (path.endsWith('.js')) seen.add(path);
+  });
+  try {
+    await page.goto(url, { waitUntil: 'load' });
+    await page.waitForFunction(ready, { timeout: 120_000, polling: 20 });
+    let gzip = 0, raw = 0;
+    for (const p of seen) {
+      const b = readFileSync(join(root, decodeURIComponent(p)));
+      raw += b.length;
+      gzip += gzipSync(b, { level: 9 }).length;
+    }
+    return { gzip, raw, files: seen.size };
+  } finally {
+    await page.close();
   }
-  return { gzip: gz, raw, files: seen.size };
 }
 
 export function serve(root) {
@@ -131,10 +144,7 @@ export async function runBench(opts = {}) {
   const puppeteer = (await import('puppeteer')).default;
   let browser = null, ownBrowser = false, server = null;
   try {
-    const manifest = await buildPages(dir);
-    const panel = jsBytes(manifest, dir, ['index.html', 'src/panels/accuracy/index.ts'], (k) => k.startsWith('shaders/'));
-    const labPage = jsBytes(manifest, dir, ['bench/lab.html'], (k) => k.startsWith('shaders/'));
-    const threeMin = jsBytes(manifest, dir, ['bench/three-min.html']);
+    await buildPages(dir);
     server = await serve(dir);
     if (o.browserWSEndpoint) browser = await puppeteer.connect({ browserWSEndpoint: o.browserWSEndpoint });
     else {
@@ -144,6 +154,12 @@ export async function runBench(opts = {}) {
       browser = await puppeteer.launch({ executablePath, headless: true, args });
       ownBrowser = true;
     }
+
+    // the JavaScript each needs, as loaded: the lab's site showing #/accuracy (until the panel
+    // is ready), the lab's bench page and three.js's minimal scene (until their first frame)
+    const panel = await jsLoaded(browser, dir, `${server.url}/site/index.html#/accuracy`, () => !!document.querySelector('[data-panel="accuracy"][data-ready]'));
+    const labPage = await jsLoaded(browser, dir, `${server.url}/lab/bench/lab.html?scene=specular&method=phong&seg=16&w=160&h=120`, () => window.__firstFrame !== undefined);
+    const threeMin = await jsLoaded(browser, dir, `${server.url}/three-min/bench/three-min.html`, () => window.__firstFrame !== undefined);
 
     const configs = [];
     for (const [w, h] of sizes) {
@@ -156,7 +172,7 @@ export async function runBench(opts = {}) {
 
     let device = '';
     const rows = [];
-    const urlOf = (c) => `${server.url}/bench/${c.page}.html?scene=${c.scene}&method=${c.method}&seg=${seg}&w=${c.w}&h=${c.h}`;
+    const urlOf = (c) => `${server.url}/${c.page}/bench/${c.page}.html?scene=${c.scene}&method=${c.method}&seg=${seg}&w=${c.w}&h=${c.h}`;
     const open = async (c) => {
       const page = await browser.newPage();
       const errors = [];

@@ -4,15 +4,18 @@ import { KD, KS, lightDirView, orthoScale } from '../src/panels/accuracy/model.t
 import { benchCanvas, configFromQuery, expose, LIGHT_ANGLE, SHININESS } from './common.ts';
 import { buildThree } from './three-scene.ts';
 
+performance.mark('script');
 const cfg = configFromQuery(location.search);
 const canvas = benchCanvas(cfg);
 const [sx, sy] = orthoScale(cfg.width, cfg.height);
 const t = buildThree(canvas, { scene: cfg.scene, seg: cfg.seg, width: cfg.width, height: cfg.height, halfX: 1 / sx, halfY: 1 / sy, light: lightDirView(LIGHT_ANGLE), kd: KD, ks: KS, shininess: SHININESS });
+performance.mark('context');
 const frame = (): void => {
   t.renderer.setRenderTarget(null);
   t.renderer.render(t.scene, t.camera);
 };
 frame();
+performance.mark('frame');
 expose(
   {
     gl: t.renderer.getContext() as WebGL2RenderingContext,
