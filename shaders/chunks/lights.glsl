@@ -69,8 +69,9 @@ uniform vec3 u_spotLightAtten[NUM_SPOT_LIGHTS];   // (k_c, k_l, k_q)
 #endif
 #endif
 
-// One light's contribution for unit N, V, L, scaled by k (attenuation × spot factor).
-vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightColour lc, float k) {
+// One light's contribution for unit N, V, L; the caller scales a point or spot light's by its
+// attenuation and spot factor (a directional light's needs no multiplication by 1).
+vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightColour lc) {
   vec3 c = vec3(0.0);
   float NoL = FP(dot(N, L));
 #if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
@@ -83,7 +84,7 @@ vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightColour lc, float k) {
   // masked by n·l > 0: a light below the horizon must not leak a highlight
   if (NoL > 0.0) c += lc.specular * u_ks * specularTerm(N, V, L);
 #endif
-  return k * c;
+  return c;
 }
 
 #if defined(USE_ATTENUATION)
@@ -131,23 +132,25 @@ vec3 toLightDir(vec3 lightPos, vec3 posView, out float r) {
 
 // One macro per light kind, expanded once per light with a constant index.
 #if NUM_DIR_LIGHTS > 0
-#define DIR_LIGHT(i) c += lightTerm(N, V, u_dirLightDirView[i], u_dirLightColour[i], 1.0);
+#define DIR_LIGHT(i) c += lightTerm(N, V, u_dirLightDirView[i], u_dirLightColour[i]);
 #endif
+// POINT_ATTEN / SPOT_ATTEN: the attenuation factor with its multiplication, or nothing at all
+// when the scene has no attenuation (a multiplication by 1 still costs a vector operation).
 #if NUM_POINT_LIGHTS > 0
 #if defined(USE_ATTENUATION)
-#define POINT_ATTEN(i) attenuationFactor(u_pointLightAtten[i], r)
+#define POINT_ATTEN(i) attenuationFactor(u_pointLightAtten[i], r) *
 #else
-#define POINT_ATTEN(i) 1.0
+#define POINT_ATTEN(i)
 #endif
-#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, r); c += lightTerm(N, V, L, u_pointLightColour[i], POINT_ATTEN(i)); }
+#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, r); c += POINT_ATTEN(i) lightTerm(N, V, L, u_pointLightColour[i]); }
 #endif
 #if NUM_SPOT_LIGHTS > 0
 #if defined(USE_ATTENUATION)
-#define SPOT_ATTEN(i) attenuationFactor(u_spotLightAtten[i], r)
+#define SPOT_ATTEN(i) * attenuationFactor(u_spotLightAtten[i], r)
 #else
-#define SPOT_ATTEN(i) 1.0
+#define SPOT_ATTEN(i)
 #endif
-#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += lightTerm(N, V, L, u_spotLightColour[i], k * SPOT_ATTEN(i)); }
+#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += (k SPOT_ATTEN(i)) * lightTerm(N, V, L, u_spotLightColour[i]); }
 #endif
 
 // N: unit normal in view space; posView: the shaded point in view space.

@@ -7,18 +7,21 @@ uniform float u_shininess;
 uniform float u_lobeNormalization;
 #endif
 
+// Written as one selection rather than early returns: a GPU runs both sides of a branch for
+// every pixel anyway, and SwiftShader pays for each comparison that a return would need.
 float specularLobe(float c, float n) {
-  if (!(n >= 0.0)) return 0.0;      // a negative n is no lobe (rejected at input; 1/c otherwise)
   float base = clamp(c, 0.0, 1.0);  // a base a rounding error above 1 grows without bound at large n
-  if (base <= 0.0) return 0.0;      // pow of a negative base is undefined
-  if (n == 0.0 || base == 1.0) return 1.0;  // the n → 0⁺ limit; never pow(0, 0)
 #if defined(USE_FP16)
   // n·log2(c) beyond −65504 is −∞ in a half float, and exp2(−∞) is NaN on some GPUs
   // (SwiftShader among them): a black pixel. −126: exp2 is then 0 in any precision.
-  return FP(exp2(max(FP(n * FP(log2(base))), -126.0)));
+  float lobe = FP(exp2(max(FP(n * FP(log2(base))), -126.0)));
 #else
-  return FP(exp2(FP(n * FP(log2(base)))));
+  float lobe = FP(exp2(FP(n * FP(log2(base)))));
 #endif
+  // a negative (or NaN) n is no lobe (rejected at input; 1/c otherwise); pow of a base ≤ 0 is
+  // undefined (never pow(0, 0)); a base of 1 is 1 even for n = ∞ (∞ · 0 is NaN). n = 0 gives
+  // exp2(0) = 1 for any base > 0: the n → 0⁺ limit.
+  return n >= 0.0 && base > 0.0 ? (base < 1.0 ? lobe : 1.0) : 0.0;
 }
 
 #if defined(USE_ROBUST_LOBE)
