@@ -3,7 +3,7 @@
  * loop and the error against the double-precision reference. The lab's page and three.js's
  * page run exactly this code, so their numbers differ only by the renderer.
  */
-import { compareImages } from '../src/panels/accuracy/metrics.ts';
+import { compareImages, maxErrorByEdgeDistance } from '../src/panels/accuracy/metrics.ts';
 import { lightDirView, referenceImage } from '../src/panels/accuracy/model.ts';
 
 export type Scene = 'diffuse' | 'specular';
@@ -65,7 +65,19 @@ function timeFrames(p: BenchPage, repeats: number, warmup: number): number[] {
   return out;
 }
 
-function errorOf(p: BenchPage, cfg: BenchConfig): { rmse: number; maxerr: number; interior: number } | null {
+/** How far from the interior's edge the error is followed (px). */
+export const EDGE_PX = 20;
+
+/** Error of the frame on the interior, and its largest error at each distance from the silhouette (1..EDGE_PX px). */
+export interface FrameError {
+  rmse: number;
+  maxerr: number;
+  interior: number;
+  /** maxerr_by_edge_px[d − 1]: largest error among interior pixels at least d px from its edge */
+  maxerr_by_edge_px: number[];
+}
+
+function errorOf(p: BenchPage, cfg: BenchConfig): FrameError | null {
   if (cfg.method === 'fill') return null;
   const img = p.readFloat();
   if (!img) return null;
@@ -78,13 +90,13 @@ function errorOf(p: BenchPage, cfg: BenchConfig): { rmse: number; maxerr: number
     rgba[4 * k + 3] = 1;
   }
   const e = compareImages(img, rgba, cfg.width, cfg.height, null);
-  return { rmse: e.rmse, maxerr: e.maxerr, interior: e.interior };
+  return { rmse: e.rmse, maxerr: e.maxerr, interior: e.interior, maxerr_by_edge_px: maxErrorByEdgeDistance(e.image, cfg.width, cfg.height, EDGE_PX) };
 }
 
 declare global {
   interface Window {
     __firstFrame?: number;
-    __bench?: { time(repeats: number, warmup: number): number[]; error(): { rmse: number; maxerr: number; interior: number } | null; triangles: number; renderer(): string };
+    __bench?: { time(repeats: number, warmup: number): number[]; error(): FrameError | null; triangles: number; renderer(): string };
   }
 }
 

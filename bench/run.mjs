@@ -172,6 +172,7 @@ export async function runBench(opts = {}) {
 
     let device = '';
     const rows = [];
+    const edge = [];
     const urlOf = (c) => `${server.url}/${c.page}/bench/${c.page}.html?scene=${c.scene}&method=${c.method}&seg=${seg}&w=${c.w}&h=${c.h}`;
     const open = async (c) => {
       const page = await browser.newPage();
@@ -214,7 +215,9 @@ export async function runBench(opts = {}) {
         if (!device) device = `${await p.page.evaluate(() => window.__bench.renderer())}; ${await browser.version()}`;
         p.check();
         const s = summarize(p.samples);
-        rows.push({ renderer: p.c.renderer, method: p.c.method === 'fill' ? 'fill' : `${p.c.method}-${p.c.scene}`, triangles, width: w, height: h, ms_median: s.median, ms_iqr: s.iqr, rmse: e ? e.rmse : null, maxerr: e ? e.maxerr : null });
+        const method = p.c.method === 'fill' ? 'fill' : `${p.c.method}-${p.c.scene}`;
+        rows.push({ renderer: p.c.renderer, method, triangles, width: w, height: h, ms_median: s.median, ms_iqr: s.iqr, rmse: e ? e.rmse : null, maxerr: e ? e.maxerr : null });
+        if (e) edge.push({ renderer: p.c.renderer, method, width: w, height: h, maxerr_by_edge_px: e.maxerr_by_edge_px });
         log(`  ${p.c.renderer} ${p.c.method}-${p.c.scene} ${w}x${h}: ${s.median.toFixed(2)} ms`);
         await p.page.close();
       }
@@ -235,6 +238,9 @@ export async function runBench(opts = {}) {
       },
       first_frame_ms: { lab: median(firstFrames['lab']), 'three.js': median(firstFrames['three.js']), width: W, height: H, runs: firstRuns },
       js_gzip_bytes: { lab_panel: panel.gzip, lab_bench_page: labPage.gzip, three_minimal_scene: threeMin.gzip },
+      // where the interior's error sits: the largest error among pixels at least d px (d = 1..20)
+      // from the interior's edge; d = 1 is maxerr itself
+      interior_maxerr_by_edge_px: edge,
     };
     writeFileSync(o.out, JSON.stringify(results, null, 2) + '\n');
     return results;
@@ -273,6 +279,15 @@ export function table(r) {
     `| js_vs_three (lab site + #/accuracy ${js.lab_panel} B / three.js minimal scene ${js.three_minimal_scene} B, gzip) | ${fmt(q.js_vs_three)} | ${goal(q.js_vs_three, 0.25)} |`,
     `| frame_vs_floor (lab per-pixel Phong / fill) | ${fmt(q.frame_vs_floor)} | |`,
   );
+  // per-pixel Phong at 64 segments within 1/255 on the interior, and where the pixels beyond it are
+  for (const e of (r.interior_maxerr_by_edge_px ?? []).filter((x) => x.method === 'phong-specular' || (x.renderer === 'three.js' && x.method === 'phong-diffuse'))) {
+    const d = e.maxerr_by_edge_px.findIndex((x) => x <= 1 / 255);
+    lines.push(
+      '',
+      `${e.renderer} ${e.method} ${e.width}×${e.height}: max error on the interior ${fmt(e.maxerr_by_edge_px[0] * 255)}/255 (goal ≤ 1/255: ${e.maxerr_by_edge_px[0] <= 1 / 255 ? 'met' : 'not met'}); ` +
+        (d >= 0 ? `every interior pixel ${d + 1} px or more from the silhouette is within 1/255 (${fmt(e.maxerr_by_edge_px[d] * 255)}/255).` : `still above 1/255 at ${e.maxerr_by_edge_px.length} px from the silhouette.`),
+    );
+  }
   return lines.join('\n');
 }
 

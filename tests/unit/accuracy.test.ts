@@ -8,7 +8,7 @@ import { shade, type Light, type Material } from '../../src/model/lighting.ts';
 import { dot, length } from '../../src/model/vec.ts';
 import { validateSchema, withCommon } from '../../src/params/schema.ts';
 import { faceted } from '../../src/panels/accuracy/faceted.ts';
-import { compareImages, falseColour, paretoFront, percentile } from '../../src/panels/accuracy/metrics.ts';
+import { compareImages, falseColour, paretoFront, percentile, maxErrorByEdgeDistance } from '../../src/panels/accuracy/metrics.ts';
 import { KD, KS, LIGHT_ELEVATION, lightDirView, MESH_IDS, meshData, meshSpec, pixelToView, referenceImage, referenceShade, triangles, type LightingModel } from '../../src/panels/accuracy/model.ts';
 import { schema } from '../../src/panels/accuracy/schema.ts';
 import { defines } from '../../src/panels/accuracy/scene.ts';
@@ -186,5 +186,18 @@ describe('three.js stays out of the shipped code', () => {
     walk(root);
     expect(files.length).toBeGreaterThan(20);
     for (const f of files) expect(readFileSync(f, 'utf8'), f).not.toMatch(/from\s+['"]three(\/[^'"]*)?['"]|import\(\s*['"]three/);
+  });
+});
+
+describe('maxErrorByEdgeDistance', () => {
+  it('gives the largest error at each distance from the interior’s edge', () => {
+    // a 9 × 9 image whose border is outside the interior; rings at distance 1, 2, 3 and the centre
+    const w = 9, img = new Float32Array(w * w).fill(NaN);
+    const ringErr = [0.5, 0.2, 0.05, 0.3];
+    for (let y = 1; y < 8; y++) for (let x = 1; x < 8; x++) img[y * w + x] = ringErr[Math.min(x, y, 8 - x, 8 - y) - 1]!;
+    expect(maxErrorByEdgeDistance(img, w, w, 5)).toEqual([0.5, 0.3, 0.3, 0.3, 0].map(Math.fround));
+    // a hole in the interior is an edge too: the centre pixel now touches it, and no pixel is 3 from every edge
+    img[3 * w + 4] = NaN;
+    expect(maxErrorByEdgeDistance(img, w, w, 3)).toEqual([0.5, 0.2, 0].map(Math.fround));
   });
 });

@@ -75,3 +75,35 @@ export function falseColour(t: number): [number, number, number] {
   const a = stops[i]!, b = stops[i + 1]!;
   return [Math.round(a[0] + (b[0] - a[0]) * f), Math.round(a[1] + (b[1] - a[1]) * f), Math.round(a[2] + (b[2] - a[2]) * f)];
 }
+
+/**
+ * The largest interior error among pixels at least `d` pixels (chessboard distance) from the
+ * nearest pixel outside the interior, for d = 1..maxD: how much of the error sits at the
+ * silhouette, where a tessellated sphere lies inside the true one and a pixel shows another
+ * surface point (geometry, not shading). `image` as in ErrorStats (NaN outside the interior).
+ */
+export function maxErrorByEdgeDistance(image: Float32Array, width: number, height: number, maxD: number): number[] {
+  // distance to the nearest non-interior pixel (or the image's border), by two chamfer passes
+  const big = width + height;
+  const dist = new Int32Array(width * height);
+  for (let k = 0; k < dist.length; k++) dist[k] = Number.isNaN(image[k]!) ? 0 : big;
+  const at = (x: number, y: number): number => (x < 0 || y < 0 || x >= width || y >= height ? 0 : dist[y * width + x]!);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = y * width + x;
+      if (dist[k]) dist[k] = Math.min(dist[k]!, at(x - 1, y) + 1, at(x, y - 1) + 1, at(x - 1, y - 1) + 1, at(x + 1, y - 1) + 1);
+    }
+  }
+  for (let y = height - 1; y >= 0; y--) {
+    for (let x = width - 1; x >= 0; x--) {
+      const k = y * width + x;
+      if (dist[k]) dist[k] = Math.min(dist[k]!, at(x + 1, y) + 1, at(x, y + 1) + 1, at(x + 1, y + 1) + 1, at(x - 1, y + 1) + 1);
+    }
+  }
+  const out = new Array<number>(maxD).fill(0);
+  for (let k = 0; k < dist.length; k++) {
+    const dk = dist[k]!, e = image[k]!;
+    for (let d = 1; d <= Math.min(dk, maxD); d++) if (e > out[d - 1]!) out[d - 1] = e;
+  }
+  return out;
+}
