@@ -8,10 +8,9 @@ import { glStats } from './gl/stats.ts';
 import { formatRoute, parseRoute } from './params/url.ts';
 import { findPanel, loadPanel, PANELS } from './panels/registry.ts';
 import { mountPanel, type MountedPanel } from './shell/host.ts';
-import { builtInSteps, formatLectureQuery, keyBelongsToControl, myLecture, parseLectureQuery, stepOfKey, type Step } from './shell/lecture.ts';
-import { LECTURE_STATES } from './shell/lecture-states.ts';
+import { keyBelongsToControl, myLecture, stepOfKey } from './shell/lecture.ts';
+import type { LectureMode } from './shell/lecture-mode.ts';
 import type { PanelMeta } from './shell/panel.ts';
-import { folderOf } from './shell/snippet.ts';
 import { buildToolbar, toggleFullscreen, type Toolbar } from './shell/toolbar.ts';
 import { h } from './ui/dom.ts';
 import { NoticeArea } from './ui/notices.ts';
@@ -38,15 +37,10 @@ interface Current {
   mounted: MountedPanel | null;
   toolbar: Toolbar | null;
 }
-interface Lecture {
-  steps: Step[];
-  step: number;
-  theme: string;
-  custom: boolean;
-}
-
 let current: Current | null = null;
-let lecture: Lecture | null = null;
+/** lecture mode while it is on (loaded the first time #/lecture opens), else null */
+let lecture: LectureMode | null = null;
+let lectureMode: LectureMode | null = null;
 let navToken = 0;
 
 function setPageTheme(theme: string | null): void {
@@ -59,10 +53,14 @@ function closePanel(): void {
   current = null;
 }
 
-function showHome(): void {
+/**
+ * The home page: the panels, lecture mode and the lecturer's own sequence. The lecture's address
+ * format and its built-in sequence load on demand (no panel needs them); data-ready follows.
+ */
+async function showHome(token: number): Promise<void> {
   closePanel();
+  lecture?.hide();
   lecture = null;
-  lectureBar.hidden = true;
   setPageTheme(null);
   document.title = 'Shading Lab';
   document.body.classList.remove('embedded');
@@ -70,10 +68,10 @@ function showHome(): void {
   for (const p of PANELS) {
     list.append(h('li', {}, h('a', { href: `#/${p.id}`, text: p.title }), h('span', { class: 'panel-line', text: ` — ${p.summary}` })));
   }
-  const steps = builtInSteps(LECTURE_STATES, (id) => !!findPanel(id));
+  const sequence = h('a', { href: '#/lecture?step=1', text: 'The lecture’s sequence' });
   const home = h(
     'section',
-    { class: 'home', 'data-panel': '', 'data-ready': '' },
+    { class: 'home', 'data-panel': '' },
     h('h1', { text: 'Shading Lab' }),
     h('p', { text: 'An interactive companion to the lecture Lighting and Shading I–III: each panel turns one part of the lecture into something to drag, measure and question.' }),
     list,
@@ -81,16 +79,21 @@ function showHome(): void {
     h(
       'p',
       {},
-      h('a', { href: '#/lecture?step=1', text: `The lecture’s sequence (${steps.length} states in slide order)` }),
+      sequence,
       '. Step with → / ← , Page Down / Page Up or Space (what presentation clickers send); F for full screen.',
     ),
-    myLectureSection(),
   );
   main.replaceChildren(home);
+  const [query, states] = await Promise.all([import('./shell/lecture-query.ts'), import('./shell/lecture-states.ts')]);
+  if (token !== navToken) return; // the user navigated away meanwhile
+  const steps = query.builtInSteps(states.LECTURE_STATES, (id) => !!findPanel(id));
+  sequence.textContent = `The lecture’s sequence (${steps.length} states in slide order)`;
+  home.append(myLectureSection(query.formatLectureQuery));
+  home.setAttribute('data-ready', '');
 }
 
 /** The lecturer's own sequence on the home page: the states added with "Add to my lecture". */
-function myLectureSection(): HTMLElement {
+function myLectureSection(formatLectureQuery: typeof import('./shell/lecture-query.ts').formatLectureQuery): HTMLElement {
   const box = h('section', { class: 'my-lecture', 'aria-labelledby': 'my-lecture-title' });
   const render = (): void => {
     const steps = myLecture.load();
@@ -138,15 +141,11 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
   const toolbar = buildToolbar({
     meta,
     mounted: () => current?.mounted ?? null,
-    base: folderOf(location.href),
     fullscreenTarget: () => document.documentElement,
     lecture: true,
     fullscreenKey: true,
     onTheme: (t) => {
-      if (lecture) {
-        lecture.theme = t;
-        writeLectureAddress();
-      }
+      lecture?.setTheme(t);
       current?.mounted?.set({ theme: t });
     },
   });
@@ -169,86 +168,34 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
   return mounted;
 }
 
-function writeLectureAddress(): void {
-  if (!lecture) return;
-  history.replaceState(null, '', `#/lecture?${formatLectureQuery(lecture)}`);
-}
-
-// the lecture bar's parts persist, so that screen readers hear the title change (aria-live)
-const lecturePrev = h('button', { type: 'button', 'data-action': 'previous', 'aria-label': 'Previous state', text: '← Previous' });
-const lectureNext = h('button', { type: 'button', 'data-action': 'next', 'aria-label': 'Next state', text: 'Next →' });
-const lectureTitle = h('h1', { class: 'lecture-title', 'data-lecture-title': '', 'aria-live': 'polite' });
-const lectureCount = h('span', { class: 'lecture-count', 'data-lecture-count': '' });
-const lectureLeave = h('a', { text: 'Leave lecture mode' });
-lecturePrev.addEventListener('click', () => void goStep(-1));
-lectureNext.addEventListener('click', () => void goStep(1));
-lectureBar.append(lecturePrev, lectureTitle, lectureCount, lectureNext, lectureLeave, h('p', { class: 'lecture-help', text: '→, ↓, Page Down or Space: next · ←, ↑, Page Up: previous · F: full screen' }));
-
-function renderLectureBar(): void {
-  const l = lecture!;
-  const s = l.steps[l.step]!;
-  lecturePrev.disabled = l.step === 0;
-  lectureNext.disabled = l.step === l.steps.length - 1;
-  lectureTitle.textContent = s.name;
-  lectureCount.textContent = `${l.step + 1} / ${l.steps.length}`;
-  lectureLeave.href = formatRoute(s.panel, s.query);
-  lectureBar.hidden = false;
-}
-
-async function showLectureStep(token: number): Promise<void> {
-  const l = lecture!;
-  const s = l.steps[l.step]!;
-  renderLectureBar();
-  document.title = `${s.name} · Shading Lab`;
-  const meta = findPanel(s.panel)!;
-  await showPanel(meta, `${s.query}${l.theme !== 'default' ? `${s.query ? '&' : ''}theme=${l.theme}` : ''}`, token);
-}
-
-async function goStep(delta: number): Promise<void> {
-  if (!lecture) return;
-  const next = Math.max(0, Math.min(lecture.steps.length - 1, lecture.step + delta));
-  if (next === lecture.step) return;
-  lecture.step = next;
-  writeLectureAddress();
-  await showLectureStep(++navToken);
-}
-
 async function showLecture(query: string, token: number): Promise<void> {
-  const r = parseLectureQuery(query);
-  for (const m of r.problems) notices.show(m);
-  const custom = r.steps.length > 0;
-  let steps = custom ? r.steps : builtInSteps(LECTURE_STATES, (id) => !!findPanel(id));
-  const missing = steps.filter((s) => !findPanel(s.panel));
-  for (const s of missing) notices.show(`Lecture step “${s.name.slice(0, 40)}” needs the panel “${s.panel.slice(0, 40)}”, which this lab does not have; it was left out.`);
-  steps = steps.filter((s) => findPanel(s.panel));
-  if (!steps.length) {
-    notices.show('This lecture has no states to show; showing the list of panels instead.');
-    history.replaceState(null, '', '#/');
-    return showHome();
-  }
-  let step = r.step;
-  if (step >= steps.length) {
-    notices.show(`step = ${step + 1} is beyond the last state; using ${steps.length} instead.`);
-    step = steps.length - 1;
-  }
-  lecture = { steps, step, theme: r.theme, custom };
-  if (r.problems.length || missing.length || step !== r.step) writeLectureAddress();
-  await showLectureStep(token);
+  const { LectureMode } = await import('./shell/lecture-mode.ts'); // loaded the first time lecture mode opens
+  if (token !== navToken) return;
+  lectureMode ??= new LectureMode({
+    bar: lectureBar,
+    notices,
+    showPanel,
+    showHome,
+    newToken: () => ++navToken,
+    isCurrent: (t) => t === navToken,
+  });
+  lecture = lectureMode;
+  await lecture.open(query, token);
 }
 
 async function route(): Promise<void> {
   const token = ++navToken;
   const r = parseRoute(location.hash);
-  if (r.panel === '') return showHome();
+  if (r.panel === '') return showHome(token);
   if (r.panel === 'lecture') return showLecture(r.query, token);
   const meta = findPanel(r.panel);
   if (!meta) {
     notices.show(`There is no panel “${r.panel.slice(0, 40)}”; showing the list of panels instead.`);
     history.replaceState(null, '', '#/');
-    return showHome();
+    return showHome(token);
   }
+  lecture?.hide();
   lecture = null;
-  lectureBar.hidden = true;
   document.title = `${meta.title} · Shading Lab`;
   await showPanel(meta, r.query, token);
 }
@@ -263,7 +210,7 @@ document.addEventListener('keydown', (e) => {
   const d = lecture ? stepOfKey(e) : 0;
   if (d !== 0) {
     e.preventDefault();
-    void goStep(d);
+    void lecture?.go(d);
   }
 });
 

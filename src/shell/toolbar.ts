@@ -1,16 +1,14 @@
 import type { ParamValues } from '../params/schema.ts';
 import { h, uid } from '../ui/dom.ts';
-import { download, exportName, viewsToPng } from './export.ts';
 import type { MountedPanel } from './host.ts';
 import { myLecture, type Step } from './lecture.ts';
 import type { PanelMeta } from './panel.ts';
-import { embedSnippets } from './snippet.ts';
 
 export interface ToolbarOptions {
   meta: PanelMeta;
   mounted: () => MountedPanel | null;
-  /** folder of the built lab, for the embed snippets */
-  base: string;
+  /** folder of the built lab, for the embed snippets (absent: the folder of this page's address) */
+  base?: string;
   /** what the full-screen button and the F key show full screen */
   fullscreenTarget: () => Element;
   /** the theme switch; default: the panel's theme parameter */
@@ -65,6 +63,7 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
   png.addEventListener('click', async () => {
     const m = o.mounted();
     if (!m) return;
+    const { download, exportName, viewsToPng } = await import('./export.ts'); // loaded when first used
     const blob = await viewsToPng(m.views.values());
     if (!blob) {
       status('There is no drawn view to save.');
@@ -78,10 +77,11 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
   const snippetId = uid('snippet');
   const embed = h('button', { type: 'button', 'data-action': 'embed', 'aria-expanded': 'false', 'aria-controls': snippetId, text: 'Embed this…' });
   const snippetBox = h('div', { class: 'snippet', id: snippetId, hidden: true });
-  const showSnippets = (): void => {
+  const showSnippets = async (): Promise<void> => {
     const m = o.mounted();
     if (!m) return;
-    const s = embedSnippets(o.base, o.meta.id, m.query(), o.meta.title);
+    const { embedSnippets, folderOf } = await import('./snippet.ts'); // loaded when first used
+    const s = embedSnippets(o.base ?? folderOf(location.href), o.meta.id, m.query(), o.meta.title);
     snippetBox.replaceChildren();
     for (const [kind, label, text] of [
       ['element', 'Custom element (loads only this panel)', s.element],
@@ -103,9 +103,9 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
       snippetBox.append(h('label', { for: id, text: label }), area, copy);
     }
   };
-  embed.addEventListener('click', () => {
+  embed.addEventListener('click', async () => {
     const open = snippetBox.hidden;
-    if (open) showSnippets();
+    if (open) await showSnippets();
     snippetBox.hidden = !open;
     embed.setAttribute('aria-expanded', String(open));
   });

@@ -52,6 +52,7 @@ describe('axe-core finds no violations', () => {
     await p.page.waitForFunction(() => location.hash.includes('theme=projector') && document.documentElement.dataset.theme === 'projector', { polling: 'mutation' });
     await waitReady(p.page);
     await p.page.click('[data-action=embed]');
+    await p.page.waitForSelector('textarea[data-snippet]', { visible: true }); // its code loads when first asked for
     await p.page.click('[data-action=add-to-lecture]');
     expect(await p.page.$eval('[data-action=embed]', (e) => e.getAttribute('aria-expanded'))).toBe('true');
     expect(await axe(p.page)).toEqual([]);

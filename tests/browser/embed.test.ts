@@ -286,11 +286,10 @@ describe('one <shading-lab> element driven by the page’s script', () => {
   });
 
   it('offers the embed snippets of its current state', async () => {
-    const s = await o.page.evaluate(() => {
-      const root = document.querySelector('shading-lab')!.shadowRoot!;
-      (root.querySelector('[data-action=embed]') as HTMLButtonElement).click();
-      return [...root.querySelectorAll('textarea[data-snippet]')].map((t) => (t as HTMLTextAreaElement).value);
-    });
+    await o.page.evaluate(() => (document.querySelector('shading-lab')!.shadowRoot!.querySelector('[data-action=embed]') as HTMLButtonElement).click());
+    // the snippets' code loads when first asked for
+    await o.page.waitForFunction(() => document.querySelector('shading-lab')!.shadowRoot!.querySelectorAll('textarea[data-snippet]').length === 2, { polling: 20 }); // a shadow root: no mutation events reach the page
+    const s = await o.page.evaluate(() => [...document.querySelector('shading-lab')!.shadowRoot!.querySelectorAll('textarea[data-snippet]')].map((t) => (t as HTMLTextAreaElement).value));
     expect(s[0]).toContain(`<script type="module" src="${inject('baseUrl')}/shading-lab.js"></script>`);
     expect(s[0]).toContain('<shading-lab panel="lambert" params="theta=45&amp;kd=0.5"></shading-lab>');
     expect(s[1]).toContain(`src="${inject('baseUrl')}/index.html#/lambert?theta=45&amp;kd=0.5&amp;embed=1"`);

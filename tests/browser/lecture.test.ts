@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { lambertRatio } from '../../src/model/lambert.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
-import { builtInSteps } from '../../src/shell/lecture.ts';
+import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { notices, openPage, readout, waitReady, type OpenPage } from './harness.ts';
 import type { Page } from 'puppeteer';

@@ -1,0 +1,106 @@
+/**
+ * Lecture mode (`#/lecture`): a sequence of named panel states, stepped with the keys a
+ * presentation clicker sends. Loaded only when the route first opens; main.ts keeps the router
+ * and hands this module what it needs through LectureHost.
+ */
+import { findPanel } from '../panels/registry.ts';
+import { formatRoute } from '../params/url.ts';
+import { h } from '../ui/dom.ts';
+import type { NoticeArea } from '../ui/notices.ts';
+import type { Step } from './lecture.ts';
+import { builtInSteps, formatLectureQuery, parseLectureQuery } from './lecture-query.ts';
+import { LECTURE_STATES } from './lecture-states.ts';
+import type { PanelMeta } from './panel.ts';
+
+export interface LectureHost {
+  /** the page's lecture-bar region (hidden outside lecture mode) */
+  bar: HTMLElement;
+  notices: NoticeArea;
+  /** show a panel in a state; `token` is the navigation it belongs to */
+  showPanel(meta: PanelMeta, query: string, token: number): Promise<unknown>;
+  showHome(token: number): Promise<void>;
+  /** start a new navigation (the older ones give up) and return its token */
+  newToken(): number;
+  /** whether `token` is still the latest navigation */
+  isCurrent(token: number): boolean;
+}
+
+export class LectureMode {
+  steps: Step[] = [];
+  step = 0;
+  theme = 'default';
+  custom = false;
+  // the bar's parts persist, so that screen readers hear the title change (aria-live)
+  private readonly prev = h('button', { type: 'button', 'data-action': 'previous', 'aria-label': 'Previous state', text: '← Previous' });
+  private readonly next = h('button', { type: 'button', 'data-action': 'next', 'aria-label': 'Next state', text: 'Next →' });
+  private readonly title = h('h1', { class: 'lecture-title', 'data-lecture-title': '', 'aria-live': 'polite' });
+  private readonly count = h('span', { class: 'lecture-count', 'data-lecture-count': '' });
+  private readonly leave = h('a', { text: 'Leave lecture mode' });
+
+  constructor(private readonly host: LectureHost) {
+    this.prev.addEventListener('click', () => void this.go(-1));
+    this.next.addEventListener('click', () => void this.go(1));
+    host.bar.replaceChildren(this.prev, this.title, this.count, this.next, this.leave, h('p', { class: 'lecture-help', text: '→, ↓, Page Down or Space: next · ←, ↑, Page Up: previous · F: full screen' }));
+  }
+
+  /** Open the lecture the query names (or the lecture's own sequence), at its step. */
+  async open(query: string, token: number): Promise<void> {
+    const { notices } = this.host;
+    const r = parseLectureQuery(query);
+    for (const m of r.problems) notices.show(m);
+    const custom = r.steps.length > 0;
+    let steps = custom ? r.steps : builtInSteps(LECTURE_STATES, (id) => !!findPanel(id));
+    const missing = steps.filter((s) => !findPanel(s.panel));
+    for (const s of missing) notices.show(`Lecture step “${s.name.slice(0, 40)}” needs the panel “${s.panel.slice(0, 40)}”, which this lab does not have; it was left out.`);
+    steps = steps.filter((s) => findPanel(s.panel));
+    if (!steps.length) {
+      notices.show('This lecture has no states to show; showing the list of panels instead.');
+      history.replaceState(null, '', '#/');
+      return this.host.showHome(token);
+    }
+    let step = r.step;
+    if (step >= steps.length) {
+      notices.show(`step = ${step + 1} is beyond the last state; using ${steps.length} instead.`);
+      step = steps.length - 1;
+    }
+    Object.assign(this, { steps, step, theme: r.theme, custom });
+    if (r.problems.length || missing.length || step !== r.step) this.writeAddress();
+    await this.showStep(token);
+  }
+
+  /** Step forward (+1) or back (−1), within the sequence. */
+  async go(delta: number): Promise<void> {
+    if (!this.steps.length) return;
+    const next = Math.max(0, Math.min(this.steps.length - 1, this.step + delta));
+    if (next === this.step) return;
+    this.step = next;
+    this.writeAddress();
+    await this.showStep(this.host.newToken());
+  }
+
+  setTheme(theme: string): void {
+    this.theme = theme;
+    this.writeAddress();
+  }
+
+  hide(): void {
+    this.host.bar.hidden = true;
+  }
+
+  private writeAddress(): void {
+    history.replaceState(null, '', `#/lecture?${formatLectureQuery(this)}`);
+  }
+
+  private async showStep(token: number): Promise<void> {
+    const s = this.steps[this.step]!;
+    this.prev.disabled = this.step === 0;
+    this.next.disabled = this.step === this.steps.length - 1;
+    this.title.textContent = s.name;
+    this.count.textContent = `${this.step + 1} / ${this.steps.length}`;
+    this.leave.href = formatRoute(s.panel, s.query);
+    this.host.bar.hidden = false;
+    document.title = `${s.name} · Shading Lab`;
+    if (!this.host.isCurrent(token)) return;
+    await this.host.showPanel(findPanel(s.panel)!, `${s.query}${this.theme !== 'default' ? `${s.query ? '&' : ''}theme=${this.theme}` : ''}`, token);
+  }
+}
