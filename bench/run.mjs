@@ -5,6 +5,7 @@
  *   --quick   one repeat of each (and one navigation for the first frame)
  *   --smoke   --quick at one small size, for the test suite; writes only where --out says
  *   --out P   where to write the results (default bench/results.json)
+ *   --readme  also rewrite the table in README.md (between <!-- bench:start --> and <!-- bench:end -->)
  * A benchmark, not a test: nothing here asserts a time.
  */
 import { accessSync, constants, createReadStream, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
@@ -17,9 +18,10 @@ import { gzipSync } from 'node:zlib';
 const ROOT = resolve(fileURLToPath(new URL('..', import.meta.url)));
 
 export function parseArgs(argv) {
-  const o = { quick: false, smoke: false, out: resolve(ROOT, 'bench/results.json') };
+  const o = { quick: false, smoke: false, readme: false, out: resolve(ROOT, 'bench/results.json') };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--quick') o.quick = true;
+    else if (argv[i] === '--readme') o.readme = true;
     else if (argv[i] === '--smoke') o.smoke = o.quick = true;
     else if (argv[i] === '--out') o.out = resolve(argv[++i]);
   }
@@ -291,8 +293,22 @@ export function table(r) {
   return lines.join('\n');
 }
 
+/** README.md with its benchmark block replaced by this run's table. */
+export function withBenchBlock(readme, r) {
+  const start = '<!-- bench:start -->', end = '<!-- bench:end -->';
+  const i = readme.indexOf(start), j = readme.indexOf(end);
+  if (i < 0 || j < i) throw new Error('README.md has no <!-- bench:start --> … <!-- bench:end --> block');
+  const block = `Latest run (\`npm run bench\`, ${r.mode}):\n\n${table(r)}\n`;
+  return readme.slice(0, i + start.length) + '\n' + block + readme.slice(j);
+}
+
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   const o = parseArgs(process.argv.slice(2));
   const r = await runBench(o);
   console.log('\n' + table(r) + `\n\nwritten: ${o.out}`);
+  if (o.readme) {
+    const path = resolve(ROOT, 'README.md');
+    writeFileSync(path, withBenchBlock(readFileSync(path, 'utf8'), r));
+    console.log(`written: ${path}`);
+  }
 }
