@@ -8,7 +8,7 @@ import { glStats } from './gl/stats.ts';
 import { formatRoute, parseRoute } from './params/url.ts';
 import { findPanel, loadPanel, PANELS } from './panels/registry.ts';
 import { mountPanel, type MountedPanel } from './shell/host.ts';
-import { keyBelongsToControl, myLecture, stepOfKey } from './shell/lecture.ts';
+import { keyBelongsToControl, stepOfKey } from './shell/lecture.ts';
 import type { LectureMode } from './shell/lecture-mode.ts';
 import type { PanelMeta } from './shell/panel.ts';
 import { buildToolbar, toggleFullscreen, type Toolbar } from './shell/toolbar.ts';
@@ -88,12 +88,12 @@ async function showHome(token: number): Promise<void> {
   if (token !== navToken) return; // the user navigated away meanwhile
   const steps = query.builtInSteps(states.LECTURE_STATES, (id) => !!findPanel(id));
   sequence.textContent = `The lecture’s sequence (${steps.length} states in slide order)`;
-  home.append(myLectureSection(query.formatLectureQuery));
+  home.append(myLectureSection(query));
   home.setAttribute('data-ready', '');
 }
 
 /** The lecturer's own sequence on the home page: the states added with "Add to my lecture". */
-function myLectureSection(formatLectureQuery: typeof import('./shell/lecture-query.ts').formatLectureQuery): HTMLElement {
+function myLectureSection({ formatLectureQuery, myLecture }: typeof import('./shell/lecture-query.ts')): HTMLElement {
   const box = h('section', { class: 'my-lecture', 'aria-labelledby': 'my-lecture-title' });
   const render = (): void => {
     const steps = myLecture.load();

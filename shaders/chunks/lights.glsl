@@ -27,33 +27,40 @@
 #error unknown SPECULAR_MODEL
 #endif
 
+// Light × material, channel by channel, multiplied once per draw on the CPU (lightProduct() in
+// src/gl/light-products.ts, to the same float bits the GPU would get), as OpenGL's fixed-function
+// pipeline does: per pixel each term is then one vector multiply-add. On a GPU that runs the
+// shader in software (SwiftShader) every vector operation costs: 0.83 → 0.70 of three.js's
+// frame (npm run bench). Only the terms the scene uses have a member.
+struct LightProduct {
 #if defined(USE_AMBIENT)
-uniform vec3 u_ka;
-uniform vec3 u_ambientLight;   // the sum of the scene's ambient lights
+  vec3 ambient;    // I_a,i ⊙ k_a
 #endif
 #if USE_DIFFUSE
-uniform vec3 u_kd;
+  vec3 diffuse;    // I_d,i ⊙ k_d
 #endif
 #if SPECULAR_MODEL != SPECULAR_NONE
-uniform vec3 u_ks;
+  vec3 specular;   // I_s,i ⊙ k_s
+#endif
+#if !defined(USE_AMBIENT) && !USE_DIFFUSE && SPECULAR_MODEL == SPECULAR_NONE
+  float none;      // a struct needs a member (a scene of emission alone)
+#endif
+};
+
+#if defined(USE_AMBIENT)
+uniform vec3 u_ambientProduct;  // the sum of the scene's ambient lights ⊙ k_a
 #endif
 #if defined(USE_EMISSION)
-uniform vec3 u_emission;       // light the surface gives off itself: no light needed
+uniform vec3 u_emission;        // light the surface gives off itself: no light needed
 #endif
-
-struct LightColour {
-  vec3 ambient;
-  vec3 diffuse;
-  vec3 specular;
-};
 
 #if NUM_DIR_LIGHTS > 0
 uniform vec3 u_dirLightDirView[NUM_DIR_LIGHTS];   // toward the light, unit length
-uniform LightColour u_dirLightColour[NUM_DIR_LIGHTS];
+uniform LightProduct u_dirLightProduct[NUM_DIR_LIGHTS];
 #endif
 #if NUM_POINT_LIGHTS > 0
 uniform vec3 u_pointLightPosView[NUM_POINT_LIGHTS];
-uniform LightColour u_pointLightColour[NUM_POINT_LIGHTS];
+uniform LightProduct u_pointLightProduct[NUM_POINT_LIGHTS];
 #if defined(USE_ATTENUATION)
 uniform vec3 u_pointLightAtten[NUM_POINT_LIGHTS];  // (k_c, k_l, k_q)
 #endif
@@ -63,7 +70,7 @@ uniform vec3 u_spotLightPosView[NUM_SPOT_LIGHTS];
 uniform vec3 u_spotLightDirView[NUM_SPOT_LIGHTS];   // the spot's axis, from the light outward, unit
 uniform float u_spotLightCosCutoff[NUM_SPOT_LIGHTS]; // cos(cutoff), computed on the CPU; −2: no cone
 uniform float u_spotLightExponent[NUM_SPOT_LIGHTS];
-uniform LightColour u_spotLightColour[NUM_SPOT_LIGHTS];
+uniform LightProduct u_spotLightProduct[NUM_SPOT_LIGHTS];
 #if defined(USE_ATTENUATION)
 uniform vec3 u_spotLightAtten[NUM_SPOT_LIGHTS];   // (k_c, k_l, k_q)
 #endif
@@ -71,18 +78,18 @@ uniform vec3 u_spotLightAtten[NUM_SPOT_LIGHTS];   // (k_c, k_l, k_q)
 
 // One light's contribution for unit N, V, L; the caller scales a point or spot light's by its
 // attenuation and spot factor (a directional light's needs no multiplication by 1).
-vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightColour lc) {
+vec3 lightTerm(vec3 N, vec3 V, vec3 L, LightProduct lp) {
   vec3 c = vec3(0.0);
   float NoL = FP(dot(N, L));
 #if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
-  c += lc.ambient * u_ka;
+  c += lp.ambient;
 #endif
 #if USE_DIFFUSE && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_DIFFUSE)
-  c += lc.diffuse * u_kd * lambertTerm(NoL);
+  c += lp.diffuse * lambertTerm(NoL);
 #endif
 #if SPECULAR_MODEL != SPECULAR_NONE && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_SPECULAR)
   // masked by n·l > 0: a light below the horizon must not leak a highlight
-  if (NoL > 0.0) c += lc.specular * u_ks * specularTerm(N, V, L);
+  if (NoL > 0.0) c += lp.specular * specularTerm(N, V, L);
 #endif
   return c;
 }
@@ -132,7 +139,7 @@ vec3 toLightDir(vec3 lightPos, vec3 posView, out float r) {
 
 // One macro per light kind, expanded once per light with a constant index.
 #if NUM_DIR_LIGHTS > 0
-#define DIR_LIGHT(i) c += lightTerm(N, V, u_dirLightDirView[i], u_dirLightColour[i]);
+#define DIR_LIGHT(i) c += lightTerm(N, V, u_dirLightDirView[i], u_dirLightProduct[i]);
 #endif
 // POINT_ATTEN / SPOT_ATTEN: the attenuation factor with its multiplication, or nothing at all
 // when the scene has no attenuation (a multiplication by 1 still costs a vector operation).
@@ -142,7 +149,7 @@ vec3 toLightDir(vec3 lightPos, vec3 posView, out float r) {
 #else
 #define POINT_ATTEN(i)
 #endif
-#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, r); c += POINT_ATTEN(i) lightTerm(N, V, L, u_pointLightColour[i]); }
+#define POINT_LIGHT(i) { float r; vec3 L = toLightDir(u_pointLightPosView[i], posView, r); c += POINT_ATTEN(i) lightTerm(N, V, L, u_pointLightProduct[i]); }
 #endif
 #if NUM_SPOT_LIGHTS > 0
 #if defined(USE_ATTENUATION)
@@ -150,7 +157,7 @@ vec3 toLightDir(vec3 lightPos, vec3 posView, out float r) {
 #else
 #define SPOT_ATTEN(i)
 #endif
-#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += (k SPOT_ATTEN(i)) * lightTerm(N, V, L, u_spotLightColour[i]); }
+#define SPOT_LIGHT(i) { float r; vec3 L = toLightDir(u_spotLightPosView[i], posView, r); float k = spotFactor(dot(-L, u_spotLightDirView[i]), u_spotLightCosCutoff[i], u_spotLightExponent[i]); c += (k SPOT_ATTEN(i)) * lightTerm(N, V, L, u_spotLightProduct[i]); }
 #endif
 
 // N: unit normal in view space; posView: the shaded point in view space.
@@ -166,7 +173,7 @@ vec3 shadeSurface(vec3 N, vec3 posView) {
 #endif
   vec3 c = vec3(0.0);
 #if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
-  c += u_ambientLight * u_ka;
+  c += u_ambientProduct;
 #endif
   // The lights are unrolled, one block per light the scene has: SwiftShader runs a loop over
   // a uniform array as a real loop, about 3× slower per pixel (bench: 104 vs 33 ms a frame at

@@ -2,7 +2,7 @@ import { splitQuery } from '../params/url.ts';
 import type { Step } from './lecture.ts';
 import type { LectureState } from './lecture-states.ts';
 
-/** The address of lecture mode (`#/lecture?s=…&step=…&theme=…`) and the built-in sequence. */
+/** The address of lecture mode (`#/lecture?s=…&step=…&theme=…`), the built-in sequence and the lecturer's own. */
 
 export interface LectureRoute {
   /** the custom sequence of the link; empty: the lecture's own sequence */
@@ -68,3 +68,32 @@ export function formatLectureQuery(r: { steps: readonly Step[]; step: number; th
   if (r.theme !== 'default') parts.push(`theme=${r.theme}`);
   return parts.join('&');
 }
+
+const STORE = 'shading-lab:my-lecture';
+
+/** The lecturer's own sequence, kept in this browser (localStorage); never throws. */
+export const myLecture = {
+  load(): Step[] {
+    try {
+      const raw = localStorage.getItem(STORE);
+      const v: unknown = raw ? JSON.parse(raw) : [];
+      if (!Array.isArray(v)) return [];
+      return v.filter((s): s is Step => !!s && typeof s.name === 'string' && typeof s.panel === 'string' && typeof s.query === 'string');
+    } catch {
+      return [];
+    }
+  },
+  save(steps: readonly Step[]): boolean {
+    try {
+      localStorage.setItem(STORE, JSON.stringify(steps));
+      return true;
+    } catch {
+      return false;
+    }
+  },
+  add(step: Step): Step[] {
+    const steps = [...myLecture.load(), step];
+    myLecture.save(steps);
+    return steps;
+  },
+};

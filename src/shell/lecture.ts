@@ -2,8 +2,8 @@ import type { LectureState } from './lecture-states.ts';
 
 /**
  * What every page needs of lecture mode: a step's shape, the stepping keys, the lecturer's own
- * sequence. The address format and the built-in sequence (lecture-query.ts) load with lecture
- * mode or the home page.
+ * sequence. The address format and the built-in sequence and the lecturer's own sequence
+ * (lecture-query.ts) load with lecture mode, the home page or the toolbar's "Add" button.
  */
 
 /** A state of a sequence: what lecture mode needs (the slide only orders the built-in list). */
@@ -36,32 +36,3 @@ export function keyBelongsToControl(target: EventTarget | null, key: string): bo
   if (target.closest('button, a[href], summary') && (key === ' ' || key === 'Enter')) return true;
   return false;
 }
-
-const STORE = 'shading-lab:my-lecture';
-
-/** The lecturer's own sequence, kept in this browser (localStorage); never throws. */
-export const myLecture = {
-  load(): Step[] {
-    try {
-      const raw = localStorage.getItem(STORE);
-      const v: unknown = raw ? JSON.parse(raw) : [];
-      if (!Array.isArray(v)) return [];
-      return v.filter((s): s is Step => !!s && typeof s.name === 'string' && typeof s.panel === 'string' && typeof s.query === 'string');
-    } catch {
-      return [];
-    }
-  },
-  save(steps: readonly Step[]): boolean {
-    try {
-      localStorage.setItem(STORE, JSON.stringify(steps));
-      return true;
-    } catch {
-      return false;
-    }
-  },
-  add(step: Step): Step[] {
-    const steps = [...myLecture.load(), step];
-    myLecture.save(steps);
-    return steps;
-  },
-};

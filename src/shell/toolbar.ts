@@ -1,7 +1,7 @@
 import type { ParamValues } from '../params/schema.ts';
 import { h, uid } from '../ui/dom.ts';
 import type { MountedPanel } from './host.ts';
-import { myLecture, type Step } from './lecture.ts';
+import type { Step } from './lecture.ts';
 import type { PanelMeta } from './panel.ts';
 
 export interface ToolbarOptions {
@@ -131,10 +131,11 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
         nameBox.select();
       }
     });
-    form.addEventListener('submit', (e) => {
+    form.addEventListener('submit', async (e) => {
       e.preventDefault();
       const m = o.mounted();
       if (!m) return;
+      const { myLecture } = await import('./lecture-query.ts'); // loaded when first used
       const step: Step = { name: nameBox.value.trim() || o.meta.title, panel: o.meta.id, query: withoutShell(m.query()) };
       const steps = myLecture.add(step);
       form.hidden = true;

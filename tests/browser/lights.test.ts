@@ -171,7 +171,7 @@ describe('#/lights', () => {
     expect(full).not.toContain('u_spotLight');
     await navigate(p.page, '#/lights?ks=0,0,0');
     const diffuseOnly = await p.page.$eval('pre[data-shader="fragment"]', (e) => e.textContent ?? '');
-    for (const absent of ['specularTerm', 'specularLobe', 'u_ks', 'u_shininess', 'reflect(', 'pow(', 'exp2(']) expect(diffuseOnly, absent).not.toContain(absent);
+    for (const absent of ['specularTerm', 'specularLobe', 'vec3 specular;', 'u_shininess', 'reflect(', 'pow(', 'exp2(']) expect(diffuseOnly, absent).not.toContain(absent);
     expect(diffuseOnly).toContain('lambertTerm');
     await navigate(p.page, '#/lights?type=spot&cutoff=30');
     const withSpot = await p.page.$eval('pre[data-shader="fragment"]', (e) => e.textContent ?? '');

@@ -85,7 +85,7 @@ export function probeUniforms(c: Case): Uniforms {
     case 'softEdge': v4('u_a', [i.e0, i.e1, i.x]); break;
     case 'shade':
       v4('u_a', i.N); v4('u_b', i.P);
-      u.push(['u_pointLightPosView[0]', [...i.light]], ['u_pointLightAtten[0]', [i.kc, i.kl, i.kq]], ['u_pointLightColour[0].ambient', [0, 0, 0]], ['u_pointLightColour[0].diffuse', [1, 1, 1]], ['u_pointLightColour[0].specular', [1, 1, 1]], ['u_kd', [1, 1, 1]], ['u_ks', [1, 1, 1]], ['u_shininess', [i.n]]);
+      u.push(['u_pointLightPosView[0]', [...i.light]], ['u_pointLightAtten[0]', [i.kc, i.kl, i.kq]], ['u_pointLightProduct[0].diffuse', [1, 1, 1]], ['u_pointLightProduct[0].specular', [1, 1, 1]], ['u_shininess', [i.n]]);
       break;
     case 'normalize': case 'normalizeFp16Plain': v4('u_a', i.v); break;
     case 'interp': v4('u_a', i.n0, i.t); v4('u_b', i.n1, i.renormalise ? 1 : 0); v4('u_c', i.L); v4('u_d', i.V); u.push(['u_shininess', [i.n]]); break;

@@ -240,7 +240,7 @@ describe('the compiled source holds only what the scene uses', () => {
   };
   it('a diffuse-only material has no specular code, and no spot code without a spot light', () => {
     const src = frag('ks=0,0,0');
-    for (const absent of ['specularTerm', 'specularLobe', 'u_ks', 'u_shininess', 'reflect(', 'u_spotLight', 'u_emission', 'saturationColour']) expect(src, absent).not.toContain(absent);
+    for (const absent of ['specularTerm', 'specularLobe', 'vec3 specular;', 'u_shininess', 'reflect(', 'u_spotLight', 'u_emission', 'saturationColour']) expect(src, absent).not.toContain(absent);
     expect(src).toContain('lambertTerm');
   });
   it('spot lights, emission and the saturation view appear when used', () => {
@@ -251,11 +251,11 @@ describe('the compiled source holds only what the scene uses', () => {
     const defines = { ...surfaceDefines({ ...BASE, emission: true }), TERMS_MODEL: 'TERMS_DIFFUSE' };
     const src = assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines, lookup }).source;
     const body = src.slice(src.indexOf('vec3 lightTerm('));
-    expect(body).toContain('lc.diffuse * u_kd');
-    for (const absent of ['lc.ambient * u_ka', 'lc.specular * u_ks', 'u_ambientLight * u_ka', 'c += u_emission']) expect(body, absent).not.toContain(absent);
+    expect(body).toContain('lp.diffuse * lambertTerm');
+    for (const absent of ['c += lp.ambient', 'lp.specular * specularTerm', 'c += u_ambientProduct', 'c += u_emission']) expect(body, absent).not.toContain(absent);
     // without TERMS_MODEL every term is there, as before
     const all = assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines: surfaceDefines({ ...BASE, emission: true }), lookup }).source;
-    for (const present of ['lc.ambient * u_ka', 'lc.diffuse * u_kd', 'lc.specular * u_ks', 'c += u_emission']) expect(all, present).toContain(present);
+    for (const present of ['c += lp.ambient', 'lp.diffuse * lambertTerm', 'lp.specular * specularTerm', 'c += u_ambientProduct', 'c += u_emission']) expect(all, present).toContain(present);
   });
   it('an unknown TERMS_MODEL is a compile error, not a silent default', () => {
     expect(() => assembleStage({ name: 'surface', entry: 'programs/surface.frag', defines: { ...surfaceDefines(BASE), TERMS_MODEL: 7 }, lookup })).toThrow(/TERMS_MODEL/);

@@ -103,7 +103,7 @@ describe('assembler', () => {
 describe('the real shaders', () => {
   it('a diffuse-only scene compiles no specular code', () => {
     const s = frag(lambertScene);
-    for (const word of ['specularTerm', 'specularLobe', 'u_ks', 'u_shininess', 'reflect(', 'exp2', 'SPECULAR_PHONG ==']) expect(s, word).not.toContain(word);
+    for (const word of ['specularTerm', 'specularLobe', 'vec3 specular;', 'u_shininess', 'reflect(', 'exp2', 'SPECULAR_PHONG ==']) expect(s, word).not.toContain(word);
     expect(s).toContain('lambertTerm');
     expect(s).not.toContain('u_pointLight'); // no point lights in this scene
     expect(s).not.toContain('attenuationFactor');

@@ -1,3 +1,4 @@
+import { lightProduct } from '../../gl/light-products.ts';
 import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
 import { track } from '../../gl/stats.ts';
@@ -87,12 +88,11 @@ export class AccuracyScene implements ViewScene {
     p.set('u_projection', projection(width, height));
     p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
     p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
-    p.set('u_kd', [KD, KD, KD]);
-    p.set('u_ks', [KS, KS, KS]);
+
     p.set('u_shininess', s.n);
     p.set('u_dirLightDirView[0]', lightDirView(s.light));
-    p.set('u_dirLightColour[0].diffuse', [1, 1, 1]);
-    p.set('u_dirLightColour[0].specular', [1, 1, 1]);
+    p.set('u_dirLightProduct[0].diffuse', lightProduct([1, 1, 1], [KD, KD, KD]));
+    p.set('u_dirLightProduct[0].specular', lightProduct([1, 1, 1], [KS, KS, KS]));
   }
 
   /**

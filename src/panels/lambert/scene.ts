@@ -1,3 +1,4 @@
+import { lightProduct } from '../../gl/light-products.ts';
 import type { GpuMesh } from '../../gl/mesh.ts';
 import { GpuMesh as Mesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
@@ -66,9 +67,8 @@ export class LambertScene implements ViewScene {
     p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, 0, 0, 0, 1]);
     p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
     p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
-    p.set('u_kd', scale(s.surface, s.kd));
     p.set('u_dirLightDirView[0]', lightDirView(s.theta));
-    p.set('u_dirLightColour[0].diffuse', scale(mul(s.light, [1, 1, 1]), s.intensity));
+    p.set('u_dirLightProduct[0].diffuse', lightProduct(scale(mul(s.light, [1, 1, 1]), s.intensity), scale(s.surface, s.kd)));
     this.mesh.draw();
   }
 

@@ -314,7 +314,7 @@ export function usedTerms(s: LightsState): { ambient: boolean; diffuse: boolean;
   };
 }
 
-/** The sum of the ambient lights' colours (the shader's u_ambientLight). */
+/** The sum of the ambient lights' colours (times k_a, the shader's u_ambientProduct). */
 export function ambientSum(s: LightsState): Vec3 {
   let a: Vec3 = [0, 0, 0];
   for (const l of s.lights) if (l.type === 'ambient') a = add(a, l.color);

@@ -1,3 +1,4 @@
+import { lightProduct } from '../../gl/light-products.ts';
 import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache, UniformValue } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
@@ -74,12 +75,9 @@ export class LightsScene implements ViewScene {
     set('u_modelView', view);
     set('u_normalMatrix', normalMatrix(view));
     const m = s.material;
-    set('u_ka', m.ka);
-    set('u_kd', m.kd);
-    set('u_ks', m.ks);
     set('u_shininess', m.shininess);
     set('u_emission', m.emission);
-    set('u_ambientLight', ambientSum(s));
+    set('u_ambientProduct', lightProduct(ambientSum(s), m.ka));
     const lights = modelLights(placeLights(s), view);
     const idx = { directional: 0, point: 0, spot: 0 };
     lights.forEach((l: Light, k) => {
@@ -88,9 +86,9 @@ export class LightsScene implements ViewScene {
       const base = l.kind === 'directional' ? 'u_dirLight' : l.kind === 'point' ? 'u_pointLight' : 'u_spotLight';
       if (l.kind === 'directional') set(`${base}DirView[${i}]`, l.direction);
       else set(`${base}PosView[${i}]`, l.position);
-      set(`${base}Colour[${i}].ambient`, l.ambient);
-      set(`${base}Colour[${i}].diffuse`, l.diffuse);
-      set(`${base}Colour[${i}].specular`, l.specular);
+      set(`${base}Product[${i}].ambient`, lightProduct(l.ambient, m.ka));
+      set(`${base}Product[${i}].diffuse`, lightProduct(l.diffuse, m.kd));
+      set(`${base}Product[${i}].specular`, lightProduct(l.specular, m.ks));
       if (l.kind !== 'directional') set(`${base}Atten[${i}]`, [l.kc, l.kl, l.kq]);
       if (l.kind === 'spot') {
         const src = s.lights[k]!;

@@ -1,3 +1,4 @@
+import { lightProduct } from '../../gl/light-products.ts';
 import { GpuMesh } from '../../gl/mesh.ts';
 import type { ProgramCache } from '../../gl/program.ts';
 import type { MeshData } from '../../mesh/mesh.ts';
@@ -88,15 +89,12 @@ export class ShadedMesh {
     p.set('u_modelView', camera.modelView);
     p.set('u_projection', camera.projection);
     p.set('u_normalMatrix', camera.normalMatrix);
-    p.set('u_ka', lighting.ka);
-    p.set('u_ambientLight', lighting.ambientLight);
-    p.set('u_kd', lighting.kd);
-    p.set('u_ks', lighting.ks);
+    p.set('u_ambientProduct', lightProduct(lighting.ambientLight, lighting.ka));
     p.set('u_shininess', look.shininess);
     p.set('u_dirLightDirView[0]', lighting.lightDirView);
-    p.set('u_dirLightColour[0].ambient', [0, 0, 0]);
-    p.set('u_dirLightColour[0].diffuse', lighting.lightColour);
-    p.set('u_dirLightColour[0].specular', lighting.lightColour);
+    p.set('u_dirLightProduct[0].ambient', [0, 0, 0]);
+    p.set('u_dirLightProduct[0].diffuse', lightProduct(lighting.lightColour, lighting.kd));
+    p.set('u_dirLightProduct[0].specular', lightProduct(lighting.lightColour, lighting.ks));
     mesh.draw();
   }
 

@@ -1,3 +1,4 @@
+import { lightProduct } from '../../gl/light-products.ts';
 import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
@@ -70,17 +71,15 @@ export class PhongScene implements ViewScene {
     p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, -sx * cx, -sy * cy, 0, 1]);
     p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
     p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
-    p.set('u_ka', [s.ka, s.ka, s.ka]);
-    p.set('u_kd', [s.kd, s.kd, s.kd]);
-    p.set('u_ks', [s.ks, s.ks, s.ks]);
     p.set('u_shininess', s.n);
     p.set('u_lobeNormalization', normalizationOf(s.model, s.n));
     // one white light: ambient, diffuse and specular parts 1 (no separate global ambient)
-    p.set('u_ambientLight', [0, 0, 0]);
+    const white = [1, 1, 1];
+    p.set('u_ambientProduct', [0, 0, 0]);
     p.set('u_dirLightDirView[0]', lightDirView(s.theta));
-    p.set('u_dirLightColour[0].ambient', [1, 1, 1]);
-    p.set('u_dirLightColour[0].diffuse', [1, 1, 1]);
-    p.set('u_dirLightColour[0].specular', [1, 1, 1]);
+    p.set('u_dirLightProduct[0].ambient', lightProduct(white, [s.ka, s.ka, s.ka]));
+    p.set('u_dirLightProduct[0].diffuse', lightProduct(white, [s.kd, s.kd, s.kd]));
+    p.set('u_dirLightProduct[0].specular', lightProduct(white, [s.ks, s.ks, s.ks]));
     this.mesh.draw();
   }
 
