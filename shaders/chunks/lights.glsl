@@ -30,7 +30,7 @@
 // Light × material, channel by channel, multiplied once per draw on the CPU (lightProduct() in
 // src/gl/light-products.ts, to the same float bits the GPU would get), as OpenGL's fixed-function
 // pipeline does: per pixel each term is then one vector multiply-add. On a GPU that runs the
-// shader in software (SwiftShader) every vector operation costs: 0.83 → 0.70 of three.js's
+// shader in software (SwiftShader) every vector operation costs: 0.83 → 0.72 of three.js's
 // frame (npm run bench). Only the terms the scene uses have a member.
 struct LightProduct {
 #if defined(USE_AMBIENT)
