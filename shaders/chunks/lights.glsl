@@ -175,80 +175,12 @@ vec3 shadeSurface(vec3 N, vec3 posView) {
 #if defined(USE_AMBIENT) && (TERMS_MODEL == TERMS_ALL || TERMS_MODEL == TERMS_AMBIENT)
   c += u_ambientProduct;
 #endif
-  // The lights are unrolled, one block per light the scene has: SwiftShader runs a loop over
-  // a uniform array as a real loop, about 3× slower per pixel (bench: 104 vs 33 ms a frame at
-  // 1920×1080). The preprocessor keeps only the blocks the scene uses.
-#if NUM_DIR_LIGHTS > 0
-  DIR_LIGHT(0)
-#endif
-#if NUM_DIR_LIGHTS > 1
-  DIR_LIGHT(1)
-#endif
-#if NUM_DIR_LIGHTS > 2
-  DIR_LIGHT(2)
-#endif
-#if NUM_DIR_LIGHTS > 3
-  DIR_LIGHT(3)
-#endif
-#if NUM_DIR_LIGHTS > 4
-  DIR_LIGHT(4)
-#endif
-#if NUM_DIR_LIGHTS > 5
-  DIR_LIGHT(5)
-#endif
-#if NUM_DIR_LIGHTS > 6
-  DIR_LIGHT(6)
-#endif
-#if NUM_DIR_LIGHTS > 7
-  DIR_LIGHT(7)
-#endif
-#if NUM_POINT_LIGHTS > 0
-  POINT_LIGHT(0)
-#endif
-#if NUM_POINT_LIGHTS > 1
-  POINT_LIGHT(1)
-#endif
-#if NUM_POINT_LIGHTS > 2
-  POINT_LIGHT(2)
-#endif
-#if NUM_POINT_LIGHTS > 3
-  POINT_LIGHT(3)
-#endif
-#if NUM_POINT_LIGHTS > 4
-  POINT_LIGHT(4)
-#endif
-#if NUM_POINT_LIGHTS > 5
-  POINT_LIGHT(5)
-#endif
-#if NUM_POINT_LIGHTS > 6
-  POINT_LIGHT(6)
-#endif
-#if NUM_POINT_LIGHTS > 7
-  POINT_LIGHT(7)
-#endif
-#if NUM_SPOT_LIGHTS > 0
-  SPOT_LIGHT(0)
-#endif
-#if NUM_SPOT_LIGHTS > 1
-  SPOT_LIGHT(1)
-#endif
-#if NUM_SPOT_LIGHTS > 2
-  SPOT_LIGHT(2)
-#endif
-#if NUM_SPOT_LIGHTS > 3
-  SPOT_LIGHT(3)
-#endif
-#if NUM_SPOT_LIGHTS > 4
-  SPOT_LIGHT(4)
-#endif
-#if NUM_SPOT_LIGHTS > 5
-  SPOT_LIGHT(5)
-#endif
-#if NUM_SPOT_LIGHTS > 6
-  SPOT_LIGHT(6)
-#endif
-#if NUM_SPOT_LIGHTS > 7
-  SPOT_LIGHT(7)
+  // The lights are unrolled: EACH_LIGHT is one DIR_LIGHT(i), POINT_LIGHT(i) or SPOT_LIGHT(i) per
+  // light the scene has, written by surfaceDefines() (src/shaderlib/features.ts). SwiftShader
+  // runs a loop over a uniform array as a real loop, about 3× slower per pixel (bench: 104 vs
+  // 33 ms a frame at 1920×1080).
+#if defined(EACH_LIGHT)
+  EACH_LIGHT
 #endif
 #if defined(USE_EMISSION) && TERMS_MODEL == TERMS_ALL
   c += u_emission;   // emission belongs to no term: it shows only in the total

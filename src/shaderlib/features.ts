@@ -61,6 +61,9 @@ export function surfaceDefines(f: SurfaceFeatures): Defines {
     NUM_POINT_LIGHTS: point,
     NUM_SPOT_LIGHTS: spot,
   };
+  // the unrolled lights (lights.glsl expands each macro once with a constant index)
+  const each = [...Array(directional).keys()].map((i) => `DIR_LIGHT(${i})`).concat([...Array(point).keys()].map((i) => `POINT_LIGHT(${i})`), [...Array(spot).keys()].map((i) => `SPOT_LIGHT(${i})`));
+  if (each.length) d.EACH_LIGHT = each.join(' ');
   // leave out what cannot matter, so that equivalent scenes share one program
   if (ambient) d.USE_AMBIENT = 1;
   if (f.attenuation && point + spot > 0) d.USE_ATTENUATION = 1;

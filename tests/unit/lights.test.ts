@@ -214,7 +214,11 @@ const BASE: SurfaceFeatures = { diffuse: true, specular: 'phong', shading: 'phon
 
 describe('surfaceDefines additions', () => {
   it('gives existing callers exactly the defines they had', () => {
-    expect(surfaceDefines(BASE)).toEqual({ SHADING_FREQUENCY: 'SHADING_PHONG', SPECULAR_MODEL: 'SPECULAR_PHONG', USE_DIFFUSE: true, NUM_DIR_LIGHTS: 1, NUM_POINT_LIGHTS: 1, NUM_SPOT_LIGHTS: 0, USE_AMBIENT: 1, USE_ATTENUATION: 1 });
+    expect(surfaceDefines(BASE)).toEqual({ SHADING_FREQUENCY: 'SHADING_PHONG', SPECULAR_MODEL: 'SPECULAR_PHONG', USE_DIFFUSE: true, NUM_DIR_LIGHTS: 1, NUM_POINT_LIGHTS: 1, NUM_SPOT_LIGHTS: 0, EACH_LIGHT: 'DIR_LIGHT(0) POINT_LIGHT(0)', USE_AMBIENT: 1, USE_ATTENUATION: 1 });
+  });
+  it('unrolls one block per light, in the order directional, point, spot', () => {
+    expect(surfaceDefines({ ...BASE, lights: { directional: 2, point: 0, spot: 3 } }).EACH_LIGHT).toBe('DIR_LIGHT(0) DIR_LIGHT(1) SPOT_LIGHT(0) SPOT_LIGHT(1) SPOT_LIGHT(2)');
+    expect(surfaceDefines({ ...BASE, lights: { directional: 0, point: 0, spot: 0 } }).EACH_LIGHT).toBeUndefined();
   });
   it('a one-term view compiles only that term', () => {
     const d = surfaceDefines({ ...BASE, terms: 'diffuse', emission: true });
