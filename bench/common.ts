@@ -10,8 +10,8 @@ export type Scene = 'diffuse' | 'specular';
 
 export interface BenchConfig {
   scene: Scene;
-  /** flat | gouraud | phong (the lab), phong (three.js: its materials shade per pixel), fill */
-  method: 'flat' | 'gouraud' | 'phong' | 'fill';
+  /** flat | gouraud | phong (the lab), phong (three.js: its materials shade per pixel), fill, bare | guarded (shader-floor.ts) */
+  method: 'flat' | 'gouraud' | 'phong' | 'fill' | 'bare' | 'guarded';
   /** UV sphere segments (half as many stacks) */
   seg: number;
   width: number;
@@ -31,7 +31,7 @@ export function configFromQuery(search: string): BenchConfig {
   const method = q.get('method');
   return {
     scene: q.get('scene') === 'specular' ? 'specular' : 'diffuse',
-    method: method === 'flat' || method === 'gouraud' || method === 'fill' ? method : 'phong',
+    method: method === 'flat' || method === 'gouraud' || method === 'fill' || method === 'bare' || method === 'guarded' ? method : 'phong',
     seg: num('seg', 64),
     width: num('w', 800),
     height: num('h', 600),

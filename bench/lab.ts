@@ -4,6 +4,7 @@ import { provideAccuracyShaders } from '../src/panels/accuracy/chunks.ts';
 import { AccuracyScene } from '../src/panels/accuracy/scene.ts';
 import { meshSpec, triangles } from '../src/panels/accuracy/model.ts';
 import { benchCanvas, configFromQuery, expose, LIGHT_ANGLE, SHININESS } from './common.ts';
+import { ShaderFloor } from './shader-floor.ts';
 
 const cfg = configFromQuery(location.search);
 const canvas = benchCanvas(cfg);
@@ -17,11 +18,14 @@ scene.create(gl, new ProgramCache(gl));
 scene.state = { model: cfg.scene === 'diffuse' ? 'lambert' : 'phong', n: SHININESS, light: LIGHT_ANGLE };
 const mesh = `uv${cfg.seg}`;
 const { width: w, height: h } = cfg;
+// method=bare|guarded: the comparison shaders of shader-floor.ts instead of the lab's program
+const floor = cfg.method === 'bare' || cfg.method === 'guarded' ? new ShaderFloor(gl, cfg.method, mesh, LIGHT_ANGLE, SHININESS) : null;
 const frame = (): void => {
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   gl.viewport(0, 0, w, h);
-  if (cfg.method === 'fill') scene.drawFill(mesh, w, h);
-  else scene.drawMethod(cfg.method, mesh, w, h);
+  if (floor) floor.draw(w, h);
+  else if (cfg.method === 'fill') scene.drawFill(mesh, w, h);
+  else scene.drawMethod(cfg.method as 'flat' | 'gouraud' | 'phong', mesh, w, h);
 };
 frame();
 performance.mark('frame');
@@ -30,7 +34,7 @@ expose(
     gl,
     triangles: triangles(meshSpec(mesh)),
     frame,
-    readFloat: () => (cfg.method === 'fill' ? null : scene.readFloat(w, h, { method: cfg.method as 'flat' | 'gouraud' | 'phong', mesh })),
+    readFloat: () => (floor ? floor.readFloat(w, h) : cfg.method === 'fill' ? null : scene.readFloat(w, h, { method: cfg.method as 'flat' | 'gouraud' | 'phong', mesh })),
   },
   cfg,
 );

@@ -114,7 +114,13 @@ export function serve(root) {
     res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
     createReadStream(file).pipe(res);
   });
-  return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `http://127.0.0.1:${server.address().port}`, close: () => new Promise((c) => server.close(() => c())) })));
+  // close() ends the keep-alive connections too: a browser that stays open (the test suite's)
+  // would otherwise hold the server open for its idle timeout, about 90 s
+  const close = () => new Promise((c) => {
+    server.closeAllConnections();
+    server.close(() => c());
+  });
+  return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `http://127.0.0.1:${server.address().port}`, close })));
 }
 
 /** Median and interquartile range (linear interpolation), as summarize() in src/gl/timer.ts. */
@@ -169,6 +175,8 @@ export async function runBench(opts = {}) {
         for (const method of ['flat', 'gouraud', 'phong']) configs.push({ page: 'lab', renderer: 'lab', scene, method, w, h });
         configs.push({ page: 'three', renderer: 'three.js', scene, method: 'phong', w, h });
       }
+      // where the lab's per-pixel time goes: the same picture with no guards, and with the guards
+      for (const method of ['bare', 'guarded']) configs.push({ page: 'lab', renderer: `${method}-shader`, scene: 'specular', method, w, h });
       configs.push({ page: 'lab', renderer: 'fill', scene: 'diffuse', method: 'fill', w, h });
     }
 
@@ -217,7 +225,7 @@ export async function runBench(opts = {}) {
         if (!device) device = `${await p.page.evaluate(() => window.__bench.renderer())}; ${await browser.version()}`;
         p.check();
         const s = summarize(p.samples);
-        const method = p.c.method === 'fill' ? 'fill' : `${p.c.method}-${p.c.scene}`;
+        const method = p.c.method === 'fill' ? 'fill' : p.c.method === 'bare' || p.c.method === 'guarded' ? 'phong-specular' : `${p.c.method}-${p.c.scene}`;
         rows.push({ renderer: p.c.renderer, method, triangles, width: w, height: h, ms_median: s.median, ms_iqr: s.iqr, rmse: e ? e.rmse : null, maxerr: e ? e.maxerr : null });
         if (e) edge.push({ renderer: p.c.renderer, method, width: w, height: h, maxerr_by_edge_px: e.maxerr_by_edge_px });
         log(`  ${p.c.renderer} ${p.c.method}-${p.c.scene} ${w}x${h}: ${s.median.toFixed(2)} ms`);
@@ -240,6 +248,9 @@ export async function runBench(opts = {}) {
       },
       first_frame_ms: { lab: median(firstFrames['lab']), 'three.js': median(firstFrames['three.js']), width: W, height: H, runs: firstRuns },
       js_gzip_bytes: { lab_panel: panel.gzip, lab_bench_page: labPage.gzip, three_minimal_scene: threeMin.gzip },
+      // the comparison shaders' frames against three.js's (shader-floor.ts): what is left of the
+      // lab's per-pixel time once its guards and its RGB arithmetic are taken away
+      shader_floors: { bare_vs_three: at('bare-shader', 'phong-specular').ms_median / threePhong.ms_median, guarded_vs_three: at('guarded-shader', 'phong-specular').ms_median / threePhong.ms_median },
       // where the interior's error sits: the largest error among pixels at least d px (d = 1..20)
       // from the interior's edge; d = 1 is maxerr itself
       interior_maxerr_by_edge_px: edge,
@@ -266,7 +277,8 @@ export function table(r) {
     const scene = row.method.split('-')[1];
     const three = scene ? same('three.js', `phong-${scene}`) : undefined;
     const floor = same('fill', 'fill');
-    lines.push(`| ${row.renderer} | ${row.method} | ${row.triangles} | ${row.width}×${row.height} | ${fmt(row.ms_median)} | ${fmt(row.ms_iqr)} | ${fmt(row.rmse)} | ${fmt(row.maxerr)} | ${row.renderer === 'lab' && three ? fmt(row.ms_median / three.ms_median, 2) : ''} | ${floor ? fmt(row.ms_median / floor.ms_median, 2) : ''} |`);
+    const vsThree = row.renderer !== 'three.js' && row.renderer !== 'fill' && three;
+    lines.push(`| ${row.renderer} | ${row.method} | ${row.triangles} | ${row.width}×${row.height} | ${fmt(row.ms_median)} | ${fmt(row.ms_iqr)} | ${fmt(row.rmse)} | ${fmt(row.maxerr)} | ${vsThree ? fmt(row.ms_median / three.ms_median, 2) : ''} | ${floor ? fmt(row.ms_median / floor.ms_median, 2) : ''} |`);
   }
   const q = r.ratios, ff = r.first_frame_ms, js = r.js_gzip_bytes;
   const goal = (x, lim) => (x <= lim ? `≤ ${lim}: met` : `> ${lim}: not met`);
@@ -281,8 +293,15 @@ export function table(r) {
     `| js_vs_three (lab site + #/accuracy ${js.lab_panel} B / three.js minimal scene ${js.three_minimal_scene} B, gzip) | ${fmt(q.js_vs_three)} | ${goal(q.js_vs_three, 0.25)} |`,
     `| frame_vs_floor (lab per-pixel Phong / fill) | ${fmt(q.frame_vs_floor)} | |`,
   );
+  if (r.shader_floors) {
+    lines.push(
+      '',
+      `Where the lab's per-pixel time goes (${ff.width}×${ff.height}, / three.js): the same picture with no guards at all (bench-bare.frag) ${fmt(r.shader_floors.bare_vs_three)}, ` +
+        `with the lab's guards but grey scalars (bench-guarded.frag) ${fmt(r.shader_floors.guarded_vs_three)}, the lab's own RGB program ${fmt(q.frame_vs_three)}.`,
+    );
+  }
   // per-pixel Phong at 64 segments within 1/255 on the interior, and where the pixels beyond it are
-  for (const e of (r.interior_maxerr_by_edge_px ?? []).filter((x) => x.method === 'phong-specular' || (x.renderer === 'three.js' && x.method === 'phong-diffuse'))) {
+  for (const e of (r.interior_maxerr_by_edge_px ?? []).filter((x) => (x.renderer === 'lab' && x.method === 'phong-specular') || (x.renderer === 'three.js' && x.method === 'phong-diffuse'))) {
     const d = e.maxerr_by_edge_px.findIndex((x) => x <= 1 / 255);
     lines.push(
       '',

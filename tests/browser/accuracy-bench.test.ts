@@ -44,6 +44,15 @@ describe('npm run bench -- --smoke', () => {
       expect(edge.maxerr_by_edge_px[0]).toBeCloseTo(lab.maxerr, 6);
       expect(edge.maxerr_by_edge_px[edge.maxerr_by_edge_px.length - 1]).toBeLessThan(edge.maxerr_by_edge_px[0]);
       expect(table(r)).toContain('| lab | phong-specular |');
+      // the comparison shaders (bench/shader-floor.ts) draw the lab's picture, so their times compare
+      const labSpec = row('lab', 'phong-specular');
+      for (const name of ['bare-shader', 'guarded-shader']) {
+        const x = row(name, 'phong-specular');
+        expect(x, name).toBeDefined();
+        expect(Math.abs(x.rmse - labSpec.rmse), name).toBeLessThan(1e-4);
+        expect(Math.abs(x.maxerr - labSpec.maxerr), name).toBeLessThan(1e-3);
+      }
+      expect(saved.shader_floors.bare_vs_three).toBeGreaterThan(0);
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
