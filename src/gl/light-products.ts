@@ -4,9 +4,7 @@
  * float multiply (both factors to float32, the product to float32), so the shader sees the
  * bits it would have computed itself, once per draw instead of once per pixel.
  */
-export type Rgb = readonly [number, number, number] | readonly number[];
-
-export function lightProduct(light: Rgb, material: Rgb): [number, number, number] {
+export function lightProduct(light: readonly number[], material: readonly number[]): [number, number, number] {
   const f = Math.fround;
   return [f(f(light[0]!) * f(material[0]!)), f(f(light[1]!) * f(material[1]!)), f(f(light[2]!) * f(material[2]!))];
 }

@@ -88,7 +88,6 @@ export class AccuracyScene implements ViewScene {
     p.set('u_projection', projection(width, height));
     p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
     p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
-
     p.set('u_shininess', s.n);
     p.set('u_dirLightDirView[0]', lightDirView(s.light));
     p.set('u_dirLightProduct[0].diffuse', lightProduct([1, 1, 1], [KD, KD, KD]));
