@@ -32,7 +32,7 @@ const MARGIN = '200px';
 const live: ShadingLabElement[] = [];
 
 export class ShadingLabElement extends HTMLElement {
-  static readonly observedAttributes = ['panel', 'params'];
+  static readonly observedAttributes = ['panel', 'params', 'layout', 'controls'];
   /** elements allowed to hold GL contexts at once (the page may need some of the ~16 itself) */
   static maxLive = 12;
 
@@ -87,17 +87,29 @@ export class ShadingLabElement extends HTMLElement {
 
   attributeChangedCallback(name: string, old: string | null, value: string | null): void {
     if (old === value || !this.observer) return;
-    if (name === 'params') {
-      this.state = value ?? '';
+    if (name === 'params' || name === 'layout' || name === 'controls') {
+      if (name === 'params') this.state = value ?? '';
       if (this.current) {
         if (this.visible) this.wake();
-        this.current.setQuery(this.state);
+        this.current.setQuery(this.query());
       }
     } else if (name === 'panel') {
       this.state = this.getAttribute('params') ?? '';
       this.unmount();
       if (this.visible) void this.mount();
     }
+  }
+
+  /** The state with the element's `layout` and `controls` attributes (they win over params). */
+  private query(): string {
+    const extra: string[] = [];
+    for (const a of ['layout', 'controls'] as const) {
+      const v = this.getAttribute(a);
+      if (v !== null) extra.push(`${a}=${encodeURIComponent(v).replace(/%2C/gi, ',')}`);
+    }
+    if (!extra.length) return this.state;
+    const own = this.state.split('&').filter((p) => p !== '' && !/^(layout|controls)(=|$)/.test(p));
+    return [...own, ...extra].join('&');
   }
 
   private onIntersect(entries: IntersectionObserverEntry[]): void {
@@ -158,8 +170,9 @@ export class ShadingLabElement extends HTMLElement {
     let settled = false;
     ShadingLabElement.makeRoom();
     const toolbar = buildToolbar({ meta, mounted: () => this.current, base: BASE, fullscreenTarget: () => this });
-    const m = mountPanel(this.container, meta, mod, this.state, {
+    const m = mountPanel(this.container, meta, mod, this.query(), {
       notices: this.notices,
+      autoLayout: () => (this.ownerDocument.fullscreenElement === this ? 'stage' : 'document'),
       onQueryChange: (q) => {
         this.state = q;
         this.dispatchEvent(new CustomEvent('shading-lab-change', { detail: { panel: id, params: q }, bubbles: true, composed: true }));
@@ -172,7 +185,7 @@ export class ShadingLabElement extends HTMLElement {
         }
       },
     });
-    m.root.querySelector('.panel-header')?.after(toolbar.element);
+    m.toolbarSlot.append(toolbar.element);
     this.current = m;
     this.currentId = id;
     live.push(this);

@@ -9,8 +9,10 @@ import { formatRoute, parseRoute } from './params/url.ts';
 import { findPanel, loadPanel, PANELS } from './panels/registry.ts';
 import { mountPanel, type MountedPanel } from './shell/host.ts';
 import { keyBelongsToControl, stepOfKey } from './shell/lecture.ts';
+import type { Layout } from './shell/layout.ts';
 import type { LectureMode } from './shell/lecture-mode.ts';
 import type { PanelMeta } from './shell/panel.ts';
+import { loadPresentation, notePresentation, presentationQuery, savePresentation, withPresentation } from './shell/presentation.ts';
 import { buildToolbar, toggleFullscreen, type Toolbar } from './shell/toolbar.ts';
 import { h } from './ui/dom.ts';
 import { NoticeArea } from './ui/notices.ts';
@@ -48,6 +50,40 @@ function setPageTheme(theme: string | null): void {
   else delete document.documentElement.dataset.theme;
 }
 
+/** The page follows the panel's layout (stage: the page itself never scrolls). */
+function setPageLayout(layout: Layout | null): void {
+  if (layout && layout !== 'document') document.documentElement.dataset.layout = layout;
+  else delete document.documentElement.dataset.layout;
+}
+
+/** Where no layout is asked for: stage in lecture mode, with the projector theme and in full screen. */
+function autoLayout(values: { theme?: unknown }): Layout {
+  return lecture || values.theme === 'projector' || document.fullscreenElement ? 'stage' : 'document';
+}
+
+/** The theme switch and the layout chooser remember the choice for every later page. */
+function choosePresentation(change: { theme?: 'default' | 'projector'; layout?: Layout | null }): void {
+  savePresentation({ ...loadPresentation(), ...change });
+}
+
+/** The toolbar's layout chooser (in the stage's menu): automatic, or one of the three. */
+function layoutPicker(mounted: () => MountedPanel | null): HTMLElement {
+  const sel = h('select', { name: 'layout-choice', 'aria-label': 'Layout' });
+  for (const [v, t] of [['', 'Layout: automatic'], ['document', 'Layout: document (scrolls)'], ['stage', 'Layout: stage (one screen)'], ['compact', 'Layout: compact']] as const) sel.append(h('option', { value: v, text: t }));
+  sel.value = loadPresentation().layout ?? '';
+  sel.addEventListener('change', () => {
+    const choice = (sel.value || null) as Layout | null;
+    choosePresentation({ layout: choice });
+    const m = mounted();
+    if (!m) return;
+    const q = m.query().split('&').filter((p) => p !== '' && !p.startsWith('layout=')).join('&');
+    const next = choice ? `${q}${q ? '&' : ''}layout=${choice}` : q;
+    if (lecture) m.setQuery(next);
+    else location.hash = formatRoute(current?.id ?? '', next);
+  });
+  return h('label', { class: 'layout-picker' }, sel);
+}
+
 function closePanel(): void {
   current?.mounted?.dispose();
   current = null;
@@ -57,22 +93,34 @@ function closePanel(): void {
  * The home page: the panels, lecture mode and the lecturer's own sequence. The lecture's address
  * format and its built-in sequence load on demand (no panel needs them); data-ready follows.
  */
-async function showHome(token: number): Promise<void> {
+async function showHome(token: number, homeQuery = ''): Promise<void> {
   closePanel();
   lecture?.hide();
   lecture = null;
-  setPageTheme(null);
+  const chosen = notePresentation(homeQuery);
+  setPageTheme(chosen.theme);
+  setPageLayout(null);
   document.title = 'Shading Lab';
   document.body.classList.remove('embedded');
+  // every link carries the chosen theme and layout, and so does the home page's own address
+  const pq = presentationQuery(chosen);
+  if (pq && homeQuery !== pq) history.replaceState(null, '', formatRoute('', pq));
   const list = h('ul', { class: 'panel-list' });
   for (const p of PANELS) {
-    list.append(h('li', {}, h('a', { href: `#/${p.id}`, text: p.title }), h('span', { class: 'panel-line', text: ` — ${p.summary}` })));
+    list.append(h('li', {}, h('a', { href: formatRoute(p.id, pq), text: p.title }), h('span', { class: 'panel-line', text: ` — ${p.summary}` })));
   }
-  const sequence = h('a', { href: '#/lecture?step=1', text: 'The lecture’s sequence' });
+  const sequence = h('a', { href: `#/lecture?${withPresentation('step=1', chosen)}`, text: 'The lecture’s sequence' });
+  const themeButton = h('button', { type: 'button', 'data-action': 'theme', 'aria-pressed': String(chosen.theme === 'projector'), text: 'Projector theme' });
+  themeButton.addEventListener('click', () => {
+    const theme = chosen.theme === 'projector' ? 'default' : 'projector';
+    choosePresentation({ theme });
+    location.hash = formatRoute('', presentationQuery());
+  });
   const home = h(
     'section',
     { class: 'home', 'data-panel': '' },
     h('h1', { text: 'Shading Lab' }),
+    h('p', { class: 'home-tools' }, themeButton),
     h('p', { text: 'An interactive companion to the lecture Lighting and Shading I–III: each panel turns one part of the lecture into something to drag, measure and question.' }),
     list,
     h('h2', { text: 'Lecture mode' }),
@@ -145,6 +193,7 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
     lecture: true,
     fullscreenKey: true,
     onTheme: (t) => {
+      choosePresentation({ theme: t });
       lecture?.setTheme(t);
       current?.mounted?.set({ theme: t });
     },
@@ -152,16 +201,19 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
   const mounted = mountPanel(main, meta, mod, query, {
     notices,
     headingLevel: lecture ? 2 : 1, // in lecture mode the state's name is the page's heading
+    autoLayout,
     onQueryChange: (q) => {
       if (!lecture) history.replaceState(null, '', formatRoute(meta.id, q));
     },
     onFrame: (values) => {
       toolbar.sync(values);
       setPageTheme(String(values.theme));
+      setPageLayout(mounted.layout());
       document.body.classList.toggle('embedded', values.embed === true);
     },
   });
-  mounted.root.querySelector('.panel-header')?.after(toolbar.element);
+  mounted.toolbarSlot.append(toolbar.element, layoutPicker(() => current?.mounted ?? null));
+  setPageLayout(mounted.layout());
   current.mounted = mounted;
   current.toolbar = toolbar;
   document.body.classList.toggle('embedded', mounted.values().embed === true);
@@ -174,7 +226,8 @@ async function showLecture(query: string, token: number): Promise<void> {
   lectureMode ??= new LectureMode({
     bar: lectureBar,
     notices,
-    showPanel,
+    // a lecture step keeps the chosen theme and layout unless the step names its own
+    showPanel: (meta, query, token) => showPanel(meta, withPresentation(query), token),
     showHome,
     newToken: () => ++navToken,
     isCurrent: (t) => t === navToken,
@@ -186,8 +239,11 @@ async function showLecture(query: string, token: number): Promise<void> {
 async function route(): Promise<void> {
   const token = ++navToken;
   const r = parseRoute(location.hash);
-  if (r.panel === '') return showHome(token);
-  if (r.panel === 'lecture') return showLecture(r.query, token);
+  if (r.panel === '') return showHome(token, r.query);
+  if (r.panel === 'lecture') {
+    notePresentation(r.query);
+    return showLecture(r.query, token);
+  }
   const meta = findPanel(r.panel);
   if (!meta) {
     notices.show(`There is no panel “${r.panel.slice(0, 40)}”; showing the list of panels instead.`);
@@ -197,7 +253,11 @@ async function route(): Promise<void> {
   lecture?.hide();
   lecture = null;
   document.title = `${meta.title} · Shading Lab`;
-  await showPanel(meta, r.query, token);
+  // the theme and layout chosen earlier stay, in the address too, unless it names its own
+  notePresentation(r.query);
+  const query = withPresentation(r.query);
+  if (query !== r.query) history.replaceState(null, '', formatRoute(meta.id, query));
+  await showPanel(meta, query, token);
 }
 
 document.addEventListener('keydown', (e) => {

@@ -12,6 +12,11 @@ interface Common {
   label: string;
   /** one line for the README and the control's title */
   help?: string;
+  /**
+   * Whether the parameter has an effect in this state (default: always). A control whose
+   * parameter has none is hidden, not shown disabled: the icosphere level on a UV sphere.
+   */
+  when?: (values: ParamValues) => boolean;
 }
 
 export interface NumberParam extends Common {
@@ -52,7 +57,13 @@ export interface VectorParam extends Common {
   default: readonly number[];
 }
 
-export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColourParam | VectorParam;
+/** A comma-separated list of parameter names (`controls=theta,kd`); checked against the panel by the shell. */
+export interface NamesParam extends Common {
+  type: 'names';
+  default: string;
+}
+
+export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColourParam | VectorParam | NamesParam;
 export type Schema = readonly ParamSpec[];
 
 /** Parameters every panel has. */
@@ -60,10 +71,12 @@ export const COMMON_PARAMS: Schema = [
   { name: 'gamma', label: 'Display gamma correction (γ = 2.2)', type: 'boolean', default: false, help: 'off: values are written to the framebuffer as computed, as OpenGL does' },
   { name: 'embed', label: 'Embedded (no navigation)', type: 'boolean', default: false, help: 'the bare panel, for an iframe in a course page' },
   { name: 'theme', label: 'Theme', type: 'enum', options: ['default', 'projector'], default: 'default', help: 'projector: high contrast on a light background, thick lines, large readouts, for bright rooms' },
+  { name: 'layout', label: 'Layout', type: 'enum', options: ['document', 'stage', 'compact'], default: 'document', help: 'stage: one projected screen, no scrolling, the picture largest (the default in lecture mode, with theme=projector and in full screen); compact: the picture and its key controls only, for course pages' },
+  { name: 'controls', label: 'Controls shown', type: 'names', default: '', help: 'comma-separated parameter names: show only these controls, the others keep their values (empty: all)' },
 ];
 
 /** Common parameters the shell offers in its toolbar, not among the panel's controls. */
-export const SHELL_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme']);
+export const SHELL_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'layout', 'controls']);
 
 /** A panel's schema followed by the common parameters. */
 export function withCommon(schema: Schema): Schema {
@@ -94,6 +107,8 @@ export function describeRange(p: ParamSpec): string {
       return 'r,g,b in 0..1 or #rrggbb';
     case 'vector':
       return `${p.size} numbers in ${p.min}..${p.max}${p.unit ? ' ' + p.unit : ''}, comma-separated`;
+    case 'names':
+      return 'parameter names, comma-separated';
   }
 }
 

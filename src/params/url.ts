@@ -104,6 +104,12 @@ export function coerce(p: ParamSpec, raw: string): { value: ParamValue; notice?:
       if (clamped.some((x, i) => x !== xs[i])) return fail(clamped, `has components outside ${p.min}..${p.max}`);
       return { value: clamped };
     }
+    case 'names': {
+      // names only; whether each is a control of the panel is the shell's check (it knows the panel)
+      const names = raw.split(',').map((t) => t.trim()).filter((t) => t !== '');
+      if (names.some((t) => !/^[a-z][a-z0-9_]*$/.test(t))) return fail(p.default, 'is not a comma-separated list of parameter names');
+      return { value: names.join(',') };
+    }
   }
 }
 

@@ -1,12 +1,14 @@
 import { GLView } from '../gl/view.ts';
 import { parseQuery, serializeQuery, type Notice } from '../params/url.ts';
-import { withCommon, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
+import { SHELL_PARAMS, withCommon, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
+import { splitQuery } from '../params/url.ts';
 import { Announcer } from '../ui/announce.ts';
 import { buildControls, type ControlSet } from '../ui/controls.ts';
 import { h } from '../ui/dom.ts';
 import type { NoticeArea } from '../ui/notices.ts';
 import { Readout } from '../ui/readout.ts';
-import type { PanelHost, PanelInstance, PanelMeta, PanelModule } from './panel.ts';
+import { applyLayout, markPrimary, type Layout } from './layout.ts';
+import type { FigureOptions, PanelHost, PanelInstance, PanelMeta, PanelModule } from './panel.ts';
 
 export interface MountOptions {
   /** the address should follow the state (the page's own panel; not an embedded element) */
@@ -16,6 +18,11 @@ export interface MountOptions {
   onFrame?: (values: ParamValues) => void;
   /** the title's heading level: 1 where the panel is the page, 2 (default) inside another page */
   headingLevel?: 1 | 2;
+  /**
+   * The layout when the address names none: the page's answer (stage in lecture mode, with
+   * theme=projector and in full screen). Default: document.
+   */
+  autoLayout?: (values: ParamValues) => Layout;
 }
 
 export interface MountedPanel {
@@ -31,6 +38,10 @@ export interface MountedPanel {
   query(): string;
   /** the aria-live region of key readouts */
   readonly announcer: Announcer;
+  /** where the page puts its toolbar (in the stage layout's menu drawer) */
+  readonly toolbarSlot: HTMLElement;
+  /** the layout in use now */
+  layout(): Layout;
   dispose(): void;
 }
 
@@ -41,19 +52,46 @@ export interface MountedPanel {
 export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelModule, query: string, o: MountOptions): MountedPanel {
   const schema = withCommon(mod.schema);
   const parsed = parseQuery(query, schema);
+  parsed.notices.push(...checkControlNames(parsed.values, schema));
   let values: ParamValues = parsed.values;
   const views = new Map<string, GLView>();
   const readouts: Readout[] = [];
 
   const root = h('section', { 'data-panel': meta.id, class: 'panel', 'aria-labelledby': `title-${meta.id}` });
-  const header = h('header', { class: 'panel-header' }, h(o.headingLevel === 1 ? 'h1' : 'h2', { id: `title-${meta.id}`, text: meta.title }), h('p', { class: 'panel-summary', text: meta.summary }));
+  const drawerId = `drawer-${meta.id}-${Math.random().toString(36).slice(2, 8)}`;
+  // the menu holds what a projected screen has no room for: the description and the tools
+  const menuButton = h('button', { type: 'button', class: 'menu-button', 'data-action': 'menu', 'aria-expanded': 'false', 'aria-controls': drawerId, text: 'Menu' });
+  const header = h('header', { class: 'panel-header' }, h(o.headingLevel === 1 ? 'h1' : 'h2', { id: `title-${meta.id}`, text: meta.title }), menuButton);
+  const toolbarSlot = h('div', { class: 'toolbar-slot' });
+  const drawer = h('div', { class: 'panel-drawer', id: drawerId }, h('p', { class: 'panel-summary', text: meta.summary }), toolbarSlot);
+  menuButton.addEventListener('click', () => {
+    const open = !root.classList.contains('drawer-open');
+    root.classList.toggle('drawer-open', open);
+    menuButton.setAttribute('aria-expanded', String(open));
+  });
+  const primarySlot = h('div', { class: 'primary-slot' });
   const figures = h('div', { class: 'figures' });
   const side = h('div', { class: 'side' });
   const gammaNote = h('p', { class: 'gamma-note', text: 'Display gamma correction is on: each channel is shown as value^(1/2.2), not as computed.' });
   const controlsBox = h('div', { class: 'panel-controls' });
   const announcer = new Announcer();
-  root.append(header, h('div', { class: 'panel-body' }, figures, h('aside', { class: 'panel-side' }, controlsBox, side, gammaNote)), announcer.element);
+  const body = h('div', { class: 'panel-body' }, primarySlot, h('aside', { class: 'panel-side' }, controlsBox, side, gammaNote), figures);
+  root.append(header, drawer, body, announcer.element);
   container.append(root);
+
+  // the layout the address asked for, or the page's own choice (autoLayout)
+  const givesLayout = (q: string): boolean => splitQuery(q).some(([k]) => k === 'layout');
+  let layoutGiven = givesLayout(query);
+  let layout: Layout = 'document';
+  const currentLayout = (): Layout => (layoutGiven ? (values.layout as Layout) : (o.autoLayout?.(values) ?? 'document'));
+  const relayout = (): void => {
+    layout = currentLayout();
+    applyLayout(root, layout);
+  };
+  const resizeObserver = new ResizeObserver(() => relayout());
+  resizeObserver.observe(body);
+  const onFullscreen = (): void => invalidate(['layout']);
+  document.addEventListener('fullscreenchange', onFullscreen);
 
   let pending = new Set<string>(schema.map((p) => p.name));
   let scheduled = false;
@@ -76,7 +114,12 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     for (const n of ns) o.notices.show(n.message);
   };
 
-  const writeQuery = (): void => o.onQueryChange?.(serializeQuery(values, schema));
+  /** the state as a query; an explicit layout=document stays (without it the page may choose stage) */
+  const stateQuery = (): string => {
+    const q = serializeQuery(values, schema);
+    return layoutGiven && values.layout === 'document' ? `${q}${q ? '&' : ''}layout=document` : q;
+  };
+  const writeQuery = (): void => o.onQueryChange?.(stateQuery());
 
   const frame = async (): Promise<void> => {
     scheduled = false;
@@ -91,6 +134,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     gammaNote.hidden = values.gamma !== true;
     root.classList.toggle('embedded', values.embed === true);
     root.dataset.theme = String(values.theme ?? 'default');
+    if (currentLayout() !== layout || changed.has('layout')) relayout();
     try {
       await instance.update(values, changed);
     } catch (e) {
@@ -134,6 +178,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       if (!schema.some((p) => p.name === k)) continue;
       next[k] = v;
       names.push(k);
+      if (k === 'layout') layoutGiven = true;
     }
     values = next;
     announceNext = true;
@@ -142,7 +187,9 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     invalidate(names);
   };
 
+  const key = checkedKey(mod.key, schema, meta.id);
   const controls: ControlSet = buildControls(schema, {
+    key,
     onChange: (name, value) => {
       apply({ [name]: value }, true);
       controls.show(values);
@@ -157,6 +204,14 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   controlsBox.append(controls.element);
   controls.show(values);
 
+  const summaries = new WeakMap<HTMLElement, HTMLElement>();
+  const declare = (element: HTMLElement, f: FigureOptions = {}): void => {
+    const parent = f.primary ? primarySlot : figures;
+    if (f.before && f.before.parentElement === parent) parent.insertBefore(element, f.before);
+    else if (element.parentElement !== parent) parent.append(element);
+    if (f.primary) markPrimary(element);
+  };
+
   const host: PanelHost = {
     root,
     figures,
@@ -164,13 +219,34 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     values: () => values,
     set: (changes) => apply(changes, false),
     notify: (message, key) => o.notices.show(message, key === undefined ? undefined : `${meta.id}:${key}`),
-    view: (name, label) => {
-      const v = new GLView(figures, name, label, {
+    figure: (element, f) => {
+      declare(element, f);
+      return element;
+    },
+    view: (name, label, f = {}) => {
+      const v = new GLView(f.parent ?? (f.primary ? primarySlot : figures), name, label, {
         notify: (m) => o.notices.show(m, `${meta.id}:view:${name}`),
         invalidate: () => invalidate(['size']),
       });
+      if (!f.parent) declare(v.element, f);
+      else if (f.primary) markPrimary(v.canvas);
       views.set(name, v);
       return v;
+    },
+    collapse: (figure, summary) => {
+      let line = summaries.get(figure);
+      if (summary === null) {
+        figure.hidden = false;
+        line?.remove();
+        return;
+      }
+      if (!line) {
+        line = h('p', { class: 'figure-summary', 'data-collapsed': figure.querySelector('[data-plot]')?.getAttribute('data-plot') ?? '' });
+        summaries.set(figure, line);
+      }
+      line.textContent = summary;
+      if (line.nextSibling !== figure) figure.before(line);
+      figure.hidden = true;
     },
     readout: (name, label, format) => {
       const r = new Readout(name, label, format);
@@ -181,6 +257,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   };
 
   instance = mod.mount(host);
+  relayout();
   showNotices(parsed.notices);
   if (parsed.notices.length) writeQuery(); // the address now shows what is used
   invalidate();
@@ -193,19 +270,29 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     setQuery(q: string) {
       const r = parseQuery(q, schema);
       showNotices(r.notices);
+      const wasGiven = layoutGiven;
+      layoutGiven = givesLayout(q);
+      showNotices(checkControlNames(r.values, schema));
       const changed = schema.filter((p) => JSON.stringify(r.values[p.name]) !== JSON.stringify(values[p.name])).map((p) => p.name);
-      if (!changed.length) return;
+      if (!changed.length) {
+        if (wasGiven !== layoutGiven) invalidate(['layout']);
+        return;
+      }
       values = r.values;
       announceNext = true;
       controls.show(values);
       invalidate(changed);
     },
     set: (changes) => apply(changes, false),
-    query: () => serializeQuery(values, schema),
+    query: stateQuery,
     announcer,
+    toolbarSlot,
+    layout: () => layout,
     dispose() {
       if (disposed) return;
       disposed = true;
+      resizeObserver.disconnect();
+      document.removeEventListener('fullscreenchange', onFullscreen);
       announcer.dispose();
       instance?.dispose();
       for (const v of views.values()) v.dispose();
@@ -213,4 +300,26 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       root.remove();
     },
   };
+}
+
+/** The panel's key group, without names its schema lacks (a slip in a panel is a console warning). */
+function checkedKey(key: readonly string[] | undefined, schema: Schema, id: string): string[] {
+  const known = (key ?? []).filter((n) => schema.some((p) => p.name === n));
+  if (import.meta.env?.DEV && known.length !== (key ?? []).length) console.warn(`panel ${id}: key controls ${(key ?? []).join(',')} name a parameter it does not have`);
+  return known;
+}
+
+/**
+ * `controls=a,b` may name only the panel's own controls: unknown names are dropped (in place)
+ * with a notice that says which, and what is shown instead.
+ */
+function checkControlNames(values: ParamValues, schema: Schema): Notice[] {
+  const given = typeof values.controls === 'string' && values.controls ? values.controls.split(',') : [];
+  const own = (n: string): boolean => schema.some((p) => p.name === n && !SHELL_PARAMS.has(n));
+  const bad = given.filter((n) => !own(n));
+  if (!bad.length) return [];
+  const kept = given.filter(own);
+  values.controls = kept.join(',');
+  const used = kept.length ? kept.join(',') : 'every control';
+  return [{ param: 'controls', given: given.join(','), used, message: `controls names ${bad.map((b) => `“${b.slice(0, 40)}”`).join(', ')}, which ${bad.length === 1 ? 'is not a control' : 'are not controls'} of this panel; showing ${used} instead.` }];
 }

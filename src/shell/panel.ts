@@ -16,7 +16,10 @@ export interface PanelMeta {
 export interface PanelHost {
   /** `<section data-panel="id">` */
   readonly root: HTMLElement;
-  /** where views, diagrams and plots go */
+  /**
+   * Where views, diagrams and plots go. Add them with figure() (or view()), in priority order:
+   * the shell lays them out (document, stage, compact); a panel never styles its own page.
+   */
   readonly figures: HTMLElement;
   /** beside the controls: readouts and explanations */
   readonly side: HTMLElement;
@@ -26,11 +29,28 @@ export interface PanelHost {
   set(changes: Record<string, ParamValue>): void;
   /** a message for the role="alert" notice area; with a key it replaces the last of that key */
   notify(message: string | null, key?: string): void;
-  /** a WebGL2 view owned by the panel; disposed with it */
-  view(name: string, label: string): GLView;
+  /**
+   * Declare a figure, in priority order. `primary`: the one figure that carries the lesson
+   * (exactly one per panel); `mark` is the element that gets data-primary (default: the
+   * figure's first canvas[data-view], [data-plot] or svg, else the figure itself). Returns it.
+   */
+  figure<E extends HTMLElement>(element: E, o?: FigureOptions): E;
+  /** a WebGL2 view owned by the panel (a figure, as figure() declares it); disposed with it */
+  view(name: string, label: string, o?: FigureOptions & { parent?: HTMLElement }): GLView;
+  /**
+   * A figure that shows nothing at the current values (a falloff curve flat at 1) collapses to
+   * this one-line summary until it does; null shows the figure again.
+   */
+  collapse(figure: HTMLElement, summary: string | null): void;
   readout(name: string, label: string, format?: (x: number) => string): Readout;
   /** redraw with the current values (a size change, a restored context) */
   invalidate(): void;
+}
+
+export interface FigureOptions {
+  primary?: boolean;
+  /** where the figure goes inside `figures` (default: appended); the priority follows the order */
+  before?: Element | null;
 }
 
 export interface PanelInstance {
@@ -46,5 +66,10 @@ export interface PanelInstance {
 
 export interface PanelModule {
   schema: Schema;
+  /**
+   * The key group: the two to four controls the lesson turns on, shown beside the primary
+   * figure in every layout (and alone in `compact`).
+   */
+  key: readonly string[];
   mount(host: PanelHost): PanelInstance;
 }

@@ -25,8 +25,10 @@ function roundSig(v: number): number {
 
 export interface ControlSet {
   element: HTMLElement;
-  /** show these values without firing change events */
+  /** show these values without firing change events; rows follow `when` and `controls=` */
   show(values: ParamValues): void;
+  /** the row of each parameter's control (label and inputs) */
+  readonly rows: ReadonlyMap<string, HTMLElement>;
 }
 
 export interface ControlOptions {
@@ -34,17 +36,29 @@ export interface ControlOptions {
   onChange(name: string, value: ParamValue): void;
   /** text the user typed could not be used as given */
   onInvalid(name: string, given: string, used: ParamValue): void;
+  /** the key group: the controls the lesson turns on, first and apart from the rest */
+  key?: readonly string[];
 }
 
 /**
  * Native controls generated from a schema: a slider and an exact number box for numbers,
  * a checkbox for booleans, a select for enums, a colour well for colours, a text box for
  * vectors. Every input carries name="<param>" and a visible label.
+ *
+ * The key group comes first; the others follow under "More controls". A row whose parameter
+ * has no effect in the current state (`when`) is hidden; with `controls=a,b` only those rows
+ * show, in that order, as the key group (a teacher's trimmed panel).
  */
 export function buildControls(schema: Schema, o: ControlOptions): ControlSet {
   const form = h('form', { class: 'controls', 'aria-label': 'Parameters' });
   form.addEventListener('submit', (e) => e.preventDefault());
+  const keyBox = h('div', { class: 'control-group key-controls', role: 'group', 'aria-label': 'Key controls' });
+  const moreRows = h('div', { class: 'control-group' });
+  const more = h('details', { class: 'more-controls', open: true }, h('summary', { text: 'More controls' }), moreRows);
+  form.append(keyBox, more);
   const updaters: Array<(v: ParamValues) => void> = [];
+  const rows = new Map<string, HTMLElement>();
+  const specs: ParamSpec[] = [];
   for (const p of schema) {
     if (SHELL_PARAMS.has(p.name)) continue;
     const row = h('div', { class: `control control-${p.type}`, 'data-param': p.name });
@@ -54,14 +68,41 @@ export function buildControls(schema: Schema, o: ControlOptions): ControlSet {
     if (p.help) label.title = p.help;
     row.append(label);
     updaters.push(addInput(row, p, id, o));
-    form.append(row);
+    rows.set(p.name, row);
+    specs.push(p);
   }
+  let placed = '';
+  const place = (key: readonly string[], trimmed: boolean): void => {
+    const sig = `${trimmed}:${key.join(',')}`;
+    if (sig === placed) return; // moving rows would drop the focus of the one being used
+    placed = sig;
+    keyBox.replaceChildren(...key.flatMap((n) => rows.get(n) ?? []));
+    moreRows.replaceChildren(...specs.filter((p) => !key.includes(p.name)).map((p) => rows.get(p.name)!));
+    more.hidden = trimmed || moreRows.childElementCount === 0;
+    keyBox.hidden = keyBox.childElementCount === 0;
+  };
   return {
     element: form,
+    rows,
     show(values) {
+      const trim = trimmedControls(values);
+      place(trim ?? o.key ?? [], trim !== null);
+      for (const p of specs) {
+        const row = rows.get(p.name)!;
+        const used = p.when ? p.when(values) : true;
+        row.hidden = !used || (trim !== null && !trim.includes(p.name));
+        row.toggleAttribute('data-unused', !used);
+      }
       for (const u of updaters) u(values);
     },
   };
+}
+
+/** The names of `controls=a,b,c` (null when absent: every control shows). */
+export function trimmedControls(values: ParamValues): string[] | null {
+  const v = values.controls;
+  if (typeof v !== 'string' || v === '') return null;
+  return v.split(',');
 }
 
 function addInput(row: HTMLElement, p: ParamSpec, id: string, o: ControlOptions): (v: ParamValues) => void {
@@ -125,6 +166,8 @@ function addInput(row: HTMLElement, p: ParamSpec, id: string, o: ControlOptions)
         well.value = colourToHex(values[p.name] as number[]);
       };
     }
+    case 'names':
+      return () => {}; // a shell parameter: never a control
     case 'vector': {
       const box = h('input', { id, type: 'text', name: p.name, inputmode: 'decimal', spellcheck: 'false' });
       box.addEventListener('change', () => {

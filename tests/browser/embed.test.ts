@@ -8,7 +8,7 @@ import { dot, normalize } from '../../src/model/vec.ts';
 import { lightDirView } from '../../src/panels/lambert/model.ts';
 import { SPHERE_FILL } from '../../src/panels/lambert/scene.ts';
 import { compareGolden } from './golden.ts';
-import { connect, type Frame } from './harness.ts';
+import { connect, type Frame, freshPage } from './harness.ts';
 import { decodePng } from './png.ts';
 
 /** A course page in a sub-folder of the built site, loading ../shading-lab.js. */
@@ -54,7 +54,7 @@ interface Opened {
 
 async function open(url: string): Promise<Opened> {
   const b = await connect();
-  const page = await b.newPage();
+  const page = await freshPage(b);
   await page.setViewport({ width: 1100, height: 800, deviceScaleFactor: 1 });
   const errors: string[] = [], warnings: string[] = [], requests: string[] = [];
   page.on('console', (m) => {

@@ -32,7 +32,7 @@ export interface OpenPage {
  */
 export async function recordingPage(o: { width?: number; height?: number; browser?: Browser } = {}): Promise<OpenPage> {
   const b = o.browser ?? (await connect());
-  const page = await b.newPage();
+  const page = await freshPage(b);
   await page.setViewport({ width: o.width ?? 1280, height: o.height ?? 900, deviceScaleFactor: 1 });
   const errors: string[] = [];
   const requests: string[] = [];
@@ -42,6 +42,22 @@ export async function recordingPage(o: { width?: number; height?: number; browse
   page.on('pageerror', (e) => errors.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
   page.on('request', (r) => requests.push(r.url()));
   return { page, errors, requests, close: () => page.close() };
+}
+
+/**
+ * A page in a browser context of its own: its storage starts empty (the lab remembers the theme
+ * and layout on this browser, and one test's choice must not leak into the next). Closing the
+ * page closes its context.
+ */
+export async function freshPage(b: Browser): Promise<Page> {
+  const context = await b.createBrowserContext();
+  const page = await context.newPage();
+  const close = page.close.bind(page);
+  page.close = async (options?: { runBeforeUnload?: boolean }) => {
+    await close(options);
+    await context.close();
+  };
+  return page;
 }
 
 export async function openPage(route: string, o: { width?: number; height?: number; waitReady?: boolean } = {}): Promise<OpenPage> {

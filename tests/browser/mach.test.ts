@@ -3,7 +3,7 @@ import { toByte } from '../../src/model/encode.ts';
 import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
 import { QUAD_BRIGHT, QUAD_DARK, STIMULUS } from '../../src/panels/mach/scene.ts';
 import { compareGolden } from './golden.ts';
-import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage, freshPage } from './harness.ts';
 
 interface Profile {
   row: number;
@@ -268,7 +268,7 @@ describe('#/mach', () => {
     const caption = await p.page.$eval('.mach-plane figcaption', (e) => e.textContent ?? '');
     expect(caption).toContain('noperspective');
     const b = await connect();
-    const page = await b.newPage();
+    const page = await freshPage(b);
     await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
     await page.evaluateOnNewDocument(() => {
       (globalThis as { __shadingLabNoNoperspective?: boolean }).__shadingLabNoNoperspective = true;

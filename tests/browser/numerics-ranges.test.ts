@@ -19,6 +19,8 @@ function ends(p: ParamSpec): string[] {
       return [...p.options];
     case 'colour':
       return ['0,0,0', '1,1,1'];
+    case 'names':
+      return [''];
   }
 }
 

@@ -6,7 +6,7 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { lambertRatio } from '../../src/model/lambert.ts';
 import { compareGolden } from './golden.ts';
-import { connect, readout, readView, waitReady } from './harness.ts';
+import { connect, freshPage, readout, readView, waitReady } from './harness.ts';
 import { serveStatic, type StaticServer } from './server.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
@@ -14,7 +14,7 @@ const SINGLE = resolve(import.meta.dirname, '../.dist-single');
 
 async function newPage(): Promise<{ page: Page; errors: string[]; requests: string[] }> {
   const b = await connect();
-  const page = await b.newPage();
+  const page = await freshPage(b);
   await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
   const errors: string[] = [], requests: string[] = [];
   page.on('console', (m) => {

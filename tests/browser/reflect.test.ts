@@ -8,7 +8,7 @@ import { fitFor } from '../../src/panels/reflect/diagram.ts';
 import { derive, EYE, KD, KS, type ReflectState } from '../../src/panels/reflect/model.ts';
 import { ARROW_MAX, PATCH_HALF } from '../../src/panels/reflect/scene.ts';
 import { compareGolden, compareMarkupGolden } from './golden.ts';
-import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage, freshPage } from './harness.ts';
 
 const D = Math.PI / 180;
 
@@ -321,7 +321,7 @@ describe('#/reflect', () => {
 describe('#/reflect without EXT_color_buffer_float', () => {
   it('reads R back through the 8-bit encoding, within its stated tolerance', async () => {
     const b = await connect();
-    const page = await b.newPage();
+    const page = await freshPage(b);
     await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
     const errors: string[] = [];
     page.on('console', (m) => {

@@ -35,7 +35,7 @@ describe('import boundaries (DESIGN.md)', () => {
         expect(pure.includes(target), `${relative(SRC, f)} imports ${spec}`).toBe(true);
       }
       const text = readFileSync(f, 'utf8');
-      expect(/\b(document|window|WebGL2RenderingContext|HTMLElement)\b/.test(text.replace(/\/\*[\s\S]*?\*\/|\/\/.*$/gm, '')), `${relative(SRC, f)} uses the DOM`).toBe(false);
+      expect(/\b(document|window|WebGL2RenderingContext|HTMLElement)\b/.test(text.replace(/\/\*[\s\S]*?\*\/|\/\/.*$/gm, '').replace(/'[^'\n]*'/g, "''")), `${relative(SRC, f)} uses the DOM`).toBe(false);
     }
   });
   it('nothing imports main.ts, and three is never imported under src/', () => {

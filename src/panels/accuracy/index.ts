@@ -78,7 +78,7 @@ function mount(host: PanelHost): PanelInstance {
     legend.append(item, ' ');
   }
   legend.append(h('span', { class: 'legend-item', text: '○ icosphere · ● UV sphere · wide band: the Pareto front' }));
-  host.figures.append(h('figure', { class: 'plot-figure' }, plot.element, legend, plotCaption));
+  host.figure(h('figure', { class: 'plot-figure' }, plot.element, legend, plotCaption), { primary: true });
 
   const view = host.view('shaded', 'Selected shading method and tessellation');
   const viewCaption = h('figcaption');
@@ -87,7 +87,7 @@ function mount(host: PanelHost): PanelInstance {
   view.setScene(scene);
 
   const errorImage = new ErrorImage();
-  host.figures.append(errorImage.element);
+  host.figure(errorImage.element);
 
   const rmse = host.readout('rmse', 'RMSE of the selected point', (x) => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`);
   const maxerr = host.readout('maxerr', 'Largest interior error of the selected point', (x) => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`);
@@ -113,7 +113,7 @@ function mount(host: PanelHost): PanelInstance {
 
   const table = h('table', { class: 'accuracy-table', 'data-table': 'points' });
   const tableBox = h('div', { class: 'table-box' }, table);
-  host.root.append(tableBox);
+  host.figure(tableBox);
 
   let sweep: Sweep | null = null;
   let sweepKey = '';
@@ -289,5 +289,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, mount };
+const panel: PanelModule = { schema, key: ['model', 'method', 'mesh', 'metric'], mount };
 export default panel;

@@ -30,8 +30,9 @@ function mount(host: PanelHost): PanelInstance {
   plot.hline('zero', 0);
   const plotFigure = h('figure', { class: 'plot-figure' }, plot.element, h('figcaption', { text: 'Lambert: E = E₀ cos θ. Points: the lecture’s table (0° → 100 %, 30° → 87 %, 60° → 50 %, 85° → 9 %).' }));
 
-  host.figures.append(beam.element, plotFigure);
-  const view = host.view('sphere', 'Lambertian sphere');
+  const view = host.view('sphere', 'Lambertian sphere', { primary: true });
+  host.figure(plotFigure);
+  host.figure(beam.element);
   view.element.append(h('div', { class: 'view-mark centre-mark', 'aria-hidden': 'true' }));
   view.element.append(h('figcaption', { text: 'The marked centre faces you; the light makes angle θ with its normal, so it shows k_d · I · cos θ.' }));
   const scene = new LambertScene();
@@ -80,5 +81,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, mount };
+const panel: PanelModule = { schema, key: ['theta', 'kd', 'clamp'], mount };
 export default panel;

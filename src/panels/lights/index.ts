@@ -15,7 +15,7 @@ import './lights.css';
 import { LIGHT_PRESETS, mainView, modelLights, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
 import { LightsScene } from './scene.ts';
-import { LIGHT_FIELDS, lightPrefix, MAX_LIGHTS, schema } from './schema.ts';
+import { lightPrefix, MAX_LIGHTS, schema } from './schema.ts';
 
 /**
  * The distance readout. A directional or ambient light has no position, so there is no distance
@@ -45,18 +45,11 @@ class DistanceReadout {
 }
 
 /** Which parameters of a light of this type matter (the others' controls are hidden). */
-const FIELDS_OF: Record<string, ReadonlySet<string>> = {
-  ambient: new Set(['type', 'color']),
-  directional: new Set(['type', 'pos', 'color', 'ambient', 'diffuse', 'specular']),
-  point: new Set(['type', 'pos', 'color', 'ambient', 'diffuse', 'specular', 'kc', 'kl', 'kq']),
-  spot: new Set(LIGHT_FIELDS),
-};
-
 function mount(host: PanelHost): PanelInstance {
   provideChunks(SURFACE_SHADERS);
 
   // ---- the two views ----
-  const view = host.view('scene', 'The lit sphere, seen by the camera');
+  const view = host.view('scene', 'The lit sphere, seen by the camera', { primary: true });
   const outside = host.view('outside', 'Outside view: the camera, its frustum and the lights');
   const scene = new LightsScene();
   const outsideScene = new LightsScene();
@@ -122,11 +115,12 @@ function mount(host: PanelHost): PanelInstance {
   const spotPlot = new Plot({ name: 'spot', title: 'Spot factor cos^e α against the angle α from the axis', width: 360, height: 220, x: { domain: [0, 180], label: 'angle α from the spot axis (°)', ticks: [0, 30, 60, 90, 120, 150, 180] }, y: { domain: [0, 1.05], label: 'spot factor', ticks: [0, 0.25, 0.5, 0.75, 1] } });
   const attCaption = h('figcaption');
   const spotCaption = h('figcaption');
-  host.figures.append(h('figure', { class: 'plot-figure' }, attPlot.element, attCaption), h('figure', { class: 'plot-figure' }, spotPlot.element, spotCaption));
+  const attFigure = host.figure(h('figure', { class: 'plot-figure' }, attPlot.element, attCaption));
+  const spotFigure = host.figure(h('figure', { class: 'plot-figure' }, spotPlot.element, spotCaption));
 
   // ---- the code ----
   const code = new CodeListing(schema, (c) => host.set(c), () => host.values());
-  host.figures.append(code.element);
+  host.figure(code.element);
 
   // ---- side: presets, probe, shader ----
   const presetBox = h('div', { class: 'light-presets', role: 'group', 'aria-label': 'Light-type presets' });
@@ -173,18 +167,6 @@ function mount(host: PanelHost): PanelInstance {
   host.side.append(h('p', { class: 'note', text: 'Red light (1,0,0) on a green surface (0,1,0) is black: light and material multiply channel by channel (slide 79). Try light colour 1,0,0 with the emerald preset.' }));
   let shownKey = '';
 
-  const showControls = (n: number, types: string[]): void => {
-    for (const row of host.root.querySelectorAll<HTMLElement>('.control[data-param]')) {
-      const name = row.dataset.param!;
-      const m = /^l(\d)_(\w+)$/.exec(name);
-      const k = m ? Number(m[1]) : (LIGHT_FIELDS as readonly string[]).includes(name) ? 0 : -1;
-      if (k < 0) continue;
-      const field = m ? m[2]! : name;
-      row.hidden = k >= n || !FIELDS_OF[types[k] ?? 'point']!.has(field);
-      row.classList.toggle('light-first', field === 'type');
-    }
-  };
-
   return {
     async update(values, changed) {
       const { state: s, fixes, notices } = stateOf(values);
@@ -197,7 +179,6 @@ function mount(host: PanelHost): PanelInstance {
       }
       if (Object.keys(sync).length) host.set(sync);
 
-      showControls(s.lights.length, Array.from({ length: MAX_LIGHTS }, (_, k) => values[`${lightPrefix(k)}type`] as string));
 
       const placed = placeLights(s);
       const gamma = values.gamma === true;
@@ -251,6 +232,9 @@ function mount(host: PanelHost): PanelInstance {
         attPlot.remove('probe');
         attPlot.remove('at');
       }
+      // a curve flat at 1 shows nothing: one line says why until the coefficients change
+      host.collapse(attFigure, !att ? 'Distance falloff: no point or spot light is on, and directional and ambient lights do not fall off.' : att.kl === 0 && att.kq === 0 ? `Distance falloff is off: 1 / (${att.kc} + 0·r + 0·r²) is the same at every distance r. Raise k_l or k_q (b or a on slide 77) to see it.` : null);
+      host.collapse(spotFigure, spot ? null : 'Spot factor: no spot light is on (a point light’s factor is 1 in every direction). Set a light’s type to spot to see its cone.');
       attCaption.textContent = att ? `Light ${att.index}: 1 / (${att.kc} + ${att.kl} r + ${att.kq} r²). The mark is the probe point's distance from it.` : 'No point or spot light: directional and ambient lights do not fall off.';
       const sL = spot ?? { cutoff: 180, exponent: 0, index: -1 };
       spotPlot.line('curve', sampleUniform((a) => spotFactor(Math.cos((a * Math.PI) / 180), sL.cutoff, sL.exponent), 0, 180, 720), { stroke: '#0b5cad', 'stroke-width': 2.5 });
@@ -289,5 +273,5 @@ function spotAxisView(k: number, s: LightsState): Vec3 {
   return normalize(transformDir(mainView(s), placeLights(s)[k]!.dirWorld));
 }
 
-const panel: PanelModule = { schema, mount };
+const panel: PanelModule = { schema, key: ['type', 'pos', 'shininess', 'terms'], mount };
 export default panel;

@@ -1,5 +1,5 @@
 import { MATERIAL_PRESETS } from '../../model/lighting.ts';
-import type { ParamSpec, Schema } from '../../params/schema.ts';
+import type { ParamSpec, ParamValues, Schema } from '../../params/schema.ts';
 
 export const MAX_LIGHTS = 8;
 export const LIGHT_TYPES = ['ambient', 'directional', 'point', 'spot'] as const;
@@ -34,11 +34,21 @@ const LIGHT_DEFAULTS: readonly LightDefault[] = [
   { type: 'directional', pos: [0, 1, -1], dir: [0, 0, -1], color: [0.6, 0, 1] },
 ];
 
+/** What each light type uses: an ambient light has no position, only a spot has a cone. */
+export const FIELDS_OF: Record<LightType, ReadonlySet<LightField>> = {
+  ambient: new Set(['type', 'color']),
+  directional: new Set(['type', 'pos', 'color', 'ambient', 'diffuse', 'specular']),
+  point: new Set(['type', 'pos', 'color', 'ambient', 'diffuse', 'specular', 'kc', 'kl', 'kq']),
+  spot: new Set(LIGHT_FIELDS),
+};
+
 function lightParams(k: number): ParamSpec[] {
   const p = lightPrefix(k);
   const d = LIGHT_DEFAULTS[k]!;
   const who = `Light ${k}`;
-  return [
+  // a light that is off, or a field its type does not use, has no control on screen
+  const uses = (field: LightField) => (v: ParamValues): boolean => k < Number(v.lights) && (FIELDS_OF[v[`${p}type`] as LightType] ?? FIELDS_OF.spot).has(field);
+  const fields: ParamSpec[] = [
     { name: `${p}type`, label: `${who}: type`, type: 'enum', options: LIGHT_TYPES, default: d.type, help: 'ambient (no direction), directional (w = 0), point (w = 1), spot (point + direction + cutoff)' },
     { name: `${p}pos`, label: `${who}: position (directional: direction toward the light)`, type: 'vector', size: 3, min: -10, max: 10, default: d.pos, help: 'GL_POSITION x,y,z; w = 0 for a directional light, whose position is the direction toward it' },
     { name: `${p}dir`, label: `${who}: spot direction`, type: 'vector', size: 3, min: -10, max: 10, default: d.dir, help: 'GL_SPOT_DIRECTION: the spot’s axis, from the light outward' },
@@ -52,6 +62,7 @@ function lightParams(k: number): ParamSpec[] {
     { name: `${p}cutoff`, label: `${who}: spot cutoff`, type: 'number', unit: '°', min: 0, max: 180, default: k === 4 ? 30 : 180, step: 0.5, help: 'cone half-angle 0..90, or 180 for no cone' },
     { name: `${p}exponent`, label: `${who}: spot exponent`, type: 'number', min: 0, max: 128, default: k === 4 ? 8 : 0, step: 0.5, help: 'cos^e of the angle from the axis; 0 is uniform inside the cone' },
   ];
+  return fields.map((f) => ({ ...f, when: uses(f.name.slice(p.length) as LightField) }));
 }
 
 export const schema: Schema = [

@@ -29,11 +29,9 @@ function mount(host: PanelHost): PanelInstance {
   provideChunks(MACH_SHADERS);
 
   // 1. the shaded mesh and its row profile
-  const g1 = group('Shading frequency × lighting model, and the profile of one pixel row');
-  host.figures.append(g1);
-  const meshView = host.view('mesh', 'Shaded mesh');
+  const meshView = host.view('mesh', 'Shaded mesh', { primary: true });
   meshView.element.classList.add('mach-view-mesh');
-  g1.append(meshView.element);
+  const g1 = host.figure(group('The profile of one pixel row of the shaded mesh'));
   const meshScene = new MeshScene();
   meshView.setScene(meshScene);
   const rowLine = h('div', { class: 'mach-row-line', 'aria-hidden': 'true' });
@@ -48,8 +46,7 @@ function mount(host: PanelHost): PanelInstance {
   g1.append(h('figure', { class: 'plot-figure' }, profilePlot.element, slopePlot.element, h('figcaption', { text: 'Dashed: where the row crosses a polygon edge. Gouraud: straight pieces whose slope jumps at the edges — where the eye sees Mach bands. Flat: steps. Phong: no jumps.' })));
 
   // 2. the Mach-band stimulus
-  const g2 = group('Mach bands: what is drawn, and what the eye reports');
-  host.figures.append(g2);
+  const g2 = host.figure(group('Mach bands: what is drawn, and what the eye reports'));
   const stimView = host.view('stimulus', 'Mach-band stimulus: a staircase of greys above, a ramp below');
   stimView.element.classList.add('mach-stimulus');
   g2.append(stimView.element);
@@ -62,8 +59,7 @@ function mount(host: PanelHost): PanelInstance {
   g2.append(h('figure', { class: 'plot-figure' }, perceivedPlot.element, drawnPlot.element, dogCaption));
 
   // 3. perspective and interpolation; orientation
-  const g3 = group('Interpolation in screen space: perspective, and the orientation of the triangles');
-  host.figures.append(g3);
+  const g3 = host.figure(group('Interpolation in screen space: perspective, and the orientation of the triangles'));
   const planeView = host.view('plane', 'A plane at a grazing angle');
   planeView.element.classList.add('mach-plane');
   const planeCaption = h('figcaption');
@@ -266,5 +262,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, mount };
+const panel: PanelModule = { schema, key: ['shading', 'mesh', 'slices', 'normals'], mount };
 export default panel;

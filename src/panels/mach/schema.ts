@@ -1,15 +1,20 @@
-import type { Schema } from '../../params/schema.ts';
+import type { ParamValues, Schema } from '../../params/schema.ts';
+
+// which mesh a control shapes, and which lighting it changes: a control with no effect is hidden
+const tessellated = (v: ParamValues): boolean => v.mesh === 'uvsphere' || v.mesh === 'cylinder';
+const averaged = (v: ParamValues): boolean => v.normals !== 'analytic';
+const specular = (v: ParamValues): boolean => v.model !== 'lambert';
 
 export const schema: Schema = [
   { name: 'shading', label: 'Shading frequency', type: 'enum', options: ['flat', 'gouraud', 'phong'], default: 'gouraud', help: 'where lighting is computed: once per polygon, at the vertices (colours interpolated), or per pixel (normals interpolated)' },
   { name: 'model', label: 'Lighting model', type: 'enum', options: ['lambert', 'phong', 'blinn'], default: 'phong', help: 'what is computed there: diffuse only, or diffuse plus a Phong or Blinn-Phong highlight' },
   { name: 'mesh', label: 'Mesh', type: 'enum', options: ['uvsphere', 'icosphere', 'cube', 'cylinder'], default: 'uvsphere' },
-  { name: 'slices', label: 'Slices (around)', type: 'integer', min: 3, max: 256, default: 12, help: 'UV sphere and cylinder: segments around the axis' },
-  { name: 'stacks', label: 'Stacks (pole to pole)', type: 'integer', min: 2, max: 128, default: 6, help: 'UV sphere: bands from pole to pole; cylinder: bands along the side' },
-  { name: 'subdiv', label: 'Icosphere subdivision level', type: 'integer', min: 0, max: 6, default: 1, help: '20·4^level triangles' },
+  { name: 'slices', label: 'Slices (around)', type: 'integer', min: 3, max: 256, default: 12, help: 'UV sphere and cylinder: segments around the axis', when: tessellated },
+  { name: 'stacks', label: 'Stacks (pole to pole)', type: 'integer', min: 2, max: 128, default: 6, help: 'UV sphere: bands from pole to pole; cylinder: bands along the side', when: tessellated },
+  { name: 'subdiv', label: 'Icosphere subdivision level', type: 'integer', min: 0, max: 6, default: 1, help: '20·4^level triangles', when: (v) => v.mesh === 'icosphere' },
   { name: 'normals', label: 'Vertex normals', type: 'enum', options: ['analytic', 'average', 'area', 'angle'], default: 'average', help: 'from the shape itself, or averaged from the facets: unweighted, by area, by corner angle' },
-  { name: 'crease', label: 'Crease angle', type: 'number', unit: '°', min: 0, max: 180, default: 180, step: 1, help: 'averaged normals: facets meeting at a sharper angle than this keep a hard edge' },
-  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1000, default: 30, scale: 'log', logMin: 1, help: 'exponent of the specular lobe' },
+  { name: 'crease', label: 'Crease angle', type: 'number', unit: '°', min: 0, max: 180, default: 180, step: 1, help: 'averaged normals: facets meeting at a sharper angle than this keep a hard edge', when: averaged },
+  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1000, default: 30, scale: 'log', logMin: 1, help: 'exponent of the specular lobe', when: specular },
   { name: 'turn', label: 'Mesh turned about the vertical axis', type: 'number', unit: '°', min: -180, max: 180, default: 0, step: 0.1, help: 'press play to turn it slowly and watch a Gouraud highlight come and go' },
   { name: 'row', label: 'Profile row (height in the view)', type: 'number', min: 0, max: 1, default: 0.5, step: 0.001, help: '0 bottom, 1 top; drag the line in the view' },
   { name: 'wire', label: 'Wireframe overlay', type: 'boolean', default: false },

@@ -23,16 +23,14 @@ function mount(host: PanelHost): PanelInstance {
   const falloff = new FalloffPlot();
   const falloffCaption = h('figcaption');
   const intensity = new IntensityPlots();
-  host.figures.append(
-    diagram.element,
-    h('figure', { class: 'plot-figure' }, falloff.plot.element, falloffCaption),
-  );
-  const view = host.view('sphere', 'Shiny sphere');
+  const view = host.view('sphere', 'Shiny sphere', { primary: true });
+  host.figure(diagram.element);
+  host.figure(h('figure', { class: 'plot-figure' }, falloff.plot.element, falloffCaption));
   const viewCaption = h('figcaption');
   view.element.append(viewCaption);
   const scene = new PhongScene();
   view.setScene(scene);
-  host.figures.append(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
+  host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
 
   const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));
   const rBlinn = host.readout('blinn', '(n·h)^n', (x) => formatNumber(x, 4));
@@ -95,5 +93,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, mount };
+const panel: PanelModule = { schema, key: ['n', 'phi', 'theta', 'model'], mount };
 export default panel;

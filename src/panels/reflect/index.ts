@@ -23,16 +23,18 @@ function mount(host: PanelHost): PanelInstance {
     step: (c) => host.set({ step: applyStep(current(), c) }),
   });
   const equations = new Equations();
-  host.figures.append(
+  host.figure(
     h(
       'figure',
       { class: 'diagram reflect-derivation' },
       steps.element,
       diagram.element,
-      equations.element,
       h('figcaption', { text: 'Drag L (orange) or the tip of N (green: its direction and its length). With the diagram or a step button focused, the arrow keys step through the derivation; on a handle they move it.' }),
     ),
+    { primary: true },
   );
+  // the four steps as equations, with the current numbers: beside the diagram on a stage
+  host.figure(h('figure', { class: 'reflect-equations' }, equations.element));
 
   // the 3D view
   const view = host.view('scene3d', '3D view of the surface point with L, N, R and V');
@@ -200,5 +202,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, mount };
+const panel: PanelModule = { schema, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
 export default panel;

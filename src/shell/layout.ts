@@ -1,0 +1,183 @@
+/**
+ * The shell's three layouts (CONTRACT.md, "Layout and trimming"). Panels declare their figures
+ * (one primary) and their key controls; this module sizes them, so that a panel is
+ * projector-ready by construction and never styles its own page.
+ *
+ * - document: the page scrolls; the primary figure and the key controls come first.
+ * - stage: one screen, no scrolling; the primary figure as large as its box allows (whole,
+ *   never cropped), the key controls beside it (below it on a portrait screen), the other
+ *   figures in what is left (a column that scrolls on its own).
+ * - compact: the primary figure and the key controls only, for a course page's column.
+ *
+ * The sizes are set as CSS custom properties and inline sizes on the figures; views follow
+ * their box (GLView's ResizeObserver), plots re-lay out to theirs.
+ */
+export type Layout = 'document' | 'stage' | 'compact';
+
+/** Gaps and the least width of the controls' column, in CSS px. */
+const GAP = 12;
+const SIDE_MIN = 300;
+const SIDE_MAX = 440;
+/** a third column for the other figures only when it can show them at a useful size */
+const FIGURES_MIN = 260;
+
+/** Mark the primary figure of `figure` with data-primary (CONTRACT.md: exactly one per panel). */
+export function markPrimary(figure: HTMLElement | SVGElement): void {
+  const target = figure.matches('canvas[data-view], [data-plot]') ? figure : (figure.querySelector('canvas[data-view], [data-plot], svg') ?? figure);
+  target.setAttribute('data-primary', '');
+}
+
+/** The aspect (width / height) the primary figure wants: 1 for a view, the viewBox for SVG. */
+function aspectOf(mark: Element): number {
+  if (mark instanceof HTMLCanvasElement) return 1;
+  if (mark instanceof SVGSVGElement) {
+    const natural = mark.dataset.aspect ? Number(mark.dataset.aspect) : NaN;
+    if (natural > 0) return natural;
+    const vb = mark.viewBox?.baseVal;
+    if (vb && vb.width > 0 && vb.height > 0) return vb.width / vb.height;
+  }
+  return 4 / 3;
+}
+
+export interface Box {
+  width: number;
+  height: number;
+}
+
+export interface StageSizes {
+  /** the primary figure's drawn size (excluding its caption) */
+  primary: Box;
+  /** grid columns and areas of .panel-body */
+  columns: string;
+  rows: string;
+  areas: string;
+  /** the size views get in the figures column */
+  secondaryView: number;
+}
+
+/**
+ * The stage's arithmetic, pure so that it can be tested: the largest primary figure of aspect
+ * `aspect` in a body of `body` (caption `caption` px tall below it) that leaves the controls
+ * their column (landscape) or their rows (portrait).
+ */
+export function stageSizes(body: Box, aspect: number, caption: number): StageSizes {
+  const W = Math.max(1, body.width), H = Math.max(1, body.height);
+  if (W >= H * 1.05) {
+    const maxW = Math.max(120, Math.min(W * 0.72, W - SIDE_MIN - 2 * GAP));
+    let h = Math.max(60, H - caption);
+    let w = h * aspect;
+    if (w > maxW) {
+      w = maxW;
+      h = w / aspect;
+    }
+    w = Math.floor(w);
+    h = Math.floor(h);
+    const rest = W - w - 2 * GAP;
+    const side = Math.min(SIDE_MAX, Math.max(SIDE_MIN, rest - FIGURES_MIN - GAP));
+    const three = rest - side - GAP >= FIGURES_MIN;
+    const figW = three ? rest - side - GAP : side;
+    return {
+      primary: { width: w, height: h },
+      columns: three ? `${w}px ${side}px minmax(0, 1fr)` : `${w}px minmax(0, 1fr)`,
+      rows: three ? 'minmax(0, 1fr)' : 'minmax(0, auto) minmax(0, 1fr)',
+      areas: three ? '"primary side figures"' : '"primary side" "primary figures"',
+      secondaryView: Math.floor(Math.max(120, Math.min(figW - 16, H * 0.6, 560))),
+    };
+  }
+  // portrait (a phone): the picture on top, the key controls below it
+  let w = W;
+  let h = w / aspect;
+  const maxH = Math.max(120, (H - caption) * 0.55);
+  if (h > maxH) {
+    h = maxH;
+    w = h * aspect;
+  }
+  w = Math.floor(w);
+  h = Math.floor(h);
+  return {
+    primary: { width: w, height: h },
+    columns: 'minmax(0, 1fr)',
+    rows: 'auto minmax(0, 1fr) minmax(0, auto)',
+    areas: '"primary" "side" "figures"',
+    secondaryView: Math.floor(Math.max(120, Math.min(W - 16, 360))),
+  };
+}
+
+/** Compact: the primary figure beside its key controls in a course page's column (or above them when narrow). */
+export function compactSizes(width: number, aspect: number): { primary: Box; beside: boolean } {
+  const W = Math.max(1, width);
+  const beside = W >= 560;
+  const maxW = beside ? Math.min(W * 0.58, 440) : Math.min(W, 420);
+  let w = maxW;
+  let h = w / aspect;
+  const maxH = 420;
+  if (h > maxH) {
+    h = maxH;
+    w = h * aspect;
+  }
+  return { primary: { width: Math.floor(w), height: Math.floor(h) }, beside };
+}
+
+/** Size one figure: a view through --view-size, an SVG through its own width and height. */
+function sizeFigure(slot: HTMLElement, mark: Element | null, box: Box | null): void {
+  if (!mark) return;
+  if (mark instanceof HTMLCanvasElement) {
+    if (box) slot.style.setProperty('--view-size', `${Math.floor(Math.min(box.width, box.height))}px`);
+    else slot.style.removeProperty('--view-size');
+  } else if (mark instanceof SVGSVGElement) {
+    mark.style.width = box ? `${box.width}px` : '';
+    mark.style.height = box ? `${box.height}px` : '';
+    mark.style.maxWidth = box ? 'none' : '';
+  }
+}
+
+/** The height of the primary figure's caption(s) and other content around the drawn figure. */
+function extraHeight(slot: HTMLElement, mark: Element | null): number {
+  if (!mark) return 0;
+  const slotH = slot.getBoundingClientRect().height;
+  const markH = mark.getBoundingClientRect().height;
+  return Math.max(0, Math.ceil(slotH - markH));
+}
+
+/**
+ * Lay out a mounted panel's section for `layout`. Called when the layout changes and when the
+ * panel's box changes size (ResizeObserver); cheap when nothing changed.
+ */
+export function applyLayout(root: HTMLElement, layout: Layout): void {
+  root.dataset.layout = layout;
+  const body = root.querySelector<HTMLElement>(':scope > .panel-body');
+  const slot = body?.querySelector<HTMLElement>(':scope > .primary-slot');
+  const figures = body?.querySelector<HTMLElement>(':scope > .figures');
+  if (!body || !slot || !figures) return;
+  const mark = slot.querySelector('[data-primary]');
+  if (layout === 'document') {
+    for (const p of ['grid-template-columns', 'grid-template-rows', 'grid-template-areas']) body.style.removeProperty(p);
+    sizeFigure(slot, mark, null);
+    figures.style.removeProperty('--view-size');
+    return;
+  }
+  const aspect = mark ? aspectOf(mark) : 1;
+  if (layout === 'compact') {
+    for (const p of ['grid-template-rows', 'grid-template-areas']) body.style.removeProperty(p);
+    const c = compactSizes(body.clientWidth, aspect);
+    body.style.gridTemplateColumns = c.beside ? `${c.primary.width}px minmax(0, 1fr)` : 'minmax(0, 1fr)';
+    body.classList.toggle('stacked', !c.beside);
+    sizeFigure(slot, mark, c.primary);
+    return;
+  }
+  // stage: measure what the caption takes at the current width, size, and measure once more
+  // (a wider figure wraps its caption onto fewer lines)
+  const box = { width: body.clientWidth, height: body.clientHeight };
+  let extra = extraHeight(slot, mark);
+  for (let pass = 0; pass < 2; pass++) {
+    const s = stageSizes(box, aspect, extra);
+    body.style.gridTemplateColumns = s.columns;
+    body.style.gridTemplateRows = s.rows;
+    body.style.gridTemplateAreas = s.areas;
+    sizeFigure(slot, mark, s.primary);
+    figures.style.setProperty('--view-size', `${s.secondaryView}px`);
+    const next = extraHeight(slot, mark);
+    if (Math.abs(next - extra) <= 2) break;
+    extra = next;
+  }
+}
