@@ -21,14 +21,26 @@ const SIDE_MAX = 440;
 /** a third column for the other figures only when it can show them at a useful size */
 const FIGURES_MIN = 260;
 
-/** Mark the primary figure of `figure` with data-primary (CONTRACT.md: exactly one per panel). */
+/**
+ * Mark the primary figure of `figure` with data-primary (CONTRACT.md: exactly one per panel).
+ * A row of views compared side by side (an element with data-views="N", e.g. flat | Gouraud |
+ * Phong) is marked as a whole: it is the figure that carries the lesson.
+ */
 export function markPrimary(figure: HTMLElement | SVGElement): void {
-  const target = figure.matches('canvas[data-view], [data-plot]') ? figure : (figure.querySelector('canvas[data-view], [data-plot], svg') ?? figure);
+  const target = figure.matches('canvas[data-view], [data-plot], [data-views]') ? figure : (figure.querySelector('[data-views], canvas[data-view], [data-plot], svg') ?? figure);
   target.setAttribute('data-primary', '');
+}
+
+/** Views in a compared row, and the gap between them (CSS px). */
+const ROW_GAP = 8;
+function rowCount(mark: Element): number {
+  return mark instanceof HTMLElement && mark.dataset.views ? Math.max(1, Number(mark.dataset.views) || 1) : 0;
 }
 
 /** The aspect (width / height) the primary figure wants: 1 for a view, the viewBox for SVG. */
 function aspectOf(mark: Element): number {
+  const n = rowCount(mark);
+  if (n) return n + 0.02 * (n - 1); // n square views and their gaps (a little wider than n)
   if (mark instanceof HTMLCanvasElement) return 1;
   if (mark instanceof SVGSVGElement) {
     const natural = mark.dataset.aspect ? Number(mark.dataset.aspect) : NaN;
@@ -121,7 +133,12 @@ export function compactSizes(width: number, aspect: number): { primary: Box; bes
 /** Size one figure: a view through --view-size, an SVG through its own width and height. */
 function sizeFigure(slot: HTMLElement, mark: Element | null, box: Box | null): void {
   if (!mark) return;
-  if (mark instanceof HTMLCanvasElement) {
+  const n = rowCount(mark);
+  if (n) {
+    // each view of the row gets the same square; the row's captions sit below it
+    if (box) slot.style.setProperty('--view-size', `${Math.floor(Math.min((box.width - ROW_GAP * (n - 1)) / n, box.height))}px`);
+    else slot.style.removeProperty('--view-size');
+  } else if (mark instanceof HTMLCanvasElement) {
     if (box) slot.style.setProperty('--view-size', `${Math.floor(Math.min(box.width, box.height))}px`);
     else slot.style.removeProperty('--view-size');
   } else if (mark instanceof SVGSVGElement) {
