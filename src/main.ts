@@ -212,7 +212,8 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
       document.body.classList.toggle('embedded', values.embed === true);
     },
   });
-  mounted.toolbarSlot.append(toolbar.element, layoutPicker(() => current?.mounted ?? null));
+  mounted.toolbarSlot.append(toolbar.element);
+  (toolbar.element.querySelector('[role=toolbar]') ?? toolbar.element).append(layoutPicker(() => current?.mounted ?? null));
   setPageLayout(mounted.layout());
   current.mounted = mounted;
   current.toolbar = toolbar;

@@ -95,6 +95,7 @@ describe('#/lambert', () => {
 
   it('dragging the light in the diagram, or its arrow keys, changes θ', async () => {
     await navigate(p.page, '#/lambert');
+    await p.page.$eval('[data-plot="beam"]', (e) => e.scrollIntoView({ block: 'center' })); // the primary figure and key controls come first
     const svgBox = (await (await p.page.$('[data-plot="beam"]'))!.boundingBox())!;
     const handle = (await (await p.page.$('[data-plot="beam"] .handle circle'))!.boundingBox())!;
     await p.page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);

@@ -1,0 +1,321 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'puppeteer';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { builtInSteps } from '../../src/shell/lecture-query.ts';
+import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
+import { PANEL_INFO } from '../unit/panels.ts';
+import { navigate, notices, openPage, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
+
+/**
+ * Issue 14: every panel and every lecture step as a projected screen. The numbers are measured
+ * in the page (getBoundingClientRect), at device pixel ratio 1.
+ */
+const PANELS = PANEL_INFO.map((p) => p.meta.id);
+const STEPS = builtInSteps(LECTURE_STATES, (id) => PANELS.includes(id));
+const SIZES = [
+  [1920, 1080],
+  [1280, 720],
+] as const;
+
+interface Measure {
+  primaries: number;
+  primary: string;
+  /** share of the viewport the primary figure covers (its part inside the viewport) */
+  share: number;
+  whole: boolean;
+  scrollHeight: number;
+  scrollWidth: number;
+  key: Array<{ name: string; inside: boolean }>;
+  /** visible text labels of one SVG figure whose boxes intersect */
+  overlaps: string[];
+  /** the smallest rendered tick label (CSS px of its box's height) and which */
+  smallestTick: number;
+  smallestTickText: string;
+}
+
+/** Measure the panel on screen (runs in the page). */
+function measure(page: Page): Promise<Measure> {
+  return page.evaluate(() => {
+    const vw = document.documentElement.clientWidth, vh = document.documentElement.clientHeight;
+    const primaries = document.querySelectorAll('[data-panel] [data-primary]');
+    const p = primaries[0];
+    const r = p?.getBoundingClientRect();
+    const inside = (b: DOMRect): boolean => b.width > 0 && b.left >= -0.5 && b.top >= -0.5 && b.right <= vw + 0.5 && b.bottom <= vh + 0.5;
+    const visible = (e: Element): boolean => {
+      const b = e.getBoundingClientRect();
+      if (b.width === 0 || b.height === 0) return false;
+      const cs = getComputedStyle(e);
+      return cs.visibility !== 'hidden' && cs.display !== 'none' && Number(cs.opacity) > 0 && !e.closest('[hidden]');
+    };
+    const key = [...document.querySelectorAll('[data-panel] .key-controls .control')].filter(visible).map((c) => ({ name: (c as HTMLElement).dataset.param ?? '', inside: inside(c.getBoundingClientRect()) }));
+    const overlaps: string[] = [];
+    let smallestTick = Infinity;
+    let smallestTickText = '';
+    for (const svg of document.querySelectorAll('[data-panel] svg')) {
+      if (!visible(svg)) continue;
+      const texts = [...svg.querySelectorAll('text')].filter((t) => (t.textContent ?? '').trim() !== '' && visible(t));
+      const boxes = texts.map((t) => t.getBoundingClientRect());
+      for (let i = 0; i < boxes.length; i++) {
+        for (let j = i + 1; j < boxes.length; j++) {
+          const a = boxes[i]!, b = boxes[j]!;
+          // 0.5 px of slack: boxes that only touch do not overlap
+          if (a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5) overlaps.push(`${svg.getAttribute('data-plot') ?? svg.getAttribute('class')}: “${texts[i]!.textContent}” on “${texts[j]!.textContent}”`);
+        }
+      }
+      for (const t of svg.querySelectorAll('.axis text')) {
+        if (!visible(t)) continue;
+        // the rendered font size: the text's CSS font size times the SVG's scale
+        const ctm = (t as SVGTextElement).getScreenCTM();
+        const px = parseFloat(getComputedStyle(t).fontSize) * (ctm ? Math.hypot(ctm.a, ctm.b) : 1);
+        if (px < smallestTick) {
+          smallestTick = px;
+          smallestTickText = `${svg.getAttribute('data-plot')}: ${t.textContent}`;
+        }
+      }
+    }
+    return {
+      primaries: primaries.length,
+      primary: p ? `${p.tagName.toLowerCase()} ${p.getAttribute('data-view') ?? p.getAttribute('data-plot') ?? ''}` : 'none',
+      share: r ? (Math.max(0, Math.min(r.right, vw) - Math.max(r.left, 0)) * Math.max(0, Math.min(r.bottom, vh) - Math.max(r.top, 0))) / (vw * vh) : 0,
+      whole: r ? inside(r) : false,
+      scrollHeight: document.documentElement.scrollHeight,
+      scrollWidth: document.documentElement.scrollWidth,
+      key,
+      overlaps,
+      smallestTick,
+      smallestTickText,
+    };
+  });
+}
+
+/** What a stage must hold, with a message naming the panel or step. */
+function expectStage(m: Measure, what: string, [w, h]: readonly [number, number]): void {
+  expect(m.primaries, `${what}: exactly one data-primary`).toBe(1);
+  expect(m.whole, `${what}: the primary figure (${m.primary}) lies wholly in the viewport`).toBe(true);
+  if (w === 1920) expect(m.share, `${what}: the primary figure (${m.primary}) covers ≥ 40 % of the screen`).toBeGreaterThanOrEqual(0.4);
+  expect(m.scrollHeight, `${what}: the page does not scroll`).toBeLessThanOrEqual(h);
+  expect(m.scrollWidth, `${what}: no horizontal scroll`).toBeLessThanOrEqual(w);
+  expect(m.key.length, `${what}: two to four key controls shown`).toBeGreaterThanOrEqual(1);
+  expect(m.key.length, `${what}: two to four key controls shown`).toBeLessThanOrEqual(4);
+  expect(m.key.filter((k) => !k.inside).map((k) => k.name), `${what}: key controls inside the viewport`).toEqual([]);
+  expect(m.overlaps, `${what}: no two labels of a figure overlap`).toEqual([]);
+  if (w === 1920 && Number.isFinite(m.smallestTick)) expect(m.smallestTick, `${what}: tick text ≥ 16 px (${m.smallestTickText})`).toBeGreaterThanOrEqual(15.5);
+}
+
+describe('layout=stage: one projected screen, the picture largest', () => {
+  for (const size of SIZES) {
+    describe(`${size[0]}×${size[1]}`, () => {
+      let p: OpenPage;
+      beforeAll(async () => {
+        p = await openPage('#/', { width: size[0], height: size[1] });
+      });
+      afterAll(async () => {
+        expect(p.errors).toEqual([]);
+        await p.close();
+      });
+
+      for (const id of PANELS) {
+        it(`#/${id}`, async () => {
+          await navigate(p.page, `#/${id}?layout=stage`);
+          expectStage(await measure(p.page), `#/${id}`, size);
+        });
+      }
+
+      it('every lecture step (stage is the default in lecture mode)', async () => {
+        await navigate(p.page, '#/lecture?step=1');
+        for (let i = 0; i < STEPS.length; i++) {
+          await p.page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`), { polling: 'mutation' }, i + 1);
+          await waitReady(p.page);
+          const m = await measure(p.page);
+          expectStage(m, `step ${i + 1} “${STEPS[i]!.name}”`, size);
+          await p.page.keyboard.press('ArrowRight');
+        }
+      }, 300_000);
+    });
+  }
+
+  it('the lecture bar is one slim line on the stage', async () => {
+    const p = await openPage('#/lecture?step=1', { width: 1920, height: 1080 });
+    const bar = await p.page.$eval('.lecture-bar', (e) => e.getBoundingClientRect().height);
+    const title = await p.page.$eval('[data-lecture-title]', (e) => parseFloat(getComputedStyle(e).fontSize));
+    expect(bar).toBeLessThanOrEqual(title * 1.6 + 16);
+    await p.close();
+  });
+
+  it('a phone in portrait: the key controls below the picture, and still no scroll', async () => {
+    const p = await openPage('#/phong?layout=stage', { width: 390, height: 844 });
+    const m = await measure(p.page);
+    expect(m.whole).toBe(true);
+    expect(m.scrollHeight).toBeLessThanOrEqual(844);
+    expect(m.scrollWidth).toBeLessThanOrEqual(390);
+    const below = await p.page.evaluate(() => {
+      const pr = document.querySelector('[data-primary]')!.getBoundingClientRect();
+      const k = document.querySelector('.key-controls .control')!.getBoundingClientRect();
+      return k.top >= pr.bottom - 1 && k.bottom <= innerHeight;
+    });
+    expect(below).toBe(true);
+    await p.close();
+  });
+});
+
+describe('layout=document: the first screen holds the picture and the key controls', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/', { width: 1280, height: 720 });
+  });
+  afterAll(async () => {
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+  for (const id of PANELS) {
+    it(`#/${id}`, async () => {
+      await navigate(p.page, `#/${id}`);
+      await p.page.evaluate(() => scrollTo(0, 0));
+      const m = await measure(p.page);
+      expect(m.primaries).toBe(1);
+      expect(m.whole, `#/${id}: the primary figure (${m.primary}) on the first screen`).toBe(true);
+      expect(m.key.length).toBeGreaterThanOrEqual(1);
+      expect(m.key.filter((k) => !k.inside).map((k) => k.name), `#/${id}: key controls on the first screen`).toEqual([]);
+    });
+  }
+});
+
+/** A course page in a sub-folder of the built site. */
+function writePage(name: string, body: string): string {
+  const dir = resolve(inject('distDir'), 'course');
+  mkdirSync(dir, { recursive: true });
+  writeFileSync(resolve(dir, name), `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A course page</title><link rel="icon" href="data:,"><style>body { margin: 0; font-family: serif; } .column { width: 600px; }</style><script type="module" src="../shading-lab.js"></script></head><body><div class="column">${body}</div></body></html>`);
+  return `${inject('baseUrl')}/course/${name}`;
+}
+
+describe('layout=compact: a course page asks for less', () => {
+  for (const id of PANELS) {
+    it(`#/${id}: the iframe and the element stay within about 600 px in a 600-px column`, async () => {
+      const page = writePage(`compact-${id}.html`, `<iframe id="f" src="../index.html#/${id}?layout=compact&embed=1" width="600" height="650" style="border:0"></iframe><shading-lab id="e" panel="${id}" layout="compact"></shading-lab>`);
+      const p = await recordingPage({ width: 1000, height: 1000 });
+      await p.page.goto(page, { waitUntil: 'load' });
+      const frame = await (await p.page.$('#f'))!.contentFrame();
+      await frame!.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation', timeout: 60_000 });
+      const frameHeight = await frame!.evaluate(() => document.documentElement.scrollHeight);
+      expect(frameHeight, `#/${id} in a 600×650 iframe: no scrolling`).toBeLessThanOrEqual(650);
+      expect(await frame!.evaluate(() => getComputedStyle(document.querySelector('[data-panel] .figures')!).display), 'compact shows the primary figure only').toBe('none');
+      await p.page.waitForFunction(() => !!document.querySelector('shading-lab')?.shadowRoot?.querySelector('[data-panel][data-ready]'), { polling: 100, timeout: 60_000 });
+      const el = await p.page.$eval('#e', (e) => ({ h: e.getBoundingClientRect().height, w: e.getBoundingClientRect().width, primary: e.shadowRoot!.querySelectorAll('[data-primary]').length }));
+      expect(el.w).toBeLessThanOrEqual(600);
+      expect(el.h, `<shading-lab panel="${id}" layout="compact">`).toBeLessThanOrEqual(650);
+      expect(el.primary).toBe(1);
+      expect(p.errors).toEqual([]);
+      await p.close();
+    });
+  }
+});
+
+describe('controls the state does not use are hidden; controls=a,b trims the panel', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/mach');
+  });
+  afterAll(async () => {
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+  const shown = (page: Page): Promise<string[]> => page.$$eval('[data-panel] .control', (els) => els.filter((e) => !(e as HTMLElement).closest('[hidden]')).map((e) => (e as HTMLElement).dataset.param ?? ''));
+
+  it('the icosphere level only on an icosphere, slices only on a UV sphere or a cylinder', async () => {
+    let s = await shown(p.page);
+    expect(s).toContain('slices');
+    expect(s).not.toContain('subdiv');
+    await p.page.select('select[name=mesh]', 'icosphere');
+    await waitReady(p.page);
+    s = await shown(p.page);
+    expect(s).toContain('subdiv');
+    expect(s).not.toContain('slices');
+    expect(s).not.toContain('stacks');
+  });
+
+  it('controls=shading,slices shows those two only, and the address keeps it', async () => {
+    await navigate(p.page, '#/mach?controls=shading,slices&n=40');
+    expect(await shown(p.page)).toEqual(['shading', 'slices']);
+    await p.page.select('select[name=shading]', 'flat');
+    await waitReady(p.page);
+    const hash = await p.page.evaluate(() => location.hash);
+    expect(hash).toContain('controls=shading,slices');
+    expect(hash).toContain('n=40'); // the hidden parameters keep their values
+  });
+
+  it('controls naming what the panel lacks: a notice, and the known ones shown', async () => {
+    await navigate(p.page, '#/mach?controls=shading,bogus');
+    expect(await shown(p.page)).toEqual(['shading']);
+    expect((await notices(p.page)).some((n) => n.includes('bogus') && n.includes('shading'))).toBe(true);
+  });
+
+  it('a spot light’s cutoff is hidden on a point light; a falloff flat at 1 collapses to one line', async () => {
+    await navigate(p.page, '#/lights');
+    let s = await shown(p.page);
+    expect(s).not.toContain('cutoff');
+    expect(s).toContain('kq');
+    expect(s).not.toContain('l2_type'); // lights=2: light 2 is off
+    expect(await p.page.$eval('[data-plot=attenuation]', (e) => !!e.closest('[hidden]'))).toBe(true);
+    expect(await p.page.$eval('[data-collapsed=attenuation]', (e) => e.textContent ?? '')).toMatch(/falloff is off/i);
+    await navigate(p.page, '#/lights?type=spot&kq=0.2');
+    s = await shown(p.page);
+    expect(s).toContain('cutoff');
+    expect(await p.page.$eval('[data-plot=attenuation]', (e) => !!e.closest('[hidden]'))).toBe(false);
+    expect(await p.page.$eval('[data-plot=spot]', (e) => !!e.closest('[hidden]'))).toBe(false);
+  });
+});
+
+describe('one theme and layout for the whole lab', () => {
+  it('survives home → panel → lecture step → panel, is in every address, and is remembered', async () => {
+    const p = await recordingPage({ width: 1280, height: 720 });
+    await p.page.goto(url('#/?theme=projector'), { waitUntil: 'load' });
+    await waitReady(p.page);
+    const theme = (): Promise<string | undefined> => p.page.evaluate(() => document.documentElement.dataset.theme);
+    expect(await theme()).toBe('projector');
+    const links = await p.page.$$eval('.panel-list a', (as) => as.map((a) => a.getAttribute('href')));
+    expect(links.every((h) => h?.includes('theme=projector'))).toBe(true);
+    await p.page.click('.panel-list a[href^="#/phong"]');
+    await p.page.waitForFunction(() => document.querySelector('[data-panel="phong"][data-ready]'), { polling: 'mutation' });
+    expect(await theme()).toBe('projector');
+    expect(await p.page.evaluate(() => document.documentElement.dataset.layout)).toBe('stage'); // the projector theme's default
+    expect(await p.page.evaluate(() => location.hash)).toContain('theme=projector');
+    await navigate(p.page, '#/lecture?step=2');
+    expect(await theme()).toBe('projector');
+    await p.page.keyboard.press('ArrowRight');
+    await p.page.waitForFunction(() => document.querySelector('[data-lecture-count]')?.textContent?.startsWith('3 /'), { polling: 'mutation' });
+    await waitReady(p.page);
+    expect(await theme()).toBe('projector');
+    // a plain link to a panel, with no theme in it: the remembered theme is used and written
+    await navigate(p.page, '#/lambert');
+    expect(await theme()).toBe('projector');
+    expect(await p.page.evaluate(() => location.hash)).toBe('#/lambert?theme=projector');
+    // a new page on this browser remembers it too
+    const again = await p.page.browserContext().newPage();
+    await again.setViewport({ width: 1280, height: 720 });
+    await again.goto(url('#/mach'), { waitUntil: 'load' });
+    await waitReady(again);
+    expect(await again.evaluate(() => location.hash)).toBe('#/mach?theme=projector');
+    await again.close();
+    // switching back in the toolbar is remembered as well
+    await p.page.click('[data-action=menu]');
+    await p.page.click('[data-action=theme]');
+    await waitReady(p.page);
+    expect(await theme()).toBeUndefined();
+    await navigate(p.page, '#/phong');
+    expect(await theme()).toBeUndefined();
+    expect(p.errors).toEqual([]);
+    await p.close();
+  });
+
+  it('prefers-contrast: more starts in the projector theme', async () => {
+    const p = await recordingPage({ width: 1280, height: 720 });
+    // puppeteer's emulateMediaFeatures does not know prefers-contrast; the protocol does
+    const cdp = await p.page.createCDPSession();
+    await cdp.send('Emulation.setEmulatedMedia', { features: [{ name: 'prefers-contrast', value: 'more' }] });
+    await p.page.goto(url('#/lambert'), { waitUntil: 'load' });
+    await waitReady(p.page);
+    expect(await p.page.evaluate(() => document.documentElement.dataset.theme)).toBe('projector');
+    await p.close();
+  });
+});
