@@ -239,6 +239,7 @@ async function showLecture(query: string, token: number): Promise<void> {
 
 async function route(): Promise<void> {
   const token = ++navToken;
+  notices.dropOwner(null); // the last address's own notices (the panel's go with the panel)
   const r = parseRoute(location.hash);
   if (r.panel === '') return showHome(token, r.query);
   if (r.panel === 'lecture') {

@@ -111,7 +111,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   };
 
   const showNotices = (ns: Notice[]): void => {
-    for (const n of ns) o.notices.show(n.message);
+    for (const n of ns) o.notices.show(n.message, undefined, root);
   };
 
   /** the state as a query; an explicit layout=document stays (without it the page may choose stage) */
@@ -139,7 +139,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       await instance.update(values, changed);
     } catch (e) {
       console.error(e);
-      o.notices.show(`Something went wrong while drawing: ${e instanceof Error ? e.message : String(e)}`, 'draw-error');
+      o.notices.show(`Something went wrong while drawing: ${e instanceof Error ? e.message : String(e)}`, 'draw-error', root);
     }
     running = false;
     if (disposed) return;
@@ -196,7 +196,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     },
     onInvalid: (name, given, used) => {
       const p = schema.find((q) => q.name === name)!;
-      o.notices.show(`${p.label}: “${given.slice(0, 40)}” cannot be used; using ${Array.isArray(used) ? used.join(',') : String(used)} instead.`);
+      o.notices.show(`${p.label}: “${given.slice(0, 40)}” cannot be used; using ${Array.isArray(used) ? used.join(',') : String(used)} instead.`, undefined, root);
     },
   });
   // one landmark per panel: several panels on one course page must be told apart
@@ -218,14 +218,14 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     side,
     values: () => values,
     set: (changes) => apply(changes, false),
-    notify: (message, key) => o.notices.show(message, key === undefined ? undefined : `${meta.id}:${key}`),
+    notify: (message, key) => o.notices.show(message, key === undefined ? undefined : `${meta.id}:${key}`, root),
     figure: (element, f) => {
       declare(element, f);
       return element;
     },
     view: (name, label, f = {}) => {
       const v = new GLView(f.parent ?? (f.primary ? primarySlot : figures), name, label, {
-        notify: (m) => o.notices.show(m, `${meta.id}:view:${name}`),
+        notify: (m) => o.notices.show(m, `${meta.id}:view:${name}`, root),
         invalidate: () => invalidate(['size']),
       });
       if (!f.parent) declare(v.element, f);
@@ -269,6 +269,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     values: () => values,
     setQuery(q: string) {
       const r = parseQuery(q, schema);
+      o.notices.dropOwner(root, true); // the last address's notices go with it
       showNotices(r.notices);
       const wasGiven = layoutGiven;
       layoutGiven = givesLayout(q);
@@ -293,6 +294,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       disposed = true;
       resizeObserver.disconnect();
       document.removeEventListener('fullscreenchange', onFullscreen);
+      o.notices.dropOwner(root); // a notice belongs to the panel (and address) that raised it
       announcer.dispose();
       instance?.dispose();
       for (const v of views.values()) v.dispose();

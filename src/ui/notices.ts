@@ -7,13 +7,18 @@ import { h } from './dom.ts';
 export class NoticeArea {
   readonly element: HTMLElement;
   private keyed = new Map<string, HTMLElement>();
+  /** who raised each notice: a panel's notices go when the panel goes (dropOwner) */
+  private owners = new WeakMap<HTMLElement, object>();
 
   constructor() {
     this.element = h('div', { class: 'notices', role: 'alert', 'aria-live': 'assertive' });
   }
 
-  /** Add a notice. With a key, a later notice of the same key replaces it; null removes it. */
-  show(message: string | null, key?: string): void {
+  /**
+   * Add a notice. With a key, a later notice of the same key replaces it; null removes it.
+   * `owner` (a mounted panel) ties the notice to it: dropOwner(owner) removes them together.
+   */
+  show(message: string | null, key?: string, owner?: object): void {
     if (key !== undefined) {
       const old = this.keyed.get(key);
       if (message === null) {
@@ -34,9 +39,24 @@ export class NoticeArea {
       if (key !== undefined) this.keyed.delete(key);
     });
     item.append(close);
+    if (owner) this.owners.set(item, owner);
     if (key !== undefined) this.keyed.set(key, item);
     this.element.append(item);
     while (this.element.childElementCount > 8) this.element.firstElementChild?.remove();
+  }
+
+  /**
+   * Remove the notices `owner` raised (null: those no panel raised, e.g. the router's);
+   * `keepKeyed` keeps the standing ones (a view that cannot draw says so until it can).
+   */
+  dropOwner(owner: object | null, keepKeyed = false): void {
+    const keyedItems = new Set(this.keyed.values());
+    for (const item of [...this.element.children] as HTMLElement[]) {
+      if ((this.owners.get(item) ?? null) !== owner) continue;
+      if (keepKeyed && keyedItems.has(item)) continue;
+      item.remove();
+      for (const [k, v] of this.keyed) if (v === item) this.keyed.delete(k);
+    }
   }
 
   clear(): void {
