@@ -1,0 +1,148 @@
+/**
+ * No two labels of one figure overlap. The placement is a pure function on boxes (unit-tested in
+ * Node); `declutter` measures an SVG's text, runs it, and moves or hides the labels.
+ *
+ * A label may declare, as attributes on its <text>:
+ * - data-priority: higher is placed first (Plot gives ticks and axis titles 100);
+ * - data-anchor="x y": the point it labels, in its parent's user units;
+ * - data-place: alternative places, tried in order after where it was drawn: compass points
+ *   around the anchor (n s e w ne nw se sw), or up / down (its own height). Empty: none.
+ * Elements with data-obstacle (a drag handle, say) are kept free of labels.
+ */
+
+export interface Box {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+export interface LabelSpec {
+  /** where it may go, best first; the first is where it was drawn */
+  candidates: readonly Box[];
+  priority: number;
+}
+
+/** Interiors overlap (touching edges do not count); a box with no area overlaps nothing. */
+export function intersects(a: Box, b: Box): boolean {
+  if (!(a.w > 0 && a.h > 0 && b.w > 0 && b.h > 0)) return false;
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+function inside(a: Box, b: Box): boolean {
+  return a.x >= b.x - 0.5 && a.y >= b.y - 0.5 && a.x + a.w <= b.x + b.w + 0.5 && a.y + a.h <= b.y + b.h + 0.5;
+}
+
+/**
+ * Greedy placement: labels in priority order (ties: given order), each at its first candidate
+ * that overlaps no label placed before it (nor an obstacle, if it has somewhere else to go),
+ * preferring candidates inside `bounds`.
+ * Returns the chosen candidate's index per label, or -1: no free place, hide it.
+ */
+export function placeLabels(labels: readonly LabelSpec[], obstacles: readonly Box[] = [], bounds?: Box): number[] {
+  const order = labels.map((_, i) => i).sort((a, b) => labels[b]!.priority - labels[a]!.priority || a - b);
+  const blocks = obstacles.filter((b) => Number.isFinite(b.x + b.y + b.w + b.h));
+  const placed: Box[] = [];
+  const out = labels.map(() => -1);
+  for (const i of order) {
+    const cands = labels[i]!.candidates;
+    // a label with nowhere else to go (a tick) is not hidden for a mark drawn over it
+    const movable = cands.length > 1;
+    const free = (c: Box): boolean => Number.isFinite(c.x + c.y + c.w + c.h) && !placed.some((p) => intersects(c, p)) && !(movable && blocks.some((p) => intersects(c, p)));
+    let k = bounds ? cands.findIndex((c) => inside(c, bounds) && free(c)) : -1;
+    if (k < 0) k = cands.findIndex(free);
+    out[i] = k;
+    if (k >= 0) placed.push(cands[k]!);
+  }
+  return out;
+}
+
+export type Place = 'n' | 's' | 'e' | 'w' | 'ne' | 'nw' | 'se' | 'sw' | 'up' | 'down';
+const PLACES = new Set<string>(['n', 's', 'e', 'w', 'ne', 'nw', 'se', 'sw', 'up', 'down']);
+
+/** Parse data-place; unknown words are ignored (bad input never throws). */
+export function parsePlaces(s: string | null | undefined, hasAnchor: boolean): Place[] {
+  if (s === null || s === undefined) return hasAnchor ? ['ne', 'nw', 'se', 'sw', 'e', 'w', 'n', 's'] : ['up', 'down'];
+  return s.split(/[\s,]+/).filter((w): w is Place => PLACES.has(w) && (hasAnchor || w === 'up' || w === 'down'));
+}
+
+/**
+ * The box as drawn, then the same box at each place. Around an anchor the nearest edge is a
+ * small gap from it, so a label never leaves what it labels by more than its own height.
+ */
+export function candidatesOf(box: Box, places: readonly Place[], anchor?: readonly [number, number]): Box[] {
+  const { w, h } = box;
+  const g = Math.min(0.3 * h, 6);
+  const out: Box[] = [box];
+  for (const p of places) {
+    if (p === 'up' || p === 'down') {
+      out.push({ ...box, y: box.y + (p === 'up' ? -h : h) });
+      continue;
+    }
+    if (!anchor) continue;
+    const [ax, ay] = anchor;
+    const x = p.includes('e') ? ax + g : p.includes('w') ? ax - g - w : ax - w / 2;
+    const y = p.includes('n') ? ay - g - h : p.includes('s') ? ay + g : ay - h / 2;
+    out.push({ x, y, w, h });
+  }
+  return out;
+}
+
+const rectOf = (r: DOMRect): Box => ({ x: r.left, y: r.top, w: r.width, h: r.height });
+
+/** Undo what an earlier pass did, so that every pass starts from the labels as drawn. */
+function reset(t: SVGTextElement): void {
+  if (t.hasAttribute('data-hidden-label')) {
+    t.removeAttribute('data-hidden-label');
+    t.style.visibility = '';
+  }
+  if (t.style.translate) t.style.translate = '';
+}
+
+/**
+ * Measure the visible text of `root` and move each label that overlaps one placed before it to
+ * a free candidate, or hide it (visibility: hidden, data-hidden-label). Needs a rendered root:
+ * detached, every box is empty and nothing changes.
+ */
+export function declutter(root: SVGSVGElement): void {
+  const texts = [...root.querySelectorAll('text')];
+  texts.forEach(reset);
+  const items: Array<{ t: SVGTextElement; box: Box; ctm: DOMMatrix | null }> = [];
+  for (const t of texts) {
+    if (!(t.textContent ?? '').trim()) continue;
+    const cs = getComputedStyle(t);
+    if (cs.visibility !== 'visible' || cs.display === 'none') continue;
+    const box = rectOf(t.getBoundingClientRect());
+    if (!(box.w > 0 && box.h > 0)) continue;
+    items.push({ t, box, ctm: (t.parentNode as SVGGraphicsElement | null)?.getScreenCTM?.() ?? null });
+  }
+  if (!items.length) return;
+  const obstacles: Box[] = [];
+  for (const o of root.querySelectorAll<SVGGraphicsElement>('[data-obstacle]')) {
+    if (getComputedStyle(o).visibility !== 'visible') continue;
+    obstacles.push(rectOf(o.getBoundingClientRect()));
+  }
+  const specs: LabelSpec[] = items.map(({ t, box, ctm }) => {
+    const a = (t.getAttribute('data-anchor') ?? '').split(/[\s,]+/).map(Number);
+    let anchor: [number, number] | undefined;
+    if (ctm && a.length === 2 && a.every(Number.isFinite)) {
+      const p = new DOMPoint(a[0], a[1]).matrixTransform(ctm);
+      anchor = [p.x, p.y];
+    }
+    const priority = Number(t.getAttribute('data-priority') ?? 0);
+    return { candidates: candidatesOf(box, parsePlaces(t.getAttribute('data-place'), !!anchor), anchor), priority: Number.isFinite(priority) ? priority : 0 };
+  });
+  const chosen = placeLabels(specs, obstacles, rectOf(root.getBoundingClientRect()));
+  chosen.forEach((k, i) => {
+    const { t, box, ctm } = items[i]!;
+    if (k < 0) {
+      t.style.visibility = 'hidden';
+      t.setAttribute('data-hidden-label', '');
+    } else if (k > 0) {
+      // the shift is measured on screen; translate works in the parent's user units
+      const c = specs[i]!.candidates[k]!;
+      const sx = ctm?.a || 1, sy = ctm?.d || 1;
+      t.style.translate = `${((c.x - box.x) / sx).toFixed(2)}px ${((c.y - box.y) / sy).toFixed(2)}px`;
+    }
+  });
+}

@@ -1,0 +1,101 @@
+import { declutter } from './declutter.ts';
+
+/** The two text sizes of every figure, in CSS px: the shell sets them per layout. */
+export interface TextSizes {
+  tick: number;
+  label: number;
+}
+
+export const DEFAULT_SIZES: TextSizes = { tick: 12, label: 14 };
+
+function px(value: string, fallback: number): number {
+  const m = /^\s*([\d.]+)px\s*$/.exec(value);
+  const v = m ? Number(m[1]) : NaN;
+  return v > 0 && v < 500 ? v : fallback;
+}
+
+/** --tick-text and --label-text as inherited by `el` (defaults when unset or detached). */
+export function textSizes(el: Element): TextSizes {
+  if (!el.isConnected) return DEFAULT_SIZES;
+  const cs = getComputedStyle(el);
+  return { tick: px(cs.getPropertyValue('--tick-text'), DEFAULT_SIZES.tick), label: px(cs.getPropertyValue('--label-text'), DEFAULT_SIZES.label) };
+}
+
+/** CSS px per user unit of an SVG root (1 without a viewBox or before layout). */
+export function svgScale(root: SVGSVGElement): number {
+  const vb = root.viewBox?.baseVal;
+  if (!vb || !(vb.width > 0) || !(vb.height > 0)) return 1;
+  const r = root.getBoundingClientRect();
+  const s = Math.min(r.width / vb.width, r.height / vb.height); // preserveAspectRatio meet
+  return s > 0 ? s : 1;
+}
+
+/**
+ * Keeps a figure's text at the page's text scale and free of overlaps: every <text> gets the
+ * tick size (data-text="tick") or the label size (anything else), converted to the SVG's user
+ * units, then the labels are decluttered. Runs after each update (call refresh) and whenever
+ * the SVG's rendered size changes; skips the work when neither the text nor the size changed.
+ */
+export class FigureText {
+  private queued = false;
+  private signature = '';
+  private observer: ResizeObserver | null = null;
+  /** the last rendered content-box size seen, CSS px */
+  size: { width: number; height: number } | null = null;
+
+  constructor(
+    readonly root: SVGSVGElement,
+    /** called first on a size change (a Plot rebuilds itself to the new size) */
+    private readonly onResize?: (width: number, height: number) => void,
+  ) {
+    if (typeof ResizeObserver === 'undefined') return;
+    this.observer = new ResizeObserver((entries) => {
+      const box = entries[entries.length - 1]?.contentBoxSize?.[0];
+      const width = box?.inlineSize ?? root.getBoundingClientRect().width;
+      const height = box?.blockSize ?? root.getBoundingClientRect().height;
+      if (!(width > 0 && height > 0)) return; // detached or display: none: keep the last layout
+      const old = this.size;
+      if (old && Math.abs(old.width - width) < 0.5 && Math.abs(old.height - height) < 0.5) return;
+      this.size = { width, height };
+      this.onResize?.(width, height);
+      this.run(true);
+    });
+    this.observer.observe(root);
+  }
+
+  /** After an update: fit and declutter once the caller's synchronous drawing is done. */
+  refresh(): void {
+    if (this.queued) return;
+    this.queued = true;
+    queueMicrotask(() => {
+      this.queued = false;
+      this.run(false);
+    });
+  }
+
+  /** Sizes first (they change the boxes), then the placement. */
+  run(force: boolean): void {
+    const sizes = textSizes(this.root);
+    const scale = svgScale(this.root);
+    const texts = [...this.root.querySelectorAll('text')];
+    for (const t of texts) {
+      const cssPx = t.getAttribute('data-text') === 'tick' ? sizes.tick : sizes.label;
+      const want = `${+(cssPx / scale).toFixed(3)}px`;
+      if (t.style.fontSize !== want) t.style.fontSize = want;
+    }
+    if (!this.root.isConnected) return;
+    const sig = `${scale}|${sizes.tick}|${sizes.label}|` + texts.map((t) => `${t.textContent}@${t.getAttribute('x')},${t.getAttribute('y')},${t.getAttribute('visibility')},${t.getAttribute('transform')},${t.getAttribute('text-anchor')},${t.parentElement?.getAttribute('visibility')}`).join(';') + this.obstacleSignature();
+    if (!force && sig === this.signature) return;
+    this.signature = sig;
+    declutter(this.root);
+  }
+
+  private obstacleSignature(): string {
+    return [...this.root.querySelectorAll('[data-obstacle]')].map((o) => `${o.getAttribute('cx')},${o.getAttribute('cy')},${o.getAttribute('visibility')}`).join(';');
+  }
+
+  dispose(): void {
+    this.observer?.disconnect();
+    this.observer = null;
+  }
+}
