@@ -1,4 +1,5 @@
 import { h, svg } from '../../ui/dom.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { falseColour } from './metrics.ts';
 
@@ -11,6 +12,7 @@ export class ErrorImage {
   private canvas: HTMLCanvasElement;
   private scaleTop: SVGTextElement;
   private caption: HTMLElement;
+  private text: FigureText;
 
   constructor() {
     this.canvas = h('canvas', { 'data-plot': 'error-image', role: 'img', 'aria-label': 'Error image of the selected point in false colour', class: 'error-image' });
@@ -20,15 +22,16 @@ export class ErrorImage {
       const [r, g, b] = falseColour(k / 8);
       grad.append(svg('stop', { offset: k / 8, 'stop-color': `rgb(${r},${g},${b})` }));
     }
-    this.scaleTop = svg('text', { x: 26, y: 14 }, '');
+    this.scaleTop = svg('text', { x: 26, y: 14, 'data-text': 'tick' }, '');
     const scale = svg(
       'svg',
       { 'data-plot': 'error-scale', class: 'plot', viewBox: '0 0 90 260', width: 90, height: 260, role: 'img', 'aria-label': 'Colour scale of the error image' },
       svg('defs', {}, grad),
       svg('rect', { x: 4, y: 8, width: 18, height: 240, fill: `url(#${gradId})`, stroke: '#555' }),
       this.scaleTop,
-      svg('text', { x: 26, y: 252 }, '0'),
+      svg('text', { x: 26, y: 252, 'data-text': 'tick' }, '0'),
     );
+    this.text = new FigureText(scale);
     this.caption = h('figcaption');
     this.element = h('figure', { class: 'plot-figure error-figure' }, h('div', { class: 'error-row' }, this.canvas, scale), this.caption);
   }
@@ -55,6 +58,7 @@ export class ErrorImage {
     }
     ctx.putImageData(out, 0, 0);
     this.scaleTop.textContent = `≥ ${formatNumber(top)}`;
+    this.text.refresh();
     this.caption.textContent = `${label}: |mesh − exact sphere|, largest of r, g, b; yellow from the 99th percentile ${formatNumber(top)} (${formatNumber(top * 255, 3)}/255) up to the largest, ${formatNumber(maxerr)}. Grey: outside the interior (background, or covered by only one of the two: the silhouette).`;
   }
 }

@@ -1,4 +1,5 @@
 import { cosDeg } from '../../model/lambert.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { svg, h } from '../../ui/dom.ts';
 import { ROLE_COLOURS } from '../../ui/palette.ts';
 
@@ -24,6 +25,7 @@ export class BeamDiagram {
   private theta = 0;
   private aboveClip: string;
   private belowClip: string;
+  private text: FigureText;
 
   constructor(private readonly onTheta: (thetaDeg: number) => void) {
     const s = svg('svg', { 'data-plot': 'beam', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'group', 'aria-label': 'Cross-section: a beam of light meeting the surface' }); // group, not img: it holds a slider
@@ -37,12 +39,13 @@ export class BeamDiagram {
     const surface = svg('g', {}, svg('rect', { x: 20, y: O.y, width: W - 40, height: 14, fill: '#d9d4c7' }), svg('line', { x1: 20, x2: W - 20, y1: O.y, y2: O.y, stroke: '#555', 'stroke-width': 2 }));
     this.footprint = svg('line', { y1: O.y, y2: O.y, stroke: ROLE_COLOURS.mark, 'stroke-width': 6, 'stroke-linecap': 'butt' });
     this.footLabel = svg('text', { y: O.y + 30, 'text-anchor': 'middle', 'paint-order': 'stroke', stroke: '#fbfbf9', 'stroke-width': 4 });
-    const normal = svg('g', {}, svg('line', { x1: O.x, y1: O.y, x2: O.x, y2: O.y - 120, stroke: ROLE_COLOURS.normal, 'stroke-width': 3 }), svg('polygon', { points: `${O.x - 6},${O.y - 112} ${O.x + 6},${O.y - 112} ${O.x},${O.y - 126}`, fill: ROLE_COLOURS.normal }), svg('text', { x: O.x + 8, y: O.y - 118, fill: '#00664a' }, 'n'));
-    this.handleDot = svg('circle', { r: 12, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2 });
-    this.handle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Light direction θ (drag, or use the arrow keys; Shift for fine steps)', 'aria-valuemin': -180, 'aria-valuemax': 180 }, this.handleDot, svg('text', { 'text-anchor': 'middle', dy: -16 }, 'light'));
+    const normal = svg('g', {}, svg('line', { x1: O.x, y1: O.y, x2: O.x, y2: O.y - 120, stroke: ROLE_COLOURS.normal, 'stroke-width': 3 }), svg('polygon', { points: `${O.x - 6},${O.y - 112} ${O.x + 6},${O.y - 112} ${O.x},${O.y - 126}`, fill: ROLE_COLOURS.normal }), svg('text', { x: O.x + 8, y: O.y - 118, fill: '#00664a', 'data-priority': 20, 'data-anchor': `${O.x} ${O.y - 122}`, 'data-place': 'e w ne nw' }, 'n'));
+    this.handleDot = svg('circle', { r: 12, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2, 'data-obstacle': '' });
+    this.handle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Light direction θ (drag, or use the arrow keys; Shift for fine steps)', 'aria-valuemin': -180, 'aria-valuemax': 180 }, this.handleDot, svg('text', { 'text-anchor': 'middle', dy: -16, 'data-place': 'n s e w' }, 'light'));
     s.append(this.beam, this.axis, surface, this.footprint, this.footLabel, normal, this.handle);
     this.caption = h('figcaption');
     this.element = h('figure', { class: 'diagram' }, s, this.caption);
+    this.text = new FigureText(s);
 
     let dragging = false;
     const angleAt = (e: PointerEvent): number => {
@@ -97,6 +100,7 @@ export class BeamDiagram {
     this.handleDot.setAttribute('cy', hy.toFixed(2));
     this.handle.querySelector('text')!.setAttribute('x', hx.toFixed(2));
     this.handle.querySelector('text')!.setAttribute('y', hy.toFixed(2));
+    this.handle.querySelector('text')!.setAttribute('data-anchor', `${hx.toFixed(2)} ${hy.toFixed(2)}`);
     this.handle.setAttribute('aria-valuenow', String(thetaDeg));
     this.handle.setAttribute('aria-valuetext', `${thetaDeg} degrees from the normal`);
     const maxHalf = W / 2 - 20;
@@ -114,5 +118,6 @@ export class BeamDiagram {
       this.footLabel.textContent = cos === 0 ? 'grazing: the beam runs along the surface' : 'the light is behind the surface';
       this.caption.textContent = cos === 0 ? 'At exactly 90° the beam touches the surface along a line: no energy per unit area.' : 'With θ beyond 90° the light is below the surface: the lit side faces away, n·l < 0. The clamp max(0, n·l) makes this zero.';
     }
+    this.text.refresh();
   }
 }

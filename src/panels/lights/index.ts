@@ -4,6 +4,7 @@ import { attenuation, spotFactor } from '../../model/lights.ts';
 import type { MaterialPresetName } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
 import type { ParamValue } from '../../params/schema.ts';
+import { FigureText, textSizes } from '../../plot/figure-text.ts';
 import { Plot } from '../../plot/plot.ts';
 import { sampleUniform } from '../../plot/sample.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
@@ -65,6 +66,7 @@ function mount(host: PanelHost): PanelInstance {
   outside.setScene(outsideScene);
   const probeLayer = svg('svg', { class: 'view-overlay', 'data-overlay': 'probe', 'aria-hidden': 'true' });
   const gizmoLayer = svg('svg', { class: 'view-overlay', 'data-overlay': 'gizmos', 'aria-hidden': 'true' });
+  const probeText = new FigureText(probeLayer), gizmoText = new FigureText(gizmoLayer);
   view.element.append(probeLayer, h('figcaption', { text: 'Click to probe a pixel; drag to orbit the eye (keys: arrows orbit, Shift+arrows move the probe).' }));
   outside.element.append(gizmoLayer, h('figcaption', { text: 'The same scene from outside: the camera and its frustum (blue), the lights as gizmos. In camera space the lights ride along with the eye.' }));
   view.canvas.tabIndex = 0;
@@ -236,7 +238,9 @@ function mount(host: PanelHost): PanelInstance {
       const lvec = ph && firstDirect ? ph.result.lights[firstDirect.index]!.l : null;
       const inView = modelLights(placed, scene.view).map((l, index) => ({ index, position: l.kind === 'point' || l.kind === 'spot' ? l.position : null }));
       drawProbe(probeLayer, ph ? { p: ph.p, n: ph.n, v: ph.v, l: lvec } : null, px, view.canvas.clientWidth || W, view.canvas.clientHeight || H, inView);
-      drawOutside(gizmoLayer, s, placed, outsideScene.view, outside.canvas.clientWidth || W, outside.canvas.clientHeight || H);
+      drawOutside(gizmoLayer, s, placed, outsideScene.view, outside.canvas.clientWidth || W, outside.canvas.clientHeight || H, textSizes(gizmoLayer).tick);
+      probeText.refresh();
+      gizmoText.refresh();
 
       // falloff plots: the first point or spot light, the first spot light
       const att = s.lights.find((l) => l.type === 'point' || l.type === 'spot');

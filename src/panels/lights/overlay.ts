@@ -31,7 +31,7 @@ function line(a: [number, number] | null, b: [number, number] | null, attrs: Rec
 
 function label(at: [number, number] | null, text: string, fill: string): SVGElement | null {
   if (!at) return null;
-  return svg('text', { x: (at[0] + 7).toFixed(1), y: (at[1] - 7).toFixed(1), fill, class: 'gizmo-label' }, text);
+  return svg('text', { x: (at[0] + 7).toFixed(1), y: (at[1] - 7).toFixed(1), fill, class: 'gizmo-label', 'data-text': 'tick', 'data-anchor': `${at[0].toFixed(1)} ${at[1].toFixed(1)}` }, text);
 }
 
 /**
@@ -39,7 +39,7 @@ function label(at: [number, number] | null, text: string, fill: string): SVGElem
  * light (point: a dot; spot: a dot with its cone; directional: parallel arrows toward the
  * origin; ambient: named in the corner).
  */
-export function drawOutside(layer: SVGSVGElement, s: LightsState, placed: readonly PlacedLight[], view: Mat4, width: number, height: number): void {
+export function drawOutside(layer: SVGSVGElement, s: LightsState, placed: readonly PlacedLight[], view: Mat4, width: number, height: number, labelSize = 12): void {
   const proj = perspective(OUTSIDE_FOVY, width / height, 0.1, 100);
   const P = (w: Vec3): [number, number] | null => toScreen(proj, transformPoint(view, w), width, height);
   const items: Array<SVGElement | null> = [];
@@ -54,13 +54,13 @@ export function drawOutside(layer: SVGSVGElement, s: LightsState, placed: readon
   // the camera's up direction, so its orientation reads
   items.push(line(eyeS, P(transformPoint(camToWorld, [0, 0.6, 0])), { stroke: '#9ad', 'stroke-width': 2 }));
   if (eyeS) items.push(svg('circle', { cx: eyeS[0].toFixed(1), cy: eyeS[1].toFixed(1), r: 5, fill: '#9ad' }), label(eyeS, 'eye', '#cde'));
-  let ambientY = 16;
+  let ambientY = 4 + labelSize; // one line per ambient light, at the figures' tick size
   for (const l of placed) {
     const col = COLOURS[l.index % COLOURS.length]!;
     const name = `L${l.index}`;
     if (l.type === 'ambient') {
-      items.push(svg('text', { x: 8, y: ambientY, fill: col, class: 'gizmo-label' }, `${name}: ambient (everywhere)`));
-      ambientY += 16;
+      items.push(svg('text', { x: 8, y: ambientY, fill: col, class: 'gizmo-label', 'data-text': 'tick', 'data-priority': 10, 'data-place': '' }, `${name}: ambient (everywhere)`));
+      ambientY += 1.3 * labelSize;
       continue;
     }
     if (l.type === 'directional') {

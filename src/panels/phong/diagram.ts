@@ -1,5 +1,6 @@
 import { cosDeg } from '../../model/lambert.ts';
 import { phongLobeAngle } from '../../model/phong.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { polarPath, polarPoint } from '../../plot/polar.ts';
 import { samplePeaked } from '../../plot/sample.ts';
 import { h, svg } from '../../ui/dom.ts';
@@ -17,7 +18,8 @@ type Pt = readonly [number, number];
 function arrow(colour: string, width = 3): { g: SVGGElement; set(from: Pt, to: Pt, label: string): void } {
   const line = svg('line', { stroke: colour, 'stroke-width': width });
   const head = svg('polygon', { fill: colour });
-  const text = svg('text', { fill: colour, 'font-weight': 600 });
+  // a vector's name outranks the value label: it says what the arrow is
+  const text = svg('text', { fill: colour, 'font-weight': 600, 'data-priority': 20 });
   const g = svg('g', {}, line, head, text);
   return {
     g,
@@ -33,6 +35,7 @@ function arrow(colour: string, width = 3): { g: SVGGElement; set(from: Pt, to: P
       head.setAttribute('points', `${to[0].toFixed(2)},${to[1].toFixed(2)} ${(b[0] - 5 * uy).toFixed(2)},${(b[1] + 5 * ux).toFixed(2)} ${(b[0] + 5 * uy).toFixed(2)},${(b[1] - 5 * ux).toFixed(2)}`);
       text.setAttribute('x', (to[0] + 8 * ux - 4).toFixed(2));
       text.setAttribute('y', (to[1] + 8 * uy + 4).toFixed(2));
+      text.setAttribute('data-anchor', `${to[0].toFixed(2)} ${to[1].toFixed(2)}`);
       text.textContent = label;
     },
   };
@@ -60,6 +63,7 @@ export class ReflectionDiagram {
   private handleDot: SVGCircleElement;
   private caption: HTMLElement;
   private s: PhongState | null = null;
+  private text: FigureText;
 
   constructor(private readonly onPhi: (phiDeg: number) => void) {
     const root = svg('svg', { 'data-plot': 'reflection', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'group', 'aria-label': 'The plane of incidence: n, l, r, v and the specular lobe' });
@@ -67,12 +71,13 @@ export class ReflectionDiagram {
     this.lobe = svg('path', { fill: '#0b5cad', 'fill-opacity': 0.12, stroke: '#0b5cad', 'stroke-width': 1.5 });
     this.para = svg('path', { fill: 'none', stroke: '#8a8f99', 'stroke-dasharray': '4 3' });
     this.mark = svg('circle', { r: 4, fill: '#0b5cad' });
-    this.markText = svg('text', { fill: '#0b5cad' });
-    this.handleDot = svg('circle', { r: 11, fill: '#9cc3ef', stroke: '#0b5cad', 'stroke-width': 2 });
+    this.markText = svg('text', { fill: '#0b5cad', 'data-priority': 10 });
+    this.handleDot = svg('circle', { r: 11, fill: '#9cc3ef', stroke: '#0b5cad', 'stroke-width': 2, 'data-obstacle': '' }); // labels keep off it: it hid the value (0.858 read as 358)
     this.handle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Viewer direction v: its angle φ from r (drag, or use the arrow keys; Shift for fine steps)', 'aria-valuemin': -90, 'aria-valuemax': 90 }, this.handleDot);
     root.append(surface, this.lobe, this.para, this.sA.g, this.nA.g, this.lA.g, this.rA.g, this.hA.g, this.vA.g, this.mark, this.markText, this.handle);
     this.caption = h('figcaption');
     this.element = h('figure', { class: 'diagram' }, root, this.caption);
+    this.text = new FigureText(root);
 
     let dragging = false;
     const phiAt = (e: PointerEvent): number => {
@@ -159,7 +164,9 @@ export class ReflectionDiagram {
     this.mark.setAttribute('cy', my.toFixed(2));
     this.markText.setAttribute('x', (mx + 6).toFixed(2));
     this.markText.setAttribute('y', (my - 6).toFixed(2));
+    this.markText.setAttribute('data-anchor', `${mx.toFixed(2)} ${my.toFixed(2)}`);
     this.markText.textContent = formatNumber(value, 3);
     if (cosDeg(alphaV) < 0) this.caption.textContent += ' (v is below the surface: no viewer can stand there.)';
+    this.text.refresh();
   }
 }

@@ -1,4 +1,5 @@
 import { halfMaxAngleOf } from '../../model/phong.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { polarPath, polarPoint } from '../../plot/polar.ts';
 import { samplePeaked } from '../../plot/sample.ts';
 import { svg } from '../../ui/dom.ts';
@@ -22,6 +23,7 @@ export class IntensityPlots {
   readonly element: SVGSVGElement;
   private paths: SVGPathElement[][] = [];
   private scaleText: SVGTextElement;
+  private text: FigureText;
 
   constructor() {
     const w = LEFT + CW * 4 + 8, hgt = TOP + CH * 3 + 22;
@@ -32,7 +34,7 @@ export class IntensityPlots {
     COLUMNS.forEach(([, label], j) => this.element.append(svg('text', { x: LEFT + CW * j + CW / 2, y: 14, 'text-anchor': 'middle' }, label)));
     SLIDE74_INCIDENCE.forEach((ti, i) => {
       const row: SVGPathElement[] = [];
-      this.element.append(svg('text', { x: 4, y: TOP + CH * i + CH / 2 + 4 }, `θi = ${ti}°`));
+      this.element.append(svg('text', { x: 4, y: TOP + CH * i + CH / 2 + 4, 'data-text': 'tick' }, `θi = ${ti}°`));
       COLUMNS.forEach(([, , colour], j) => {
         const x0 = LEFT + CW * j, y0 = TOP + CH * i;
         const id = `${clipBase}-${i}-${j}`;
@@ -52,8 +54,9 @@ export class IntensityPlots {
       });
       this.paths.push(row);
     });
-    this.scaleText = svg('text', { x: LEFT, y: TOP + CH * 3 + 16 });
+    this.scaleText = svg('text', { x: LEFT, y: TOP + CH * 3 + 16, 'data-text': 'tick' });
     this.element.append(this.scaleText);
+    this.text = new FigureText(this.element);
   }
 
   update(s: PhongState): void {
@@ -67,6 +70,7 @@ export class IntensityPlots {
         this.paths[i]![j]!.setAttribute('d', polarPath(pts.map(([a, p]) => [a, p[key]] as const), LEFT + CW * j + CW / 2, TOP + CH * i + CH - 6, scale, true));
       });
     });
+    this.text.refresh();
     this.scaleText.textContent = `full height = k_a + k_d + k_s = ${+full.toPrecision(3)}${s.normalized ? ' (normalised lobes run off)' : ''}; dashed: l, r`;
   }
 }

@@ -1,4 +1,5 @@
 import { length, scale, type Vec3 } from '../../model/vec.ts';
+import { FigureText, svgScale, textSizes } from '../../plot/figure-text.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { h, svg } from '../../ui/dom.ts';
 import type { Derivation, ReflectState, Step } from './model.ts';
@@ -69,8 +70,9 @@ class Arrow {
   }
 }
 
+/** A label: the vectors' names at the label size; annotations (data-text="tick") at the tick size. */
 function text(colour: string, content = '', extra: Record<string, string | number> = {}): SVGTextElement {
-  return svg('text', { fill: colour, 'font-size': 15, 'font-weight': 600, 'text-anchor': 'middle', 'dominant-baseline': 'middle', ...extra }, content);
+  return svg('text', { fill: colour, 'font-weight': 600, 'text-anchor': 'middle', 'dominant-baseline': 'middle', 'data-priority': 20, ...extra }, content);
 }
 
 export interface DiagramEvents {
@@ -139,10 +141,16 @@ export class ReflectDiagram {
   private nDot: SVGCircleElement;
   private lHandle: SVGGElement;
   private lDot: SVGCircleElement;
+  private text: FigureText;
+  private last: Derivation | null = null;
 
   constructor(private readonly events: DiagramEvents) {
     const s = svg('svg', { 'data-plot': 'construction', class: 'plot reflect-diagram', viewBox: `0 0 ${W} ${H}`, width: W, height: H, tabindex: 0, role: 'group', 'aria-roledescription': 'diagram', 'aria-label': 'The plane of incidence. Arrow keys: previous or next step of the derivation. Tab to the L and N handles to move them.' });
     this.element = s;
+    // a new size changes the text's size in user units: lay the labels out again
+    this.text = new FigureText(s, () => {
+      if (this.state && this.last) this.update(this.state, this.last);
+    });
     s.append(svg('rect', { x: 0, y: 0, width: W, height: H, fill: '#ffffff' }));
     this.surface = svg('polygon', { fill: COLOURS.surface });
     this.surfaceLine = svg('polygon', { fill: '#555' });
@@ -158,14 +166,14 @@ export class ReflectDiagram {
       p: text(COLOURS.p, 'P'),
       twoP: text(COLOURS.p, '2P'),
       r: text(COLOURS.r, 'R'),
-      mirror: text(COLOURS.mirror, 'mirror', { 'font-size': 13, 'font-weight': 400 }),
-      thetaIn: text(COLOURS.l, 'θ', { 'font-size': 14 }),
-      thetaOut: text(COLOURS.r, 'θ', { 'font-size': 14 }),
-      minusL: text(COLOURS.l, '−L', { 'font-size': 14 }),
+      mirror: text(COLOURS.mirror, 'mirror', { 'data-text': 'tick', 'font-weight': 400, 'data-priority': 0 }),
+      thetaIn: text(COLOURS.l, 'θ', { 'data-text': 'tick', 'data-priority': 10 }),
+      thetaOut: text(COLOURS.r, 'θ', { 'data-text': 'tick', 'data-priority': 10 }),
+      minusL: text(COLOURS.l, '−L', { 'data-text': 'tick', 'data-priority': 10 }),
     };
-    this.nDot = svg('circle', { r: 9, fill: COLOURS.n, 'fill-opacity': 0.25, stroke: COLOURS.n, 'stroke-width': 2 });
+    this.nDot = svg('circle', { r: 9, fill: COLOURS.n, 'fill-opacity': 0.25, stroke: COLOURS.n, 'stroke-width': 2, 'data-obstacle': '' });
     this.nHandle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Normal N: left and right tilt it, up and down change its length', 'aria-valuemin': -45, 'aria-valuemax': 45 }, this.nDot);
-    this.lDot = svg('circle', { r: 11, fill: '#ffb000', 'fill-opacity': 0.85, stroke: '#7a4a00', 'stroke-width': 2 });
+    this.lDot = svg('circle', { r: 11, fill: '#ffb000', 'fill-opacity': 0.85, stroke: '#7a4a00', 'stroke-width': 2, 'data-obstacle': '' });
     this.lHandle = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': 'Light direction L: drag, or use the arrow keys (Shift for fine steps)', 'aria-valuemin': -89, 'aria-valuemax': 89 }, this.lDot);
     s.append(
       this.surface,
@@ -266,6 +274,7 @@ export class ReflectDiagram {
 
   update(s: ReflectState, d: Derivation): void {
     this.state = s;
+    this.last = d;
     const fit = this.frozen ?? fitFor(s.ntilt, s.nlen);
     this.fit = fit;
     const X = (v: Vec3 | readonly [number, number]): number => fit.ox + fit.u * v[0];
@@ -374,7 +383,9 @@ export class ReflectDiagram {
     const mid: Vec3 = [(d.twoP[0] + d.R[0]) / 2 + (14 / fit.u) * perp[0], (d.twoP[1] + d.R[1]) / 2 + (14 / fit.u) * perp[1], 0];
     place(this.labels.minusL, mid, step === 4 && segLen * fit.u > 24, 0);
     place(this.labels.mirror, d.mirror, step === 4 && !unitN, 30);
-    for (const t of Object.values(this.labels)) keepInside(t);
+    // the text's sizes in user units, for keeping labels inside the frame
+    const sizes = textSizes(this.element), k = svgScale(this.element);
+    for (const t of Object.values(this.labels)) keepInside(t, (t.getAttribute('data-text') === 'tick' ? sizes.tick : sizes.label) / k);
 
     this.nDot.setAttribute('cx', f2(X(d.N)));
     this.nDot.setAttribute('cy', f2(Y(d.N)));
@@ -384,6 +395,7 @@ export class ReflectDiagram {
     this.lDot.setAttribute('cy', f2(Y(d.L)));
     this.lHandle.setAttribute('aria-valuenow', String(s.theta));
     this.lHandle.setAttribute('aria-valuetext', `${s.theta} degrees from the normal`);
+    this.text.refresh();
   }
 
   /** An arc from the direction of a to that of b (unit n̂ and any vector), radius in pixels. */
@@ -427,9 +439,8 @@ export function clipToDiagram(poly: Array<[number, number]>): Array<[number, num
   return out;
 }
 
-/** Shift a label so that its (estimated) extent stays inside the diagram. */
-function keepInside(t: SVGTextElement): void {
-  const size = Number(t.getAttribute('font-size') ?? 15);
+/** Shift a label so that its (estimated) extent stays inside the diagram; size in user units. */
+function keepInside(t: SVGTextElement, size: number): void {
   const w = 0.6 * size * (t.textContent ?? '').length; // a bold sans-serif averages ~0.6 em per character
   const anchor = t.getAttribute('text-anchor') ?? 'middle';
   const x = Number(t.getAttribute('x') ?? 0), y = Number(t.getAttribute('y') ?? 0);
