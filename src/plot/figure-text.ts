@@ -8,6 +8,15 @@ export interface TextSizes {
 
 export const DEFAULT_SIZES: TextSizes = { tick: 12, label: 14 };
 
+/** A number per element: a text rebuilt identically is still new (it lost the declutter's work). */
+const ids = new WeakMap<Element, number>();
+let nextId = 0;
+function idOf(e: Element): number {
+  let id = ids.get(e);
+  if (id === undefined) ids.set(e, (id = ++nextId));
+  return id;
+}
+
 function px(value: string, fallback: number): number {
   const m = /^\s*([\d.]+)px\s*$/.exec(value);
   const v = m ? Number(m[1]) : NaN;
@@ -84,7 +93,7 @@ export class FigureText {
       if (t.style.fontSize !== want) t.style.fontSize = want;
     }
     if (!this.root.isConnected) return;
-    const sig = `${scale}|${sizes.tick}|${sizes.label}|` + texts.map((t) => `${t.textContent}@${t.getAttribute('x')},${t.getAttribute('y')},${t.getAttribute('visibility')},${t.getAttribute('transform')},${t.getAttribute('text-anchor')},${t.parentElement?.getAttribute('visibility')}`).join(';') + this.obstacleSignature();
+    const sig = `${scale}|${sizes.tick}|${sizes.label}|` + texts.map((t) => `${idOf(t)}:${t.textContent}@${t.getAttribute('x')},${t.getAttribute('y')},${t.getAttribute('visibility')},${t.getAttribute('transform')},${t.getAttribute('text-anchor')},${t.parentElement?.getAttribute('visibility')}`).join(';') + this.obstacleSignature();
     if (!force && sig === this.signature) return;
     this.signature = sig;
     declutter(this.root);
