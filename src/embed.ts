@@ -25,6 +25,17 @@ import { NoticeArea } from './ui/notices.ts';
 
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
 
+/**
+ * The lab's own stylesheets that its chunks add to the page's head (a panel's CSS, the plots'):
+ * a shadow root sees none of them, so each element mirrors them, and only them (the course
+ * page's styles stay out). Built: <link>s under BASE; dev server: Vite's <style>s from /src/.
+ */
+function ownStyles(): Element[] {
+  return [...document.head.querySelectorAll('link[rel="stylesheet"], style[data-vite-dev-id]')].filter((e) =>
+    e instanceof HTMLLinkElement ? e.href.startsWith(BASE) : (e.getAttribute('data-vite-dev-id') ?? '').includes('/src/'),
+  );
+}
+
 /** How far outside the viewport a panel is still kept (and mounted ahead of scrolling). */
 const MARGIN = '200px';
 
@@ -46,12 +57,15 @@ export class ShadingLabElement extends HTMLElement {
   private visible = false;
   private token = 0;
   private observer: IntersectionObserver | null = null;
+  private readonly styles: HTMLElement;
+  private styleWatch: MutationObserver | null = null;
 
   constructor() {
     super();
     this.shadow = this.attachShadow({ mode: 'open' });
     this.container = h('div', { class: 'shading-lab-root' });
-    this.shadow.append(h('style', { text: css }), this.notices.element, this.container);
+    this.styles = h('div', { class: 'lab-styles', hidden: true });
+    this.shadow.append(h('style', { text: css }), this.styles, this.notices.element, this.container);
     // the reader reaches for a suspended panel: give it its contexts back
     for (const type of ['pointerenter', 'pointerdown', 'focusin', 'wheel'] as const) this.addEventListener(type, () => this.wake(), { passive: true });
   }
@@ -71,7 +85,19 @@ export class ShadingLabElement extends HTMLElement {
     return live.includes(this);
   }
 
+  /** Copy the lab's stylesheets from the page's head that this shadow root lacks. */
+  private mirrorStyles(): void {
+    const have = new Set([...this.styles.children].map((e) => (e instanceof HTMLLinkElement ? e.href : e.getAttribute('data-vite-dev-id'))));
+    for (const e of ownStyles()) {
+      const id = e instanceof HTMLLinkElement ? e.href : e.getAttribute('data-vite-dev-id');
+      if (!have.has(id)) this.styles.append(e.cloneNode(true));
+    }
+  }
+
   connectedCallback(): void {
+    this.mirrorStyles();
+    this.styleWatch = new MutationObserver(() => this.mirrorStyles());
+    this.styleWatch.observe(document.head, { childList: true });
     this.state = this.getAttribute('params') ?? '';
     if (!this.current) this.style.minHeight = '20rem'; // a placeholder until the first frame
     this.observer = new IntersectionObserver((entries) => this.onIntersect(entries), { rootMargin: MARGIN });
@@ -79,6 +105,8 @@ export class ShadingLabElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.styleWatch?.disconnect();
+    this.styleWatch = null;
     this.observer?.disconnect();
     this.observer = null;
     this.visible = false;
