@@ -248,6 +248,15 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       if (line.nextSibling !== figure) figure.before(line);
       figure.hidden = true;
     },
+    setPrimary: (element, f = {}) => {
+      const place = f.before && f.before.parentElement === figures ? f.before : figures.firstChild;
+      for (const old of [...primarySlot.children]) if (!old.contains(element)) figures.insertBefore(old, place);
+      if (!primarySlot.contains(element)) primarySlot.append(element);
+      for (const m of root.querySelectorAll('[data-primary]')) m.removeAttribute('data-primary');
+      markPrimary(element);
+      relayout();
+      invalidate(['size']);
+    },
     readout: (name, label, format) => {
       const r = new Readout(name, label, format);
       readouts.push(r);
