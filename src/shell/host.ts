@@ -249,9 +249,12 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       figure.hidden = true;
     },
     setPrimary: (element, f = {}) => {
+      // the figure that holds `element` (itself, or a part of it) takes the primary place
+      let figure: HTMLElement = element;
+      while (figure.parentElement && figure.parentElement !== primarySlot && figure.parentElement !== figures) figure = figure.parentElement;
       const place = f.before && f.before.parentElement === figures ? f.before : figures.firstChild;
-      for (const old of [...primarySlot.children]) if (!old.contains(element)) figures.insertBefore(old, place);
-      if (!primarySlot.contains(element)) primarySlot.append(element);
+      for (const old of [...primarySlot.children]) if (old !== figure) figures.insertBefore(old, place);
+      if (figure.parentElement !== primarySlot) primarySlot.append(figure);
       for (const m of root.querySelectorAll('[data-primary]')) m.removeAttribute('data-primary');
       markPrimary(element);
       relayout();

@@ -45,10 +45,9 @@ export interface PanelHost {
   /**
    * Make another figure the primary one at run time, for a panel whose lesson changes with a
    * parameter (one view, or a row of views compared side by side; the mesh, or the stimulus).
-   * `element` (a figure, or a part of the primary figure such as one view of its row) becomes
-   * the one marked data-primary, as figure() marks it; what was in the primary place and does
-   * not contain it goes back among the other figures, before `o.before` (default: first).
-   * The layout follows.
+   * The figure that holds `element` (the element itself, or a figure it is part of) takes the
+   * primary place, and `element` is marked data-primary as figure() marks it; the figure that
+   * was there goes back among the others, before `o.before` (default: first). The layout follows.
    */
   setPrimary(element: HTMLElement, o?: { before?: Element | null }): void;
   readout(name: string, label: string, format?: (x: number) => string): Readout;

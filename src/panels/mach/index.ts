@@ -1,4 +1,5 @@
 import { provideChunks } from '../../gl/sources.ts';
+import type { GLView } from '../../gl/view.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { MACH_SHADERS } from './shaders.ts';
 import { triangleCount } from '../../mesh/mesh.ts';
@@ -10,15 +11,30 @@ import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import './mach.css';
 import { buildMesh, meshKey, stateOf, type MachState } from './model.ts';
+import type { ShadingFrequency } from './shaded.ts';
 import { analyseProfile, rowCrossings, rowPixel } from './profile.ts';
 import { meshCamera, MeshScene, meshTilt, PlaneScene, QuadScene, StimulusScene } from './scene.ts';
 import { schema } from './schema.ts';
 
-const MESH_DEPS = ['shading', 'model', 'mesh', 'slices', 'stacks', 'subdiv', 'normals', 'crease', 'n', 'turn', 'row', 'wire', 'shownormals', 'gamma', 'size'];
-const STIMULUS_DEPS = ['sigma_c', 'sigma_s', 'inhibit', 'size'];
+const MESH_DEPS = ['compare', 'focus', 'shading', 'model', 'mesh', 'slices', 'stacks', 'subdiv', 'normals', 'crease', 'n', 'turn', 'row', 'wire', 'shownormals', 'gamma', 'size'];
+const STIMULUS_DEPS = ['focus', 'sigma_c', 'sigma_s', 'inhibit', 'size'];
 const PLANE_DEPS = ['interp', 'pan', 'size'];
 /** Turning speed while playing, degrees per second; the address is rewritten once per degree. */
 const TURN_SPEED = 10;
+
+/** compare=shading: the row's views, left to right; the main view (the panel's own) draws Gouraud. */
+const COMPARED: ReadonlyArray<{ shading: ShadingFrequency; caption: string }> = [
+  { shading: 'flat', caption: 'Flat: lit once per polygon' },
+  { shading: 'gouraud', caption: 'Gouraud: lit at the vertices, colours interpolated' },
+  { shading: 'phong', caption: 'Phong: normals interpolated, lit at every pixel' },
+];
+const MAIN_COMPARED: ShadingFrequency = 'gouraud';
+
+/** Which figure carries the lesson: the mesh view, the row of three, or the Mach-band stimulus. */
+type Arrangement = 'mesh' | 'compare' | 'bands';
+function arrangementOf(s: MachState): Arrangement {
+  return s.focus === 'bands' ? 'bands' : s.compare === 'shading' ? 'compare' : 'mesh';
+}
 
 function group(title: string): HTMLElement {
   return h('div', { class: 'mach-group' }, h('h2', { text: title }));
@@ -28,8 +44,11 @@ function mount(host: PanelHost): PanelInstance {
   provideChunks(SURFACE_SHADERS);
   provideChunks(MACH_SHADERS);
 
-  // 1. the shaded mesh and its row profile
-  const meshView = host.view('mesh', 'Shaded mesh', { primary: true });
+  // 1. the shaded mesh and its row profile. The mesh view sits in a row that compare=shading
+  // fills with two more views (made the first time it is asked for, and kept)
+  const meshRow = h('div', { class: 'mach-mesh-row' });
+  const meshView = host.view('mesh', 'Shaded mesh', { parent: meshRow });
+  host.figure(meshRow, { primary: true }); // marks the mesh view's canvas
   meshView.element.classList.add('mach-view-mesh');
   const g1 = host.figure(group('The profile of one pixel row of the shaded mesh'));
   const meshScene = new MeshScene();
@@ -38,25 +57,45 @@ function mount(host: PanelHost): PanelInstance {
   const rowHandle = h('div', { class: 'mach-row-handle', tabindex: 0, role: 'slider', 'aria-label': 'Profile row (drag, or use the arrow keys)', 'aria-valuemin': 0, 'aria-valuemax': 1 });
   const playButton = h('button', { type: 'button', class: 'mach-play', text: '▶ Turn the mesh' });
   const meshCaption = h('figcaption');
-  meshView.element.append(rowLine, rowHandle, h('div', { class: 'mach-tools' }, playButton), meshCaption);
+  const mainLabel = h('figcaption', { class: 'mach-compare-label', text: COMPARED.find((c) => c.shading === MAIN_COMPARED)!.caption, hidden: true });
+  meshView.element.append(rowLine, rowHandle, mainLabel, h('div', { class: 'mach-tools' }, playButton), meshCaption);
+  /** the row's other views, by shading, once compare=shading has been on */
+  const compared = new Map<ShadingFrequency, { view: GLView; scene: MeshScene }>();
+  const comparedViews = (): Array<{ view: GLView; scene: MeshScene }> => {
+    if (!compared.size) {
+      for (const c of COMPARED) {
+        if (c.shading === MAIN_COMPARED) continue;
+        const view = host.view(`mesh-${c.shading}`, `Shaded mesh, ${c.shading} shading`, { parent: meshRow });
+        view.element.append(h('figcaption', { class: 'mach-compare-label', text: c.caption }));
+        const scene = new MeshScene();
+        view.setScene(scene);
+        compared.set(c.shading, { view, scene });
+      }
+      // left to right in COMPARED's order, the main view in its place
+      for (const c of COMPARED) meshRow.append(c.shading === MAIN_COMPARED ? meshView.element : compared.get(c.shading)!.view.element);
+    }
+    return [...compared.values()];
+  };
 
   const profilePlot = new Plot({ name: 'profile', title: 'Intensity along the row, read back from the framebuffer', width: 460, height: 220, x: { domain: [0, 360], label: 'x (pixels)' }, y: { domain: [0, 255], label: 'level (0–255)', ticks: [0, 64, 128, 192, 255] } });
   const slopePlot = new Plot({ name: 'slope', title: 'First difference of the row: the slope, levels per pixel', width: 460, height: 200, x: { domain: [0, 360], label: 'x (pixels)' }, y: { domain: [-4, 4], label: 'levels / pixel' } });
   slopePlot.hline('zero', 0);
   g1.append(h('figure', { class: 'plot-figure' }, profilePlot.element, slopePlot.element, h('figcaption', { text: 'Dashed: where the row crosses a polygon edge. Gouraud: straight pieces whose slope jumps at the edges — where the eye sees Mach bands. Flat: steps. Phong: no jumps.' })));
 
-  // 2. the Mach-band stimulus
+  // 2. the Mach-band stimulus and its plots: with focus=bands, the primary figure (one row of
+  // two squares, the stimulus and the plots)
   const g2 = host.figure(group('Mach bands: what is drawn, and what the eye reports'));
-  const stimView = host.view('stimulus', 'Mach-band stimulus: a staircase of greys above, a ramp below');
+  const bands = h('div', { class: 'mach-bands' });
+  g2.append(bands);
+  const stimView = host.view('stimulus', 'Mach-band stimulus: a staircase of greys above, a ramp below', { parent: bands });
   stimView.element.classList.add('mach-stimulus');
-  g2.append(stimView.element);
   const stimScene = new StimulusScene();
   stimView.setScene(stimScene);
   stimView.element.append(h('figcaption', { text: 'Each band is one uniform grey and the ramp is exactly linear (the plots below are read back from these pixels). The light and dark lines at the steps and the ramp’s knees are made by your eye.' }));
   const perceivedPlot = new Plot({ name: 'perceived', title: 'What the eye reports: difference-of-Gaussians lateral inhibition of the drawn rows', width: 480, height: 200, x: { domain: [0, 480], label: 'x (pixels)' }, y: { domain: [0, 255], label: 'reported level', ticks: [0, 64, 128, 192, 255] } });
   const drawnPlot = new Plot({ name: 'drawn', title: 'What is drawn: the rows read back from the framebuffer', width: 480, height: 200, x: { domain: [0, 480], label: 'x (pixels)' }, y: { domain: [0, 255], label: 'level (0–255)', ticks: [0, 64, 128, 192, 255] } });
   const dogCaption = h('figcaption');
-  g2.append(h('figure', { class: 'plot-figure' }, perceivedPlot.element, drawnPlot.element, dogCaption));
+  bands.append(h('figure', { class: 'plot-figure' }, perceivedPlot.element, drawnPlot.element, dogCaption));
 
   // 3. perspective and interpolation; orientation
   const g3 = host.figure(group('Interpolation in screen space: perspective, and the orientation of the triangles'));
@@ -151,7 +190,29 @@ function mount(host: PanelHost): PanelInstance {
   let built: ReturnType<typeof buildMesh> | null = null;
   let first = true;
 
+  // which figure is primary: moved only when the arrangement changes
+  let arranged: Arrangement = 'mesh';
+  const arrange = (a: Arrangement): void => {
+    if (a === arranged) return;
+    arranged = a;
+    const row = a === 'compare';
+    if (row) comparedViews();
+    for (const { view } of compared.values()) view.element.hidden = !row;
+    mainLabel.hidden = !row;
+    meshRow.classList.toggle('view-row', row);
+    if (row) meshRow.dataset.views = String(COMPARED.length);
+    else delete meshRow.dataset.views;
+    bands.classList.toggle('view-row', a === 'bands');
+    if (a === 'bands') bands.dataset.views = '2';
+    else delete bands.dataset.views;
+    // the stimulus group leaves the figures for the primary place, and comes back before group 3
+    host.setPrimary(a === 'bands' ? g2 : row ? meshRow : meshView.canvas, { before: a === 'bands' ? g1 : g3 });
+  };
+
   const drawMesh = (s: MachState): void => {
+    arrange(arrangementOf(s));
+    // in the compared row the main view draws Gouraud (the shading control is hidden)
+    if (arranged === 'compare') s = { ...s, shading: MAIN_COMPARED };
     const key = meshKey(s);
     if (!built || key !== builtKey) {
       built = buildMesh(s);
@@ -178,6 +239,13 @@ function mount(host: PanelHost): PanelInstance {
     if (meshScene.state.rowY !== y) {
       meshScene.state.rowY = y;
       meshView.draw();
+    }
+    // the compared row: the same mesh, model, light, turn and overlays; only the shading differs
+    if (arranged === 'compare') {
+      for (const [shading, c] of compared) {
+        c.scene.state = { ...meshScene.state, look: { ...meshScene.state.look, shading } };
+        c.view.draw();
+      }
     }
     rowLine.style.top = rowHandle.style.top = `${meshView.canvas.offsetTop + ((y + 0.5) / H) * meshView.canvas.clientHeight}px`;
     rowHandle.setAttribute('aria-valuenow', String(s.row));
@@ -212,9 +280,12 @@ function mount(host: PanelHost): PanelInstance {
       : 'The profile is read back from the 8-bit pixels on screen: rounding to whole levels adds up to ±1 to every slope.';
     const freq = { flat: 'once per polygon (flat)', gouraud: 'at the vertices, colours interpolated (Gouraud)', phong: 'at every pixel from interpolated, renormalised normals (Phong shading)' }[s.shading];
     const model = { lambert: 'Lambert diffuse only', phong: `Phong lighting, (r·v)^${formatNumber(s.n)}`, blinn: `Blinn-Phong lighting, (n·h)^${formatNumber(s.n)}` }[s.model];
-    meshCaption.textContent = `Lighting computed ${freq}; model: ${model}. Drag in the view to move the profile row.`;
-    explain.textContent =
-      s.shading === 'gouraud'
+    meshCaption.textContent = arranged === 'compare'
+      ? `Model: ${model}, the same in all three views. The profile row is read from this (Gouraud) view: drag in it to move the row.`
+      : `Lighting computed ${freq}; model: ${model}. Drag in the view to move the profile row.`;
+    explain.textContent = arranged === 'compare'
+      ? 'The same mesh, light and turn, shaded three ways. Flat: one colour per facet. Gouraud: colours interpolated from the vertices, their slope jumping at the edges (the profile below). Phong shading: lighting at every pixel. Turn the mesh by 15°: the Gouraud highlight fades, the Phong highlight stays.'
+      : s.shading === 'gouraud'
         ? 'Gouraud: the colour is linear inside each triangle, so the slope is constant there and jumps at every edge. Turn the mesh: a highlight that falls between vertices fades or vanishes.'
         : s.shading === 'flat'
           ? 'Flat: one colour per polygon, lit with the facet normal, so the row is a staircase and the vertex normals are not used at all. A highlight shows only on a facet that happens to face the halfway direction: on a coarse mesh it can vanish altogether.'

@@ -10,6 +10,10 @@ export type MeshKind = 'uvsphere' | 'icosphere' | 'cube' | 'cylinder';
 export type NormalSource = 'analytic' | 'average' | 'area' | 'angle';
 
 export interface MachState {
+  /** shading: flat | Gouraud | Phong in one row (the main view draws Gouraud) */
+  compare: 'none' | 'shading';
+  /** the primary figure: the mesh (or its compared row), or the Mach-band stimulus */
+  focus: 'mesh' | 'bands';
   shading: ShadingFrequency;
   model: LightingModel;
   mesh: MeshKind;
@@ -31,6 +35,8 @@ export interface MachState {
 
 export function stateOf(v: ParamValues): MachState {
   return {
+    compare: v.compare === 'shading' ? 'shading' : 'none',
+    focus: v.focus === 'bands' ? 'bands' : 'mesh',
     shading: v.shading as ShadingFrequency,
     model: v.model as LightingModel,
     mesh: v.mesh as MeshKind,

@@ -4,9 +4,13 @@ import type { ParamValues, Schema } from '../../params/schema.ts';
 const tessellated = (v: ParamValues): boolean => v.mesh === 'uvsphere' || v.mesh === 'cylinder';
 const averaged = (v: ParamValues): boolean => v.normals !== 'analytic';
 const specular = (v: ParamValues): boolean => v.model !== 'lambert';
+// the compared row draws every shading frequency: the shading control has no effect there
+const comparing = (v: ParamValues): boolean => v.compare === 'shading' && v.focus !== 'bands';
 
 export const schema: Schema = [
-  { name: 'shading', label: 'Shading frequency', type: 'enum', options: ['flat', 'gouraud', 'phong'], default: 'gouraud', help: 'where lighting is computed: once per polygon, at the vertices (colours interpolated), or per pixel (normals interpolated)' },
+  { name: 'shading', label: 'Shading frequency', type: 'enum', options: ['flat', 'gouraud', 'phong'], default: 'gouraud', help: 'where lighting is computed: once per polygon, at the vertices (colours interpolated), or per pixel (normals interpolated)', when: (v) => !comparing(v) },
+  { name: 'compare', label: 'Compare side by side', type: 'enum', options: ['none', 'shading'], default: 'none', help: 'shading: flat | Gouraud | Phong of the same mesh, light and turn in one row', when: (v) => v.focus !== 'bands' },
+  { name: 'focus', label: 'Main figure', type: 'enum', options: ['mesh', 'bands'], default: 'mesh', help: 'mesh: the shaded mesh first; bands: the Mach-band stimulus and what the eye reports of it' },
   { name: 'model', label: 'Lighting model', type: 'enum', options: ['lambert', 'phong', 'blinn'], default: 'phong', help: 'what is computed there: diffuse only, or diffuse plus a Phong or Blinn-Phong highlight' },
   { name: 'mesh', label: 'Mesh', type: 'enum', options: ['uvsphere', 'icosphere', 'cube', 'cylinder'], default: 'uvsphere' },
   { name: 'slices', label: 'Slices (around)', type: 'integer', min: 3, max: 256, default: 12, help: 'UV sphere and cylinder: segments around the axis', when: tessellated },
