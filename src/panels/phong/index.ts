@@ -1,6 +1,7 @@
 import { honestyNotes } from '../../model/honesty.ts';
 import { showHonestyNotes } from '../../ui/honesty.ts';
 import { provideChunks } from '../../gl/sources.ts';
+import type { GLView } from '../../gl/view.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { halfLobeFirstStep } from '../../model/phong.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
@@ -12,7 +13,8 @@ import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
 import { readouts, ROBUST_FROM, stateOf, useRobust } from './model.ts';
 import { PhongScene, SPHERE_FILL } from './scene.ts';
-import { schema } from './schema.ts';
+import './phong.css';
+import { COMPARED_N, MAIN_COMPARED_N, schema } from './schema.ts';
 
 /** Three significant digits: an exponent people can read and type back. */
 const sig3 = (x: number): number => Number(x.toPrecision(3));
@@ -23,13 +25,41 @@ function mount(host: PanelHost): PanelInstance {
   const falloff = new FalloffPlot();
   const falloffCaption = h('figcaption');
   const intensity = new IntensityPlots();
-  const view = host.view('sphere', 'Shiny sphere', { primary: true });
+  // the sphere view sits in a row that compare=n fills with four more (made the first time, and kept)
+  const row = h('div', { class: 'phong-row' });
+  const view = host.view('sphere', 'Shiny sphere', { parent: row });
+  host.figure(row, { primary: true }); // marks the sphere view's canvas
   host.figure(diagram.element);
   host.figure(h('figure', { class: 'plot-figure' }, falloff.plot.element, falloffCaption));
+  const mainLabel = h('figcaption', { class: 'phong-compare-label', text: `n = ${MAIN_COMPARED_N}`, hidden: true });
   const viewCaption = h('figcaption');
-  view.element.append(viewCaption);
+  view.element.append(mainLabel, viewCaption);
   const scene = new PhongScene();
   view.setScene(scene);
+  /** compare=n: the row's other spheres, by n */
+  const compared = new Map<number, { view: GLView; scene: PhongScene }>();
+  let comparing = false;
+  const setComparing = (on: boolean): void => {
+    if (on === comparing) return;
+    comparing = on;
+    if (on && !compared.size) {
+      for (const n of COMPARED_N) {
+        if (n === MAIN_COMPARED_N) continue;
+        const v = host.view(`sphere-n${n}`, `Shiny sphere, n = ${n}`, { parent: row });
+        v.element.append(h('figcaption', { class: 'phong-compare-label', text: `n = ${n}` }));
+        const sc = new PhongScene();
+        v.setScene(sc);
+        compared.set(n, { view: v, scene: sc });
+      }
+      for (const n of COMPARED_N) row.append(n === MAIN_COMPARED_N ? view.element : compared.get(n)!.view.element);
+    }
+    for (const c of compared.values()) c.view.element.hidden = !on;
+    mainLabel.hidden = !on;
+    row.classList.toggle('view-row', on);
+    if (on) row.dataset.views = String(COMPARED_N.length);
+    else delete row.dataset.views;
+    host.setPrimary(on ? row : view.canvas);
+  };
   host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
 
   const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));
@@ -57,7 +87,9 @@ function mount(host: PanelHost): PanelInstance {
 
   return {
     async update(values) {
-      const s = stateOf(values);
+      setComparing(values.compare === 'n');
+      // in the compared row the n control has no effect: the panel shows its middle sphere
+      const s = comparing ? { ...stateOf(values), n: MAIN_COMPARED_N } : stateOf(values);
       const r = readouts(s);
       rPhong.set(r.phong);
       rBlinn.set(r.blinn);
@@ -86,6 +118,13 @@ function mount(host: PanelHost): PanelInstance {
       scene.state = s;
       scene.gamma = values.gamma === true;
       view.draw();
+      if (comparing) {
+        for (const [n, c] of compared) {
+          c.scene.state = { ...s, n };
+          c.scene.gamma = scene.gamma;
+          c.view.draw();
+        }
+      }
     },
     dispose() {
       // the view (and its scene) is disposed by the host

@@ -1,7 +1,13 @@
 import type { Schema } from '../../params/schema.ts';
 
+/** compare=n: the exponents of slide 67's "Phong examples", left to right. */
+export const COMPARED_N = [1, 5, 10, 30, 100] as const;
+/** the panel's own sphere view (and its readouts, diagram and plots) shows this one */
+export const MAIN_COMPARED_N = 10;
+
 export const schema: Schema = [
-  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1e6, default: 10, scale: 'log', logMin: 0.1, help: 'exponent of the lobe (cos φ)^n: larger is a tighter, shinier highlight' },
+  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1e6, default: 10, scale: 'log', logMin: 0.1, help: 'exponent of the lobe (cos φ)^n: larger is a tighter, shinier highlight', when: (v) => v.compare !== 'n' },
+  { name: 'compare', label: 'Compare side by side', type: 'enum', options: ['none', 'n'], default: 'none', help: `n: spheres for n = ${COMPARED_N.join(', ')} in one row (slide 67), the same light, viewer and coefficients` },
   { name: 'phi', label: 'Viewer angle φ from r', type: 'number', unit: '°', min: -90, max: 90, default: 10, step: 0.1, help: 'angle between v and the mirror direction r, in the plane of incidence' },
   { name: 'theta', label: 'Light angle θ from the normal', type: 'number', unit: '°', min: 0, max: 90, default: 45, step: 0.5, help: 'angle of incidence of l' },
   { name: 'model', label: 'Specular model', type: 'enum', options: ['phong', 'blinn'], default: 'phong', help: 'phong: (r·v)^n; blinn: (n·h)^n with the halfway vector h' },
