@@ -31,6 +31,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 66, name: 'n_shiny = 1: a broad, dull lobe', panel: 'phong', query: 'n=1' },
   { slide: 66, name: 'n_shiny = 10', panel: 'phong', query: 'n=10' },
   { slide: 66, name: 'n_shiny = 100: a small, sharp highlight', panel: 'phong', query: 'n=100' },
+  { slide: 67, name: 'Phong examples: n = 1, 5, 10, 30, 100 side by side', panel: 'phong', query: 'compare=n' },
   { slide: 69, name: 'R, step 1: P = N cos θ, the projection of L onto N', panel: 'reflect', query: 'theta=40&step=1' },
   { slide: 71, name: 'R, step 2: P = N(N·L), since |N| = |L| = 1', panel: 'reflect', query: 'theta=40&step=2' },
   { slide: 72, name: 'R, step 3: 2P = R + L', panel: 'reflect', query: 'theta=40&step=3' },
@@ -42,7 +43,9 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 85, name: 'Flat shading: one colour per polygon', panel: 'mach', query: 'shading=flat' },
   { slide: 89, name: 'Gouraud shading: lighting at the vertices', panel: 'mach', query: 'shading=gouraud' },
   { slide: 90, name: 'Gouraud loses the highlight between vertices', panel: 'mach', query: 'shading=gouraud&turn=15' },
-  { slide: 91, name: 'Mach bands: the eye sees the slope change', panel: 'mach', query: 'shading=gouraud&wire=1' },
+  { slide: 91, name: 'Mach bands: the eye sees the slope change', panel: 'mach', query: 'shading=gouraud&wire=1&focus=bands' },
   { slide: 95, name: 'Phong shading keeps the highlight', panel: 'mach', query: 'shading=phong&turn=15' },
+  { slide: 95, name: 'Turned 15°: flat | Gouraud | Phong, only Phong keeps the highlight', panel: 'mach', query: 'compare=shading&turn=15' },
+  { slide: 101, name: 'Shading models summary: flat | Gouraud | Phong side by side', panel: 'mach', query: 'compare=shading' },
   { slide: 101, name: 'Error against run time: which shading wins where', panel: 'accuracy', query: '' },
 ];
