@@ -248,6 +248,18 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       if (line.nextSibling !== figure) figure.before(line);
       figure.hidden = true;
     },
+    setPrimary: (element, f = {}) => {
+      // the figure that holds `element` (itself, or a part of it) takes the primary place
+      let figure: HTMLElement = element;
+      while (figure.parentElement && figure.parentElement !== primarySlot && figure.parentElement !== figures) figure = figure.parentElement;
+      const place = f.before && f.before.parentElement === figures ? f.before : figures.firstChild;
+      for (const old of [...primarySlot.children]) if (old !== figure) figures.insertBefore(old, place);
+      if (figure.parentElement !== primarySlot) primarySlot.append(figure);
+      for (const m of root.querySelectorAll('[data-primary]')) m.removeAttribute('data-primary');
+      markPrimary(element);
+      relayout();
+      invalidate(['size']);
+    },
     readout: (name, label, format) => {
       const r = new Readout(name, label, format);
       readouts.push(r);

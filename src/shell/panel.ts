@@ -42,6 +42,14 @@ export interface PanelHost {
    * this one-line summary until it does; null shows the figure again.
    */
   collapse(figure: HTMLElement, summary: string | null): void;
+  /**
+   * Make another figure the primary one at run time, for a panel whose lesson changes with a
+   * parameter (one view, or a row of views compared side by side; the mesh, or the stimulus).
+   * The figure that holds `element` (the element itself, or a figure it is part of) takes the
+   * primary place, and `element` is marked data-primary as figure() marks it; the figure that
+   * was there goes back among the others, before `o.before` (default: first). The layout follows.
+   */
+  setPrimary(element: HTMLElement, o?: { before?: Element | null }): void;
   readout(name: string, label: string, format?: (x: number) => string): Readout;
   /** redraw with the current values (a size change, a restored context) */
   invalidate(): void;
