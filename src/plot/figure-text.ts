@@ -8,6 +8,9 @@ export interface TextSizes {
 
 export const DEFAULT_SIZES: TextSizes = { tick: 12, label: 14 };
 
+/** Sent to each SVG figure when the shell changes --tick-text / --label-text. */
+export const TEXT_SCALE_EVENT = 'shading-lab:text-scale';
+
 /** A number per element: a text rebuilt identically is still new (it lost the declutter's work). */
 const ids = new WeakMap<Element, number>();
 let nextId = 0;
@@ -70,6 +73,11 @@ export class FigureText {
       this.run(true);
     });
     this.observer.observe(root);
+    // the shell changed the text scale (a new layout) without resizing this figure
+    root.addEventListener(TEXT_SCALE_EVENT, () => {
+      if (this.size) this.onResize?.(this.size.width, this.size.height);
+      this.run(true);
+    });
   }
 
   /** After an update: fit and declutter once the caller's synchronous drawing is done. */

@@ -66,6 +66,7 @@ export class Plot {
     this.height = positive(o.height, 280);
     this.element = svg('svg', { 'data-plot': o.name, 'data-fluid': '', class: 'plot', viewBox: `0 0 ${this.width} ${this.height}`, width: this.width, height: this.height, role: 'img', 'aria-label': o.title });
     this.element.style.aspectRatio = `${this.width} / ${this.height}`; // CSSOM: allowed under a strict CSP
+    this.element.style.setProperty('--plot-natural', `${this.width}px`); // the document layout keeps this width
     this.element.append(svg('title', {}, o.title));
     this.axes = svg('g', { class: 'axis' });
     const clipId = `clip-${o.name}-${Math.random().toString(36).slice(2, 8)}`;

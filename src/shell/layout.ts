@@ -12,7 +12,31 @@
  * The sizes are set as CSS custom properties and inline sizes on the figures; views follow
  * their box (GLView's ResizeObserver), plots re-lay out to theirs.
  */
+import { TEXT_SCALE_EVENT } from '../plot/figure-text.ts';
+
 export type Layout = 'document' | 'stage' | 'compact';
+
+/**
+ * Figure text for a hall: on a stage, tick labels of 0.86 % and labels of 1.08 % of the
+ * screen's width (16.5 and 20.7 px at 1920), never under 14 and 16 px; elsewhere the plots'
+ * own 12 / 14 px. Plain px, so that a figure can read them (a custom property is not computed).
+ */
+export function textScale(layout: Layout, viewportWidth: number): { tick: number; label: number } | null {
+  if (layout !== 'stage') return null;
+  const r = (x: number): number => Math.round(x * 10) / 10;
+  return { tick: r(Math.max(14, 0.0086 * viewportWidth)), label: r(Math.max(16, 0.0108 * viewportWidth)) };
+}
+
+function applyTextScale(root: HTMLElement, layout: Layout): void {
+  const t = textScale(layout, window.innerWidth);
+  const tick = t ? `${t.tick}px` : '', label = t ? `${t.label}px` : '';
+  if (root.style.getPropertyValue('--tick-text') === tick && root.style.getPropertyValue('--label-text') === label) return;
+  for (const [k, v] of [['--tick-text', tick], ['--label-text', label]] as const) {
+    if (v) root.style.setProperty(k, v);
+    else root.style.removeProperty(k);
+  }
+  for (const svg of root.querySelectorAll('svg')) svg.dispatchEvent(new Event(TEXT_SCALE_EVENT));
+}
 
 /** Gaps and the least width of the controls' column, in CSS px. */
 const GAP = 12;
@@ -72,10 +96,10 @@ export interface StageSizes {
  * `aspect` in a body of `body` (caption `caption` px tall below it) that leaves the controls
  * their column (landscape) or their rows (portrait).
  */
-export function stageSizes(body: Box, aspect: number, caption: number): StageSizes {
+export function stageSizes(body: Box, aspect: number, caption: number, maxShare = 0.72): StageSizes {
   const W = Math.max(1, body.width), H = Math.max(1, body.height);
   if (W >= H * 1.05) {
-    const maxW = Math.max(120, Math.min(W * 0.72, W - SIDE_MIN - 2 * GAP));
+    const maxW = Math.max(120, Math.min(W * maxShare, W - SIDE_MIN - 2 * GAP));
     let h = Math.max(60, H - caption);
     let w = h * aspect;
     if (w > maxW) {
@@ -162,11 +186,16 @@ function extraHeight(slot: HTMLElement, mark: Element | null): number {
  */
 export function applyLayout(root: HTMLElement, layout: Layout): void {
   root.dataset.layout = layout;
+  applyTextScale(root, layout);
   const body = root.querySelector<HTMLElement>(':scope > .panel-body');
   const slot = body?.querySelector<HTMLElement>(':scope > .primary-slot');
   const figures = body?.querySelector<HTMLElement>(':scope > .figures');
   if (!body || !slot || !figures) return;
   const mark = slot.querySelector('[data-primary]');
+  if (mark instanceof HTMLElement && rowCount(mark)) {
+    mark.style.width = '';
+    mark.classList.remove('wrapped');
+  }
   if (layout === 'document') {
     for (const p of ['grid-template-columns', 'grid-template-rows', 'grid-template-areas']) body.style.removeProperty(p);
     sizeFigure(slot, mark, null);
@@ -185,16 +214,56 @@ export function applyLayout(root: HTMLElement, layout: Layout): void {
   // stage: measure what the caption takes at the current width, size, and measure once more
   // (a wider figure wraps its caption onto fewer lines)
   const box = { width: body.clientWidth, height: body.clientHeight };
+  const n = rowCount(mark!);
+  if (n && mark instanceof HTMLElement) {
+    stageRow(body, slot, figures, mark, n, box);
+    return;
+  }
   let extra = extraHeight(slot, mark);
   for (let pass = 0; pass < 2; pass++) {
     const s = stageSizes(box, aspect, extra);
-    body.style.gridTemplateColumns = s.columns;
-    body.style.gridTemplateRows = s.rows;
-    body.style.gridTemplateAreas = s.areas;
+    setGrid(body, s);
     sizeFigure(slot, mark, s.primary);
     figures.style.setProperty('--view-size', `${s.secondaryView}px`);
     const next = extraHeight(slot, mark);
     if (Math.abs(next - extra) <= 2) break;
     extra = next;
   }
+}
+
+function setGrid(body: HTMLElement, s: StageSizes): void {
+  body.style.gridTemplateColumns = s.columns;
+  body.style.gridTemplateRows = s.rows;
+  body.style.gridTemplateAreas = s.areas;
+}
+
+/**
+ * The best grid for a row of n compared views: c columns and ceil(n / c) rows, the one whose
+ * squares are largest (five spheres in one row are small; three over two fill a 16:9 screen).
+ */
+export function bestRowGrid(n: number, fit: (aspect: number, rows: number) => Box): { columns: number; rows: number; side: number } {
+  let best = { columns: n, rows: 1, side: 0 };
+  for (let c = n; c >= 1; c--) {
+    const r = Math.ceil(n / c);
+    if (c < n && Math.ceil(n / (c + 1)) === r) continue; // the same rows with fewer columns: no gain
+    const b = fit((c + (c - 1) * (ROW_GAP / 400)) / r, r);
+    const side = Math.floor(Math.min((b.width - ROW_GAP * (c - 1)) / c, (b.height - ROW_GAP * (r - 1)) / r));
+    if (side > best.side) best = { columns: c, rows: r, side };
+  }
+  return best;
+}
+
+function stageRow(body: HTMLElement, slot: HTMLElement, figures: HTMLElement, row: HTMLElement, n: number, box: Box): void {
+  // what each view adds below its square (its caption, a button), and what the slot adds around the row
+  const views = [...row.querySelectorAll<HTMLElement>(':scope > .view')];
+  const below = Math.max(0, ...views.map((v) => v.getBoundingClientRect().height - (v.querySelector('canvas')?.getBoundingClientRect().height ?? 0)));
+  const around = Math.max(0, slot.getBoundingClientRect().height - row.getBoundingClientRect().height);
+  // 0.8: a compared row may take more of the width than one figure (the controls need ~300 px)
+  const grid = bestRowGrid(n, (aspect, rows) => stageSizes(box, aspect, around + rows * below, 0.8).primary);
+  const s = stageSizes(box, (grid.columns + (grid.columns - 1) * (ROW_GAP / 400)) / grid.rows, around + grid.rows * below, 0.8);
+  setGrid(body, s);
+  slot.style.setProperty('--view-size', `${grid.side}px`);
+  row.style.width = `${grid.columns * grid.side + (grid.columns - 1) * ROW_GAP}px`;
+  row.classList.toggle('wrapped', grid.rows > 1);
+  figures.style.setProperty('--view-size', `${s.secondaryView}px`);
 }
