@@ -1,6 +1,7 @@
 import { splitQuery } from '../params/url.ts';
 import type { Step } from './lecture.ts';
 import type { LectureState } from './lecture-states.ts';
+import { storage } from './storage.ts';
 
 /** The address of lecture mode (`#/lecture?s=…&step=…&theme=…`), the built-in sequence and the lecturer's own. */
 
@@ -71,11 +72,11 @@ export function formatLectureQuery(r: { steps: readonly Step[]; step: number; th
 
 const STORE = 'shading-lab:my-lecture';
 
-/** The lecturer's own sequence, kept in this browser (localStorage); never throws. */
+/** The lecturer's own sequence, kept in this browser (localStorage, or memory where refused); never throws. */
 export const myLecture = {
   load(): Step[] {
     try {
-      const raw = localStorage.getItem(STORE);
+      const raw = storage.get(STORE);
       const v: unknown = raw ? JSON.parse(raw) : [];
       if (!Array.isArray(v)) return [];
       return v.filter((s): s is Step => !!s && typeof s.name === 'string' && typeof s.panel === 'string' && typeof s.query === 'string');
@@ -84,12 +85,7 @@ export const myLecture = {
     }
   },
   save(steps: readonly Step[]): boolean {
-    try {
-      localStorage.setItem(STORE, JSON.stringify(steps));
-      return true;
-    } catch {
-      return false;
-    }
+    return storage.set(STORE, JSON.stringify(steps));
   },
   add(step: Step): Step[] {
     const steps = [...myLecture.load(), step];
