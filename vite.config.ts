@@ -12,10 +12,14 @@ const root = import.meta.dirname;
  * so that every lazy import() — panels, GLSL chunks — is inside that one script.
  */
 function inlineIntoHtml(fileName: string): Plugin {
+  let bootScript = '';
   return {
     name: 'shading-lab:inline-into-html',
     apply: 'build',
     enforce: 'post',
+    async buildStart() {
+      bootScript = await readFile(resolve(root, 'public/boot.js'), 'utf8');
+    },
     generateBundle: {
       order: 'post',
       handler(_options, bundle) {
@@ -36,6 +40,8 @@ function inlineIntoHtml(fileName: string): Plugin {
         });
         text = text.replace(/<link rel="stylesheet"[^>]*\shref="([^"]+)"[^>]*>/g, (_m, href: string) => `<style>${take(href).replace(/<\/(style)/gi, '<\\/$1')}</style>`);
         text = text.replace(/<link rel="modulepreload"[^>]*>/g, '');
+        // the classic boot check (public/boot.js) goes in as well: the one file needs no other
+        text = text.replace(/<script\s+src="\.\/boot\.js"\s*><\/script>/, () => `<script>${bootScript.replace(/<\/(script)/gi, '<\\/$1')}</script>`);
         const left = Object.keys(bundle).filter((k) => k !== html.fileName);
         if (left.length) throw new Error(`inline-into-html: files left outside the HTML: ${left.join(', ')}`);
         html.source = text;
@@ -68,6 +74,7 @@ export default defineConfig(({ mode }) => {
   if (mode === 'single') {
     return {
       base: './',
+      publicDir: false, // public/boot.js is inlined: dist-single holds the one file only
       plugins: [stripShaderComments(), inlineIntoHtml('shading-lab.html')],
       build: {
         outDir: 'dist-single',

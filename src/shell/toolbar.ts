@@ -29,12 +29,15 @@ export interface Toolbar {
 
 /** Toggle full screen of an element; a refusal (an iframe without allowfullscreen) is reported. */
 export async function toggleFullscreen(target: Element, report: (m: string) => void): Promise<void> {
+  const refused = 'Full screen is not allowed here (an iframe needs allowfullscreen).';
   try {
     const doc = target.ownerDocument;
     if (doc.fullscreenElement) await doc.exitFullscreen();
+    // asking anyway would log a permissions-policy error in the console of a sandboxed frame
+    else if (doc.fullscreenEnabled === false) report(refused);
     else await target.requestFullscreen();
   } catch {
-    report('Full screen is not allowed here (an iframe needs allowfullscreen).');
+    report(refused);
   }
 }
 
@@ -131,7 +134,9 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
         nameBox.select();
       }
     });
-    form.addEventListener('submit', async (e) => {
+    // the button's click, not the form's submit: a sandboxed frame without allow-forms blocks
+    // submission before any submit event (Enter in the box still clicks the submit button)
+    confirm.addEventListener('click', async (e) => {
       e.preventDefault();
       const m = o.mounted();
       if (!m) return;
