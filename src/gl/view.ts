@@ -51,6 +51,8 @@ export class GLView {
   private drawn = false;
   /** suspend() before the first frame: suspend right after it, so the picture shows something */
   private suspendAfterDraw = false;
+  /** renderAt(): the drawing-buffer size to draw at instead of the on-screen one */
+  private exportSize: [number, number] | null = null;
 
   constructor(
     parent: HTMLElement,
@@ -138,20 +140,22 @@ export class GLView {
     if (!gl || this.lost || this.disposed || !this.scene || this.failed) return false;
     if (gl.isContextLost()) return false;
     const key = this.sizeKey();
-    const [w, h] = key.split('x').map(Number) as [number, number];
+    const [w, h] = this.exportSize ?? (key.split('x').map(Number) as [number, number]);
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.canvas.width = w;
       this.canvas.height = h;
     }
-    this.lastSize = key;
+    if (!this.exportSize) this.lastSize = key;
     try {
       if (!this.created) {
         this.scene.dispose();
         this.scene.create(gl, this.programs!);
         this.created = true;
       }
-      gl.viewport(0, 0, w, h);
-      this.scene.render(gl, w, h);
+      // the browser may grant a smaller buffer than asked (memory): draw what it granted
+      const bw = gl.drawingBufferWidth, bh = gl.drawingBufferHeight;
+      gl.viewport(0, 0, bw, bh);
+      this.scene.render(gl, bw, bh);
       this.drawn = true;
       if (this.snapshot) {
         this.snapshot.remove();
@@ -178,6 +182,50 @@ export class GLView {
   readPixels(): Pixels | null {
     const gl = this.gl;
     if (!gl || !this.draw()) return null;
+    return this.readBack(gl);
+  }
+
+  /**
+   * The largest drawing buffer side this GPU can render (the smaller of the renderbuffer and
+   * viewport limits); 0 without a context.
+   */
+  maxRenderSize(): number {
+    const gl = this.gl;
+    if (!gl || gl.isContextLost()) return 0;
+    const dims = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array | null;
+    const rb = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number | null;
+    return Math.min(rb ?? 0, dims?.[0] ?? 0, dims?.[1] ?? 0);
+  }
+
+  /**
+   * Render the scene at another drawing-buffer size (a slide: 1920×1080), read it back, then
+   * restore the on-screen size and redraw. Really rendered at that size, not scaled. A size
+   * beyond maxRenderSize() is scaled down, keeping the aspect; the browser may still grant less
+   * (drawingBufferWidth), so callers compare the returned size with what they asked for.
+   * Null when the view cannot draw (no WebGL2, context lost or suspended, shader error).
+   */
+  renderAt(width: number, height: number): Pixels | null {
+    const gl = this.gl;
+    if (!gl || this.hold !== 'live' || !Number.isFinite(width) || !Number.isFinite(height)) return null;
+    const max = this.maxRenderSize();
+    let w = Math.max(1, Math.round(width)), h = Math.max(1, Math.round(height));
+    if (max > 0 && (w > max || h > max)) {
+      const k = max / Math.max(w, h);
+      w = Math.max(1, Math.floor(w * k));
+      h = Math.max(1, Math.floor(h * k));
+    }
+    this.exportSize = [w, h];
+    let px: Pixels | null = null;
+    try {
+      if (this.draw()) px = this.readBack(gl);
+    } finally {
+      this.exportSize = null;
+      this.draw(); // back to the on-screen size, showing the same frame
+    }
+    return px;
+  }
+
+  private readBack(gl: WebGL2RenderingContext): Pixels {
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     const raw = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
