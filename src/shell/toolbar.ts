@@ -3,6 +3,7 @@ import { h, uid } from '../ui/dom.ts';
 import type { MountedPanel } from './host.ts';
 import type { Step } from './lecture.ts';
 import type { PanelMeta } from './panel.ts';
+import exportCss from './export.css?inline';
 
 export interface ToolbarOptions {
   meta: PanelMeta;
@@ -62,21 +63,7 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
     else o.mounted()?.set({ theme: next });
   });
 
-  const png = h('button', { type: 'button', 'data-action': 'png', text: 'Save view as PNG' });
-  png.addEventListener('click', async () => {
-    const m = o.mounted();
-    if (!m) return;
-    const { download, exportName, viewsToPng } = await import('./export.ts'); // loaded when first used
-    const blob = await viewsToPng(m.views.values());
-    if (!blob) {
-      status('There is no drawn view to save.');
-      return;
-    }
-    const name = exportName(o.meta.id, m.query());
-    download(blob, name);
-    status(`Saved ${name}.`);
-  });
-
+  const png = buildPngMenu(o, status);
   const snippetId = uid('snippet');
   const embed = h('button', { type: 'button', 'data-action': 'embed', 'aria-expanded': 'false', 'aria-controls': snippetId, text: 'Embed this…' });
   const snippetBox = h('div', { class: 'snippet', id: snippetId, hidden: true });
@@ -113,8 +100,8 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
     embed.setAttribute('aria-expanded', String(open));
   });
 
-  element.append(full, theme, png, embed);
-  const after: HTMLElement[] = [snippetBox];
+  element.append(full, theme, png.opener, embed);
+  const after: HTMLElement[] = [png.menu, snippetBox];
 
   if (o.lecture) {
     const formId = uid('add-lecture');
@@ -152,6 +139,7 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
   }
 
   const wrap = h('div', { class: 'toolbar-wrap' }, element, ...after, statusEl);
+  adoptStyles(wrap);
   return {
     element: wrap,
     sync(values) {
@@ -167,4 +155,114 @@ function withoutShell(query: string): string {
     .split('&')
     .filter((p) => p !== '' && !/^(embed|theme)(=|$)/.test(p))
     .join('&');
+}
+
+/** Slide sizes for "View alone at this size", in the order of the select; the first is the default. */
+export const SLIDE_SIZES: readonly (readonly [number, number])[] = [
+  [1920, 1080],
+  [1280, 720],
+  [3840, 2160],
+  [1080, 1080],
+];
+
+/**
+ * "Save as PNG…": the `data-action="png"` button opens a small group of native buttons:
+ * the figures as laid out (views and SVG plots, one picture), the view as drawn (its on-screen
+ * pixels), and the primary view rendered alone at a slide size. Escape closes it.
+ */
+function buildPngMenu(o: ToolbarOptions, status: (t: string) => void): { opener: HTMLButtonElement; menu: HTMLElement } {
+  const menuId = uid('png-menu');
+  const opener = h('button', { type: 'button', 'data-action': 'png', 'aria-expanded': 'false', 'aria-controls': menuId, text: 'Save as PNG…' }) as HTMLButtonElement;
+  const figures = h('button', { type: 'button', 'data-export': 'figures', text: 'Figures as laid out' }) as HTMLButtonElement;
+  const asDrawn = h('button', { type: 'button', 'data-export': 'view', text: 'View as drawn' }) as HTMLButtonElement;
+  const sizeId = uid('png-size');
+  const size = h('select', { id: sizeId, 'data-export-size': '' }) as HTMLSelectElement;
+  for (const [w, hh] of SLIDE_SIZES) size.append(h('option', { value: `${w}x${hh}`, text: `${w} × ${hh}` }));
+  const atSize = h('button', { type: 'button', 'data-export': 'size', text: 'View alone at this size' }) as HTMLButtonElement;
+  const menu = h('div', { class: 'png-menu', id: menuId, role: 'group', 'aria-label': 'Save as PNG', hidden: true }, figures, asDrawn, h('span', { class: 'png-size' }, h('label', { for: sizeId, text: 'Size' }), size, atSize));
+  const buttons = [figures, asDrawn, atSize];
+
+  const show = (open: boolean): void => {
+    menu.hidden = !open;
+    opener.setAttribute('aria-expanded', String(open));
+  };
+  opener.addEventListener('click', () => {
+    show(!!menu.hidden);
+    if (!menu.hidden) figures.focus();
+  });
+  menu.addEventListener('keydown', (e) => {
+    if (e.key !== 'Escape') return;
+    e.preventDefault();
+    show(false);
+    opener.focus();
+  });
+
+  /** one export at a time; the buttons say so while it runs */
+  const run = async (job: (ex: typeof import('./export.ts'), m: MountedPanel) => Promise<string>): Promise<void> => {
+    const m = o.mounted();
+    if (!m || buttons.some((b) => b.disabled)) return;
+    for (const b of buttons) b.disabled = true;
+    try {
+      const ex = await import('./export.ts'); // loaded when first used
+      status(await job(ex, m));
+    } catch (e) {
+      status(`The PNG could not be made: ${e instanceof Error ? e.message : String(e)}`);
+    } finally {
+      for (const b of buttons) b.disabled = false;
+    }
+  };
+
+  asDrawn.addEventListener('click', () =>
+    void run(async (ex, m) => {
+      const blob = await ex.viewsToPng(m.views.values());
+      if (!blob) return 'There is no drawn view to save.';
+      const name = ex.exportName(o.meta.id, m.query());
+      ex.download(blob, name);
+      return `Saved ${name}.`;
+    }),
+  );
+  figures.addEventListener('click', () =>
+    void run(async (ex, m) => {
+      const r = await ex.figuresToPng(m.root, m.views);
+      if (!r) return 'There are no figures to save.';
+      const name = ex.exportName(o.meta.id, m.query(), `figures-${r.width}x${r.height}`);
+      ex.download(r.blob, name);
+      return `Saved ${name} (${r.width} × ${r.height}).`;
+    }),
+  );
+  atSize.addEventListener('click', () =>
+    void run(async (ex, m) => {
+      const [w, hh] = ex.parseSize(size.value) ?? SLIDE_SIZES[0]!;
+      const view = ex.primaryView(m.views);
+      if (!view) return 'This panel has no WebGL view to render.';
+      const r = await ex.viewAtSize(view, w, hh);
+      if (!r) return `The ${view.label} cannot be drawn now, so there is nothing to save.`;
+      const name = ex.exportName(o.meta.id, m.query(), `${r.width}x${r.height}`);
+      ex.download(r.blob, name);
+      if (r.width !== w || r.height !== hh) return `This GPU cannot draw ${w} × ${hh}: saved ${name} at ${r.width} × ${r.height}, the largest it can.`;
+      return `Saved ${name} (${r.width} × ${r.height}).`;
+    }),
+  );
+  return { opener, menu };
+}
+
+/** The export menu's and the touch rules' stylesheet, once per document or shadow root. */
+const adopted = new WeakSet<Document | ShadowRoot>();
+function adoptStyles(el: HTMLElement, tries = 10): void {
+  requestAnimationFrame(() => {
+    const root = el.getRootNode();
+    if (!(root instanceof Document || root instanceof ShadowRoot)) {
+      if (tries > 0) adoptStyles(el, tries - 1); // not on the page yet
+      return;
+    }
+    if (adopted.has(root)) return;
+    adopted.add(root);
+    try {
+      const sheet = new CSSStyleSheet();
+      sheet.replaceSync(exportCss);
+      root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
+    } catch {
+      // a browser without constructed stylesheets: the menu works unstyled
+    }
+  });
 }

@@ -273,7 +273,9 @@ describe('one <shading-lab> element driven by the page’s script', () => {
             });
         };
       });
-      (document.querySelector('shading-lab')!.shadowRoot!.querySelector('[data-action=png]') as HTMLButtonElement).click();
+      const root = document.querySelector('shading-lab')!.shadowRoot!;
+      (root.querySelector('[data-action=png]') as HTMLButtonElement).click(); // opens the PNG menu
+      (root.querySelector('[data-export=view]') as HTMLButtonElement).click();
     });
     const dl = await o.page.evaluate(() => (window as unknown as { __download: Promise<{ name: string; base64: string }> }).__download);
     expect(dl.name).toMatch(/^lambert-.*theta=45.*\.png$/);
