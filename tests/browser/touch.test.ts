@@ -1,0 +1,105 @@
+/**
+ * Phones and tablets (issue 14): drags work by touch through pointer events, the page does not
+ * pan instead (touch-action), and every target measures at least 44 CSS px under a coarse pointer.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { recordingPage, url, waitReady, type OpenPage } from './harness.ts';
+
+const PHONE = { width: 390, height: 844, deviceScaleFactor: 2, isMobile: true, hasTouch: true };
+
+async function phone(route: string): Promise<OpenPage> {
+  const o = await recordingPage();
+  await o.page.emulate({ viewport: PHONE, userAgent: 'Mozilla/5.0 (Linux; Android 14; Pixel 8) AppleWebKit/537.36 (KHTML, like Gecko) Chrome/140.0 Mobile Safari/537.36' });
+  await o.page.goto(url(route), { waitUntil: 'load' });
+  await waitReady(o.page);
+  return o;
+}
+
+/** The centre of an element in viewport coordinates, after scrolling it to the middle. */
+async function centreOf(o: OpenPage, selector: string): Promise<{ x: number; y: number }> {
+  return o.page.$eval(selector, (e) => {
+    e.scrollIntoView({ block: 'center' });
+    const r = e.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  });
+}
+
+async function paramValue(o: OpenPage, name: string): Promise<number> {
+  return o.page.$eval(`input[name="${name}"]:not([type=range])`, (e) => Number((e as HTMLInputElement).value)).catch(() => o.page.$eval(`input[name="${name}"]`, (e) => Number((e as HTMLInputElement).value)));
+}
+
+/** A one-finger drag in steps, as a person would. */
+async function drag(o: OpenPage, from: { x: number; y: number }, dx: number, dy: number): Promise<void> {
+  await o.page.touchscreen.touchStart(from.x, from.y);
+  for (let i = 1; i <= 8; i++) await o.page.touchscreen.touchMove(from.x + (dx * i) / 8, from.y + (dy * i) / 8);
+  await o.page.touchscreen.touchEnd();
+  await new Promise((r) => setTimeout(r, 50));
+  await waitReady(o.page);
+}
+
+describe('a phone (390×844, touch) on #/lambert', () => {
+  let o: OpenPage;
+  beforeAll(async () => {
+    o = await phone('#/lambert?theta=40');
+  });
+  afterAll(async () => {
+    await o.close();
+  });
+
+  it('emulates a coarse pointer', async () => {
+    expect(await o.page.evaluate(() => matchMedia('(pointer: coarse)').matches)).toBe(true);
+  });
+
+  it('a touch drag of the light handle changes θ, and the page does not scroll instead', async () => {
+    expect(await paramValue(o, 'theta')).toBe(40);
+    const at = await centreOf(o, '.diagram svg .handle circle');
+    const scrollBefore = await o.page.evaluate(() => scrollY);
+    // down and to the left along the beam's arc: θ goes towards 0 and past it
+    await drag(o, at, -90, 10);
+    const theta = await paramValue(o, 'theta');
+    expect(theta).toBeLessThan(20);
+    expect(await o.page.evaluate(() => scrollY)).toBe(scrollBefore);
+    expect(await o.page.evaluate(() => location.hash)).toContain(`theta=${theta}`);
+  });
+
+  it('buttons, inputs, selects and the handle measure at least 44 px', async () => {
+    const small = await o.page.evaluate(() => {
+      const out: string[] = [];
+      const targets = document.querySelectorAll('[data-panel] button, [data-panel] input, [data-panel] select, .toolbar-wrap button, .toolbar-wrap select, [data-panel] svg .handle > circle');
+      for (const e of targets) {
+        const r = e.getBoundingClientRect();
+        if (r.width === 0 && r.height === 0) continue; // not rendered (a closed menu)
+        if (r.width < 44 || r.height < 44) out.push(`${e.tagName.toLowerCase()}${e.getAttribute('name') ? `[name=${e.getAttribute('name')}]` : ''}${e.getAttribute('type') ? `[type=${e.getAttribute('type')}]` : ''} ${e.textContent?.trim().slice(0, 20) ?? ''}: ${r.width.toFixed(1)}×${r.height.toFixed(1)}`);
+      }
+      return { out, count: targets.length };
+    });
+    expect(small.count).toBeGreaterThan(5);
+    expect(small.out).toEqual([]);
+  });
+
+  it('the PNG menu opens by touch, and its buttons measure at least 44 px', async () => {
+    const at = await centreOf(o, '[data-action=png]');
+    await o.page.touchscreen.tap(at.x, at.y);
+    await o.page.waitForFunction(() => !(document.querySelector('.png-menu') as HTMLElement).hidden, { polling: 50 });
+    const sizes = await o.page.$$eval('.png-menu button, .png-menu select', (es) => es.map((e) => Math.min(e.getBoundingClientRect().width, e.getBoundingClientRect().height)));
+    expect(sizes.length).toBe(4);
+    for (const s of sizes) expect(s).toBeGreaterThanOrEqual(44);
+  });
+
+  it('has no console errors', () => {
+    expect(o.errors).toEqual([]);
+  });
+});
+
+describe('a phone on #/reflect', () => {
+  it('a touch drag of the L handle changes θ', async () => {
+    const o = await phone('#/reflect?theta=30');
+    const before = await paramValue(o, 'theta');
+    const at = await centreOf(o, '.reflect-diagram .handle[aria-label^="Light direction L"] circle');
+    await drag(o, at, 80, 0); // towards N: a smaller angle from it
+    const after = await paramValue(o, 'theta');
+    expect(after).toBeLessThan(before - 5);
+    expect(o.errors).toEqual([]);
+    await o.close();
+  });
+});
