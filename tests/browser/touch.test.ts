@@ -96,7 +96,7 @@ describe('a phone on #/reflect', () => {
     const o = await phone('#/reflect?theta=30');
     const before = await paramValue(o, 'theta');
     const at = await centreOf(o, '.reflect-diagram .handle[aria-label^="Light direction L"] circle');
-    await drag(o, at, 80, 0); // towards N: a smaller angle from it
+    await drag(o, at, 40, -80); // towards N (a smaller angle from it), mostly upwards: the page must not pan
     const after = await paramValue(o, 'theta');
     expect(after).toBeLessThan(before - 5);
     expect(o.errors).toEqual([]);
