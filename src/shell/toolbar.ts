@@ -92,6 +92,7 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
       });
       snippetBox.append(h('label', { for: id, text: label }), area, copy);
     }
+    snippetBox.append(h('p', { class: 'note', text: 'A course platform that sandboxes iframes (sandbox="allow-scripts" without allow-same-origin) blocks this site’s scripts: host the one-file build, shading-lab.html (npm run build:single), and point the iframe at it.' }));
   };
   embed.addEventListener('click', async () => {
     const open = snippetBox.hidden;
