@@ -43,6 +43,10 @@ export async function serveStatic(root: string, headers: Record<string, string> 
   return {
     url: `http://127.0.0.1:${port}`,
     requests,
-    close: () => new Promise((r) => server.close(() => r())),
+    close: () =>
+      new Promise((r) => {
+        server.close(() => r());
+        server.closeAllConnections(); // a kept-alive connection (a frame's) would hold close() for minutes
+      }),
   };
 }
