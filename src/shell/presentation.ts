@@ -5,6 +5,7 @@
  * for this page only. `prefers-contrast: more` starts in the projector theme.
  */
 import { splitQuery } from '../params/url.ts';
+import { storage } from './storage.ts';
 
 export interface Presentation {
   theme: 'default' | 'projector';
@@ -33,9 +34,9 @@ export function loadPresentation(): Presentation {
   if (memory) return memory;
   let stored: unknown = null;
   try {
-    stored = JSON.parse(localStorage.getItem(KEY) ?? 'null');
+    stored = JSON.parse(storage.get(KEY) ?? 'null');
   } catch {
-    stored = null; // refused or unreadable: start afresh
+    stored = null; // unreadable: start afresh
   }
   const p = initial();
   if (stored && typeof stored === 'object') {
@@ -49,11 +50,7 @@ export function loadPresentation(): Presentation {
 
 export function savePresentation(p: Presentation): void {
   memory = { ...p };
-  try {
-    localStorage.setItem(KEY, JSON.stringify(memory));
-  } catch {
-    /* refused (a sandboxed frame, private mode): kept for this page only */
-  }
+  storage.set(KEY, JSON.stringify(memory)); // refused (a sandboxed frame): kept for this page only
 }
 
 /** Take the theme and layout a query names (the address is the state) into the remembered one. */
