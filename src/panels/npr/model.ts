@@ -1,0 +1,196 @@
+import { mat3, mat4, vec4 } from 'gl-matrix';
+import { icosphere, type MeshData } from '../../mesh/mesh.ts';
+import { withCreaseNormals } from '../../mesh/normals.ts';
+import { cube } from '../../mesh/shapes.ts';
+import { tube } from '../../mesh/tube.ts';
+import { coolToWarm, goochPaperColours, warmWeight } from '../../model/npr.ts';
+import { phongSpecular } from '../../model/phong.ts';
+import { reflectVector } from '../../model/reflect.ts';
+import { cosDeg } from '../../model/lambert.ts';
+import { dot, normalize, type Vec3 } from '../../model/vec.ts';
+import type { ParamValues } from '../../params/schema.ts';
+
+export type ModelName = 'sphere' | 'cube' | 'teapot' | 'bunny' | 'tube';
+export type Style = 'gooch' | 'lambert' | 'phong';
+
+export interface NprState {
+  theta: number;
+  style: Style;
+  model: ModelName;
+  gooch: 'lecture' | 'paper';
+  cool: Vec3;
+  warm: Vec3;
+  b: number;
+  y: number;
+  alpha: number;
+  beta: number;
+  surface: Vec3;
+  silhouette: boolean;
+  crease: boolean;
+  boundary: boolean;
+  creaseAngle: number;
+  lineWidth: number;
+  camera: 'perspective' | 'orthographic';
+  turn: number;
+  tilt: number;
+  probe: readonly [number, number];
+  gamma: boolean;
+}
+
+export function stateOf(v: ParamValues): NprState {
+  return {
+    theta: v.theta as number,
+    style: v.style as Style,
+    model: v.model as ModelName,
+    gooch: v.gooch as 'lecture' | 'paper',
+    cool: v.cool as unknown as Vec3,
+    warm: v.warm as unknown as Vec3,
+    b: v.b as number,
+    y: v.y as number,
+    alpha: v.alpha as number,
+    beta: v.beta as number,
+    surface: v.surface as unknown as Vec3,
+    silhouette: v.silhouette === true,
+    crease: v.crease === true,
+    boundary: v.boundary === true,
+    creaseAngle: v.crease_angle as number,
+    lineWidth: v.line_width as number,
+    camera: v.camera as 'perspective' | 'orthographic',
+    turn: v.turn as number,
+    tilt: v.tilt as number,
+    probe: v.probe as unknown as readonly [number, number],
+    gamma: v.gamma === true,
+  };
+}
+
+/** Direction toward the light in view space: θ from the view axis +z, turning toward +x (as #/lambert). */
+export function lightDirView(thetaDeg: number): Vec3 {
+  return [cosDeg(90 - thetaDeg), 0, cosDeg(thetaDeg)];
+}
+
+/** The cool and warm colours the state shades with (the paper's are made from b, y, α, β, k_d). */
+export function goochColours(s: NprState): { cool: Vec3; warm: Vec3 } {
+  if (s.gooch === 'paper') return goochPaperColours({ b: s.b, y: s.y, alpha: s.alpha, beta: s.beta, kd: s.surface });
+  return { cool: s.cool, warm: s.warm };
+}
+
+/** The realistic styles' material: k_d = the surface colour under a white light, k_s = 0.5, n = 32. */
+export const PHONG_KS = 0.5;
+export const PHONG_N = 32;
+
+/**
+ * The colour a style gives a point with unit view-space normal `n`, seen from `v` (toward the
+ * eye), before the frame's clamp. Gooch: slide 105 (n·l unclamped). Lambert: k_d max(0, n·l).
+ * Phong: that plus k_s (r·v)^n (slide 73, one white light, no ambient).
+ */
+export function shadeStyle(s: NprState, n: Vec3, v: Vec3): { nDotL: number; kw: number; colour: Vec3 } {
+  const l = lightDirView(s.theta);
+  const nDotL = dot(n, l);
+  const kw = warmWeight(nDotL);
+  if (s.style === 'gooch') {
+    const { cool, warm } = goochColours(s);
+    return { nDotL, kw, colour: coolToWarm(nDotL, cool, warm) };
+  }
+  const d = Math.max(0, nDotL);
+  const spec = s.style === 'phong' ? phongSpecular(PHONG_KS, 1, v, reflectVector(l, n), nDotL, PHONG_N) : 0;
+  return { nDotL, kw, colour: [s.surface[0] * d + spec, s.surface[1] * d + spec, s.surface[2] * d + spec] };
+}
+
+/** Fraction of the view's half-size the unit sphere (every model fits in it) fills. */
+export const FILL = 0.9;
+/** Perspective camera: vertical field of view, and the eye's distance that fits the unit sphere in it. */
+export const FOVY = 30;
+export const EYE_DISTANCE = 1 / Math.sin(((FOVY / 2) * Math.PI) / 180) / FILL;
+
+export interface NprCamera {
+  modelView: mat4;
+  projection: mat4;
+  normalMatrix: mat3;
+  /** inverse of projection · modelView: from clip space back to the model */
+  inverse: mat4;
+  /** the eye in model space: a point (perspective) or the direction toward it (orthographic) */
+  eye: { kind: 'point'; position: [number, number, number] } | { kind: 'direction'; toward: [number, number, number] };
+  orthographic: boolean;
+}
+
+const m4 = (): mat4 => mat4.identity(new Array<number>(16) as unknown as mat4);
+
+/**
+ * The camera, in double precision (gl-matrix on plain arrays, not its default Float32Array).
+ * The sphere: orthographic along −z, centred, so that the centre pixel's normal faces the eye
+ * (as #/lambert). Other models: turned about y, tilted about x, then seen from +z, in
+ * perspective or orthographic.
+ */
+export function camera(s: NprState, width: number, height: number): NprCamera {
+  const aspect = width / height;
+  const ortho = s.model === 'sphere' || s.camera === 'orthographic';
+  const rot = m4();
+  if (s.model !== 'sphere') {
+    mat4.rotateX(rot, rot, (s.tilt * Math.PI) / 180);
+    mat4.rotateY(rot, rot, (s.turn * Math.PI) / 180);
+  }
+  const modelView = m4();
+  const projection = m4();
+  if (ortho) {
+    mat4.copy(modelView, rot);
+    const hx = aspect >= 1 ? aspect / FILL : 1 / FILL;
+    const hy = aspect >= 1 ? 1 / FILL : 1 / (FILL * aspect);
+    // z from +2 (near) to −2 (far): the unit sphere fits
+    mat4.ortho(projection, -hx, hx, -hy, hy, -2, 2);
+  } else {
+    mat4.multiply(modelView, mat4.fromTranslation(m4(), [0, 0, -EYE_DISTANCE]), rot);
+    // fit the unit sphere's angular size in the shorter side
+    const fovy = aspect >= 1 ? FOVY : (2 * Math.atan(Math.tan((FOVY * Math.PI) / 360) / aspect) * 180) / Math.PI;
+    mat4.perspective(projection, (fovy * Math.PI) / 180, aspect, EYE_DISTANCE - 1.5, EYE_DISTANCE + 1.5);
+  }
+  const normalMatrix = mat3.normalFromMat4(new Array<number>(9) as unknown as mat3, modelView)!;
+  const inverse = mat4.invert(m4(), mat4.multiply(m4(), projection, modelView))!;
+  const invMV = mat4.invert(m4(), modelView)!;
+  let eye: NprCamera['eye'];
+  if (ortho) {
+    const t = vec4.transformMat4([0, 0, 0, 0] as unknown as vec4, [0, 0, 1, 0], invMV);
+    eye = { kind: 'direction', toward: [t[0]!, t[1]!, t[2]!] };
+  } else {
+    const t = vec4.transformMat4([0, 0, 0, 0] as unknown as vec4, [0, 0, 0, 1], invMV);
+    eye = { kind: 'point', position: [t[0]!, t[1]!, t[2]!] };
+  }
+  return { modelView, projection, normalMatrix, inverse, eye, orthographic: ortho };
+}
+
+/** The ray through a pixel's centre (x right, y down, pixels), in model space. */
+export function pixelRay(cam: NprCamera, x: number, y: number, width: number, height: number): { origin: number[]; dir: number[] } {
+  const nx = ((x + 0.5) / width) * 2 - 1, ny = 1 - ((y + 0.5) / height) * 2;
+  const unproject = (z: number): number[] => {
+    const p = vec4.transformMat4([0, 0, 0, 0] as unknown as vec4, [nx, ny, z, 1], cam.inverse);
+    return [p[0]! / p[3]!, p[1]! / p[3]!, p[2]! / p[3]!];
+  };
+  const a = unproject(-1), b = unproject(1);
+  return { origin: a, dir: [b[0]! - a[0]!, b[1]! - a[1]!, b[2]! - a[2]!] };
+}
+
+/** Model-space normal to view space (the normal matrix), unit length. */
+export function normalToView(cam: NprCamera, n: readonly number[]): Vec3 {
+  const m = cam.normalMatrix;
+  return normalize([m[0]! * n[0]! + m[3]! * n[1]! + m[6]! * n[2]!, m[1]! * n[0]! + m[4]! * n[1]! + m[7]! * n[2]!, m[2]! * n[0]! + m[5]! * n[1]! + m[8]! * n[2]!]);
+}
+
+/** Model-space point to view space. */
+export function pointToView(cam: NprCamera, p: readonly number[]): Vec3 {
+  const t = vec4.transformMat4([0, 0, 0, 0] as unknown as vec4, [p[0]!, p[1]!, p[2]!, 1], cam.modelView);
+  return [t[0]!, t[1]!, t[2]!];
+}
+
+/** Icosphere level of the sphere: 20·4⁴ = 5120 triangles, its silhouette a loop of short edges. */
+export const SPHERE_LEVEL = 4;
+
+/** The built-in models (the teapot and the bunny are loaded: models.ts). */
+export function builtinMesh(name: 'sphere' | 'cube' | 'tube'): MeshData {
+  if (name === 'sphere') return icosphere(SPHERE_LEVEL);
+  if (name === 'cube') return cube();
+  return tube(24, 4);
+}
+
+/** Shading normals: the sphere keeps its analytic ones; other meshes average facets, split at the crease angle. */
+export function shadingMesh(name: ModelName, base: MeshData, creaseDeg: number): MeshData {
+  return name === 'sphere' ? base : withCreaseNormals(base, 'angle', creaseDeg);
+}
