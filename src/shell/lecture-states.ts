@@ -18,7 +18,8 @@ export interface LectureState {
 
 export const LECTURE_STATES: readonly LectureState[] = [
   // in slide order: light sources (43–47), Lambert (54–57), specular and Phong (59–75),
-  // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101)
+  // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101),
+  // non-photorealistic shading (105–106), computing and specifying normals (107–111)
   { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
   { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
   { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },
@@ -45,4 +46,15 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 91, name: 'Mach bands: the eye sees the slope change', panel: 'mach', query: 'shading=gouraud&wire=1' },
   { slide: 95, name: 'Phong shading keeps the highlight', panel: 'mach', query: 'shading=phong&turn=15' },
   { slide: 101, name: 'Error against run time: which shading wins where', panel: 'accuracy', query: '' },
+  { slide: 105, name: 'Cool-to-warm: k_w = (1 + n·l)/2 blends cool into warm', panel: 'npr', query: 'theta=45&silhouette=0&crease=0&boundary=0' },
+  { slide: 105, name: 'Cool-to-warm keeps the shape where Lambert goes black', panel: 'npr', query: 'theta=120&style=lambert&silhouette=0' },
+  { slide: 105, name: 'Cool-to-warm, light from behind: the far side still has shape', panel: 'npr', query: 'theta=120' },
+  { slide: 106, name: 'Silhouettes and creases on the teapot', panel: 'npr', query: 'model=teapot&theta=45' },
+  { slide: 106, name: 'A cube: six silhouette edges, twelve creases, no diagonals', panel: 'npr', query: 'model=cube&camera=orthographic&turn=30&tilt=20&line_width=3' },
+  { slide: 106, name: 'Edge-on faces: “≤ 0” marks all their edges', panel: 'npr', query: 'model=cube&camera=orthographic&turn=0&tilt=0&crease=0&line_width=3' },
+  { slide: 109, name: 'Three points form two vectors; their cross product is the normal', panel: 'normals', query: '' },
+  { slide: 110, name: 'Which side is up? Clockwise order flips the normal, and culling drops it', panel: 'normals', query: 'winding=cw' },
+  { slide: 111, name: 'Per-vertex normals: each glVertex3f takes the last glNormal3f', panel: 'normals', query: 'spec=vertex' },
+  { slide: 111, name: 'Per-face normals: one glNormal3f for the whole triangle', panel: 'normals', query: 'spec=face' },
+  { slide: 111, name: 'Facet against averaged normals on the teapot', panel: 'normals', query: 'model=teapot&crease=180' },
 ];

@@ -10,13 +10,14 @@ import { describe, expect, it } from 'vitest';
 import { chunkName } from '../../src/gl/sources.ts';
 import { ACCURACY_SHADERS } from '../../src/panels/accuracy/chunks.ts';
 import { MACH_SHADERS } from '../../src/panels/mach/shaders.ts';
+import { NPR_SHADERS } from '../../src/panels/npr/shaders.ts';
 import { REFLECT_SHADERS } from '../../src/panels/reflect/shaders.ts';
 import { SURFACE_SHADERS } from '../../src/panels/surface-shaders.ts';
 import { includesOf } from '../../src/shaderlib/preprocess.ts';
 
 const PANELS = resolve(import.meta.dirname, '../../src/panels');
 const SHADERS_DIR = resolve(import.meta.dirname, '../../shaders');
-const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, MACH_SHADERS, REFLECT_SHADERS } as const;
+const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, MACH_SHADERS, NPR_SHADERS, REFLECT_SHADERS } as const;
 
 /** Which records each panel provides, read from its code: provideChunks(NAME) or provideAccuracyShaders(). */
 function provided(id: string): Map<string, string> {

@@ -44,8 +44,11 @@ export class TriangleDiagram {
       });
       g.addEventListener('pointermove', (e) => {
         if (!dragging) return;
-        const r = this.root.getBoundingClientRect();
-        const sx = ((e.clientX - r.left) / r.width) * W, sy = ((e.clientY - r.top) / r.height) * H;
+        // client pixels to the diagram's coordinates (the viewBox follows the triangle)
+        const m = this.root.getScreenCTM();
+        if (!m) return;
+        const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
+        const sx = pt.x, sy = pt.y;
         const p = current().p[i]!;
         const clamp = (x: number): number => Math.round(Math.min(12, Math.max(-12, x)) * 4) / 4;
         onMove(name, [clamp((sx - W / 2) / S + 0.4 * p[2]), clamp((H / 2 - sy) / S + 0.3 * p[2]), p[2]]);
