@@ -52,9 +52,9 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 106, name: 'Silhouettes and creases on the teapot', panel: 'npr', query: 'model=teapot&theta=45' },
   { slide: 106, name: 'A cube: six silhouette edges, twelve creases, no diagonals', panel: 'npr', query: 'model=cube&camera=orthographic&turn=30&tilt=20&line_width=3' },
   { slide: 106, name: 'Edge-on faces: “≤ 0” marks all their edges', panel: 'npr', query: 'model=cube&camera=orthographic&turn=0&tilt=0&crease=0&line_width=3' },
+  { slide: 107, name: 'Per-vertex normals from the facets: facet against averaged on the teapot', panel: 'normals', query: 'model=teapot&crease=180' },
   { slide: 109, name: 'Three points form two vectors; their cross product is the normal', panel: 'normals', query: '' },
   { slide: 110, name: 'Which side is up? Clockwise order flips the normal, and culling drops it', panel: 'normals', query: 'winding=cw' },
   { slide: 111, name: 'Per-vertex normals: each glVertex3f takes the last glNormal3f', panel: 'normals', query: 'spec=vertex' },
   { slide: 111, name: 'Per-face normals: one glNormal3f for the whole triangle', panel: 'normals', query: 'spec=face' },
-  { slide: 111, name: 'Facet against averaged normals on the teapot', panel: 'normals', query: 'model=teapot&crease=180' },
 ];
