@@ -6,7 +6,7 @@ import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts
 import { h } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
-import { loadModel } from '../npr/models.ts';
+import { loadModel } from '../model-files.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { TriangleDiagram } from './diagram.ts';
 import { computed, listing, listingCamera, modelCamera, normalsOfListing, stateOf, type NormalsState } from './model.ts';

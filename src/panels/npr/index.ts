@@ -8,7 +8,7 @@ import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { builtinMesh, camera, goochColours, normalToView, pixelRay, pointToView, shadeStyle, shadingMesh, stateOf, type ModelName, type NprState } from './model.ts';
-import { loadModel } from './models.ts';
+import { loadModel } from '../model-files.ts';
 import './npr.css';
 import { BACKGROUND, EDGE_COLOURS, NprScene } from './scene.ts';
 import { schema } from './schema.ts';

@@ -1,6 +1,7 @@
-import type { MeshData } from '../../mesh/mesh.ts';
-import { decodeModel } from '../../mesh/model-file.ts';
+import type { MeshData } from '../mesh/mesh.ts';
+import { decodeModel } from '../mesh/model-file.ts';
 
+/** Shared by the panels that show the loaded models (npr, normals), as surface-shaders.ts is: panels do not import each other. */
 const loaded = new Map<string, Promise<MeshData>>();
 
 /**
