@@ -152,7 +152,7 @@ describe('vertex normals averaged from facets (slides 87–88)', () => {
       expect(order, `UV sphere angle-weighted ${i}`).toBeGreaterThan(1.85);
       expect(order).toBeLessThan(2.15);
     }
-  });
+  }, 30_000); // meshes up to 256×128: seconds on a loaded 2-core machine
 });
 
 describe('flat mesh, wireframe and normal lines', () => {
