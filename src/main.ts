@@ -54,6 +54,8 @@ function setPageTheme(theme: string | null): void {
 function setPageLayout(layout: Layout | null): void {
   if (layout && layout !== 'document') document.documentElement.dataset.layout = layout;
   else delete document.documentElement.dataset.layout;
+  // in lecture mode the state's name is the heading, and the lecture bar the navigation
+  document.documentElement.toggleAttribute('data-lecture', !!lecture && layout !== null);
 }
 
 /** Where no layout is asked for: stage in lecture mode, with the projector theme and in full screen. */

@@ -29,11 +29,18 @@ export function textScale(layout: Layout, viewportWidth: number): { tick: number
 
 function applyTextScale(root: HTMLElement, layout: Layout): void {
   const t = textScale(layout, window.innerWidth);
-  const tick = t ? `${t.tick}px` : '', label = t ? `${t.label}px` : '';
-  if (root.style.getPropertyValue('--tick-text') === tick && root.style.getPropertyValue('--label-text') === label) return;
-  for (const [k, v] of [['--tick-text', tick], ['--label-text', label]] as const) {
-    if (v) root.style.setProperty(k, v);
-    else root.style.removeProperty(k);
+  const set = root.dataset.textScale ?? ''; // what the shell set last ('' : nothing of its own)
+  const want = t ? `${t.tick}/${t.label}` : '';
+  if (set === want) return;
+  if (t) {
+    root.style.setProperty('--tick-text', `${t.tick}px`);
+    root.style.setProperty('--label-text', `${t.label}px`);
+    root.dataset.textScale = want;
+  } else {
+    // back to the figures' own sizes, or to what the page around the panel sets
+    root.style.removeProperty('--tick-text');
+    root.style.removeProperty('--label-text');
+    delete root.dataset.textScale;
   }
   for (const svg of root.querySelectorAll('svg')) svg.dispatchEvent(new Event(TEXT_SCALE_EVENT));
 }
