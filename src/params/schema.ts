@@ -63,7 +63,17 @@ export interface NamesParam extends Common {
   default: string;
 }
 
-export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColourParam | VectorParam | NamesParam;
+/**
+ * Free text, percent-encoded in the address (a student's GLSL: `code=`). Capped at maxLength
+ * characters; the panel that owns it edits it (it has no control of its own).
+ */
+export interface TextParam extends Common {
+  type: 'text';
+  default: string;
+  maxLength: number;
+}
+
+export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColourParam | VectorParam | NamesParam | TextParam;
 export type Schema = readonly ParamSpec[];
 
 /** Parameters every panel has. */
@@ -109,6 +119,8 @@ export function describeRange(p: ParamSpec): string {
       return `${p.size} numbers in ${p.min}..${p.max}${p.unit ? ' ' + p.unit : ''}, comma-separated`;
     case 'names':
       return 'parameter names, comma-separated';
+    case 'text':
+      return `text, percent-encoded, at most ${p.maxLength} characters`;
   }
 }
 

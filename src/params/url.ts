@@ -110,6 +110,14 @@ export function coerce(p: ParamSpec, raw: string): { value: ParamValue; notice?:
       if (names.some((t) => !/^[a-z][a-z0-9_]*$/.test(t))) return fail(p.default, 'is not a comma-separated list of parameter names');
       return { value: names.join(',') };
     }
+    case 'text': {
+      // any text is usable; only its length is capped (the address is no place for a novel)
+      if (raw.length > p.maxLength) {
+        const message = `${p.name} is ${raw.length} characters long, more than ${p.maxLength}; using its first ${p.maxLength}.`;
+        return { value: raw.slice(0, p.maxLength), notice: { param: p.name, given: quote(raw), used: `first ${p.maxLength} characters`, message } };
+      }
+      return { value: raw };
+    }
   }
 }
 

@@ -167,6 +167,7 @@ function addInput(row: HTMLElement, p: ParamSpec, id: string, o: ControlOptions)
       };
     }
     case 'names':
+    case 'text': // edited by its panel (the shader panel's code editor)
       return () => {}; // a shell parameter: never a control
     case 'vector': {
       const box = h('input', { id, type: 'text', name: p.name, inputmode: 'decimal', spellcheck: 'false' });

@@ -21,6 +21,8 @@ function ends(p: ParamSpec): string[] {
       return ['0,0,0', '1,1,1'];
     case 'names':
       return [''];
+    case 'text':
+      return ['', 'x'.repeat(p.maxLength)];
   }
 }
 
