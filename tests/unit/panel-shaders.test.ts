@@ -11,12 +11,13 @@ import { chunkName } from '../../src/gl/sources.ts';
 import { ACCURACY_SHADERS } from '../../src/panels/accuracy/chunks.ts';
 import { MACH_SHADERS } from '../../src/panels/mach/shaders.ts';
 import { REFLECT_SHADERS } from '../../src/panels/reflect/shaders.ts';
+import { SHADER_TASK_SHADERS } from '../../src/panels/shader/shaders.ts';
 import { SURFACE_SHADERS } from '../../src/panels/surface-shaders.ts';
 import { includesOf } from '../../src/shaderlib/preprocess.ts';
 
 const PANELS = resolve(import.meta.dirname, '../../src/panels');
 const SHADERS_DIR = resolve(import.meta.dirname, '../../shaders');
-const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, MACH_SHADERS, REFLECT_SHADERS } as const;
+const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, MACH_SHADERS, REFLECT_SHADERS, SHADER_TASK_SHADERS } as const;
 
 /** Which records each panel provides, read from its code: provideChunks(NAME) or provideAccuracyShaders(). */
 function provided(id: string): Map<string, string> {

@@ -5,7 +5,7 @@
  */
 import { encodeColour } from '../../model/encode.ts';
 import { normalize, type Vec3 } from '../../model/vec.ts';
-import { SPHERE_FILL } from '../lambert/scene.ts';
+import { SPHERE_FILL } from './tasks.ts';
 import type { Capture } from './scene.ts';
 import { lightAt, shadeModel, type Flaws, type Task } from './tasks.ts';
 
@@ -42,7 +42,10 @@ export function pixelNormal(size: number, x: number, y: number): Vec3 | null {
 
 /** The 0..1 colour the framebuffer shows for the model (or a flawed model) at one pixel. */
 function modelColour(task: Task, n: Vec3, f: Flaws = {}): Vec3 {
-  return encodeColour(shadeModel(task, n, lightAt(task, n, task.uniforms), V, n, task.uniforms, f), { gamma: false });
+  const c = shadeModel(task, n, lightAt(task, n, task.uniforms), V, n, task.uniforms, f);
+  // the task program writes each channel clamped to 0..1 (no false colour for negative light:
+  // a flawed solution's negative values are black, as the GPU shows them)
+  return encodeColour(c.map((x) => Math.max(0, x)) as unknown as Vec3, { gamma: false });
 }
 
 /** The largest error of an interior pixel against a (flawed) model, in levels, and where. */

@@ -1,15 +1,14 @@
-import { overrideChunk, provideChunks } from '../../gl/sources.ts';
+import { provideChunks } from '../../gl/sources.ts';
 import { ShaderCompileError } from '../../shaderlib/assemble.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
-import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { check, differenceImage, DIFF_SCALE, TOLERANCE_LEVELS } from './check.ts';
 import { CodeEditor } from './editor.ts';
-import { TASK_CHUNKS } from './glsl.ts';
+import { SHADER_TASK_SHADERS } from './shaders.ts';
 import { refuse, studentPlace } from './guard.ts';
-import { DIFF_FRAG, DiffScene, TaskScene } from './scene.ts';
+import { DiffScene, TaskScene } from './scene.ts';
 import { schema } from './schema.ts';
 import { taskOf, type Task } from './tasks.ts';
 import './shader.css';
@@ -18,8 +17,7 @@ import './shader.css';
 const DEBOUNCE_MS = 300;
 
 function mount(host: PanelHost): PanelInstance {
-  provideChunks(SURFACE_SHADERS); // common, fp16, encode, lambert, lobe: the lab's own chunks
-  for (const [name, src] of Object.entries({ ...TASK_CHUNKS, 'programs/shader-diff.frag': DIFF_FRAG })) overrideChunk(name, src);
+  provideChunks(SHADER_TASK_SHADERS);
 
   const studentView = host.view('student', 'Your sphere: shade() as you wrote it', { primary: true });
   const referenceView = host.view('reference', 'The lab’s sphere: the formula of the slides');

@@ -4,7 +4,7 @@ import { Target } from '../../gl/target.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import type { Vec3 } from '../../model/vec.ts';
 import { spotCosCutoff } from '../../model/lights.ts';
-import { SPHERE_FILL } from '../lambert/scene.ts';
+import { SPHERE_FILL } from './tasks.ts';
 import { wrapBody } from './guard.ts';
 import { TASK_IDS, lightAt, type Task } from './tasks.ts';
 
@@ -184,18 +184,3 @@ export class DiffScene implements ViewScene {
     this.tex = null;
   }
 }
-
-export const DIFF_FRAG = `// the difference image, square and centred (rows top to bottom in the texture)
-uniform sampler2D u_image;
-uniform vec2 u_size;
-out vec4 o_colour;
-void main() {
-  float s = min(u_size.x, u_size.y);
-  vec2 uv = (gl_FragCoord.xy - 0.5 * (u_size - s)) / s;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) {
-    o_colour = vec4(0.08, 0.08, 0.1, 1.0);
-    return;
-  }
-  o_colour = vec4(texture(u_image, vec2(uv.x, 1.0 - uv.y)).rgb, 1.0);
-}
-`;

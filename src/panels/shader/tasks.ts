@@ -69,8 +69,6 @@ export interface Task {
   inputs: string;
   /** the code the editor starts with: a body that compiles and draws black */
   starter: string;
-  /** the lab's own solution (the reference view's shade()) */
-  solution: string;
   uniforms: TaskUniforms;
   /** the light for the sphere view: directional, or at lightPos */
   point: boolean;
@@ -79,6 +77,9 @@ export interface Task {
   /** tokens the student may not use, with the reason (reflect() in the reflect task) */
   banned?: { token: string; why: string }[];
 }
+
+/** Fraction of the view's half-size the sphere's radius fills: as #/lambert's scene (SPHERE_FILL there). */
+export const SPHERE_FILL = 0.9;
 
 const V: Vec3 = [0, 0, 1];
 const DIR = normalize([1, 1, 2]);
@@ -161,7 +162,6 @@ export const TASKS: Record<TaskId, Task> = {
     formula: 'I = k_d · I_light · max(0, n·l)   (slide 56)',
     inputs: 'n: unit normal, l: unit vector toward the light, v: toward the eye (unused here). Uniforms: vec3 u_kd (k_d, the surface colour), vec3 u_light (I_light). One directional light.',
     starter: '// k_d · I_light · max(0, n·l)\nreturn vec3(0.0);',
-    solution: 'return u_kd * u_light * lambertTerm(dot(n, l));',
     uniforms: { ...BASE },
     point: false,
     probes: DIRECTIONAL_PROBES,
@@ -173,7 +173,6 @@ export const TASKS: Record<TaskId, Task> = {
     formula: 'I = I_light (k_d max(0, n·l) + k_s max(0, r·v)^n_shiny),  r = 2n(n·l) − l,  the highlight only where n·l > 0   (slides 68, 73)',
     inputs: 'n, l, v: unit, view space. Uniforms: vec3 u_kd, vec3 u_ks, vec3 u_light, float u_shininess (n_shiny). GLSL’s reflect(−l, n) gives r.',
     starter: '// diffuse k_d max(0, n·l), specular k_s max(0, r·v)^n_shiny\nreturn vec3(0.0);',
-    solution: 'float NoL = dot(n, l);\nvec3 r = reflect(-l, n);\nfloat spec = NoL > 0.0 ? specularLobe(dot(r, v), u_shininess) : 0.0;\nreturn u_light * (u_kd * lambertTerm(NoL) + u_ks * spec);',
     uniforms: { ...BASE },
     point: false,
     probes: SPECULAR_PROBES,
@@ -190,7 +189,6 @@ export const TASKS: Record<TaskId, Task> = {
     formula: 'I = I_light (k_d max(0, n·l) + k_s max(0, n·h)^n_shiny),  h = (l + v) / |l + v|,  the highlight only where n·l > 0   (slide 75)',
     inputs: 'n, l, v: unit, view space. Uniforms: vec3 u_kd, vec3 u_ks, vec3 u_light, float u_shininess (n_shiny). The slide writes h = (l + v)/2: that is not unit length.',
     starter: '// h = normalize(l + v); specular k_s max(0, n·h)^n_shiny\nreturn vec3(0.0);',
-    solution: 'float NoL = dot(n, l);\nvec3 h = normalize(l + v);\nfloat spec = NoL > 0.0 ? specularLobe(dot(n, h), u_shininess) : 0.0;\nreturn u_light * (u_kd * lambertTerm(NoL) + u_ks * spec);',
     uniforms: { ...BASE, shininess: 40 },
     point: false,
     probes: SPECULAR_PROBES,
@@ -207,7 +205,6 @@ export const TASKS: Record<TaskId, Task> = {
     formula: 'I = k_d · I_light · max(0, n·l) / (a d² + b d + c),  d = |u_lightPos − posView|   (slide 77)',
     inputs: 'n, l (already unit, toward the light), v. The global vec3 posView is the shaded point. Uniforms: vec3 u_kd, vec3 u_light, vec3 u_lightPos, vec3 u_atten = (a, b, c).',
     starter: '// d = length(u_lightPos − posView); divide by a d² + b d + c\nreturn vec3(0.0);',
-    solution: 'float d = length(u_lightPos - posView);\nfloat att = 1.0 / (u_atten.x * d * d + u_atten.y * d + u_atten.z);\nreturn att * u_kd * u_light * lambertTerm(dot(n, l));',
     uniforms: { ...BASE, light: [1.5, 1.5, 1.5] },
     point: true,
     probes: POINT_PROBES(BASE.lightPos),
@@ -223,7 +220,6 @@ export const TASKS: Record<TaskId, Task> = {
     formula: 'I = k · k_d · I_light · max(0, n·l),  k = (cos α)^e inside the cone (cos α ≥ cos cutoff), 0 outside,  cos α = (−l)·axis   (slide 41, GL_SPOT_CUTOFF, GL_SPOT_EXPONENT)',
     inputs: 'n, l (unit, toward the light), v; posView. Uniforms: vec3 u_kd, vec3 u_light, vec3 u_lightPos, vec3 u_spotDir (the axis, from the light outward), float u_spotCosCutoff, float u_spotExponent.',
     starter: '// cos α = dot(−l, u_spotDir); (cos α)^e inside the cone, 0 outside\nreturn vec3(0.0);',
-    solution: 'float cosA = dot(-l, u_spotDir);\nfloat k = cosA >= u_spotCosCutoff && cosA > 0.0 ? pow(cosA, u_spotExponent) : 0.0;\nreturn k * u_kd * u_light * lambertTerm(dot(n, l));',
     uniforms: { ...BASE, light: [1.5, 1.5, 1.5], lightPos: [0, 0, 3] },
     point: true,
     probes: SPOT_PROBES({ ...BASE, lightPos: [0, 0, 3] }),
@@ -239,7 +235,6 @@ export const TASKS: Record<TaskId, Task> = {
     formula: 'r = 2n(n·l) − l, then I = I_light (k_d max(0, n·l) + k_s max(0, r·v)^n_shiny), the highlight only where n·l > 0   (slides 68–72)',
     inputs: 'n, l, v: unit, view space. Uniforms: vec3 u_kd, vec3 u_ks, vec3 u_light, float u_shininess. Write r yourself: the built-in reflect() is not allowed here.',
     starter: '// r = 2n(n·l) − l, without reflect()\nreturn vec3(0.0);',
-    solution: 'float NoL = dot(n, l);\nvec3 r = 2.0 * n * NoL - l;\nfloat spec = NoL > 0.0 ? specularLobe(dot(r, v), u_shininess) : 0.0;\nreturn u_light * (u_kd * lambertTerm(NoL) + u_ks * spec);',
     uniforms: { ...BASE },
     point: false,
     probes: SPECULAR_PROBES,
