@@ -19,11 +19,13 @@ import css from './style.css?inline';
 import type { ParamValues } from './params/schema.ts';
 import { findPanel, loadPanel } from './panels/registry.ts';
 import { mountPanel, type MountedPanel } from './shell/host.ts';
+import { setSiteRoot } from './shell/site.ts';
 import { buildToolbar } from './shell/toolbar.ts';
 import { h } from './ui/dom.ts';
 import { NoticeArea } from './ui/notices.ts';
 
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
+setSiteRoot(BASE); // models and other public files are beside this script, not the course page
 
 /**
  * The lab's own stylesheets that its chunks add to the page's head (a panel's CSS, the plots'):

@@ -1,3 +1,4 @@
+import { siteRoot } from '../shell/site.ts';
 import type { MeshData } from '../mesh/mesh.ts';
 import { decodeModel } from '../mesh/model-file.ts';
 
@@ -14,7 +15,7 @@ export function loadModel(name: 'teapot' | 'bunny'): Promise<MeshData> {
   let p = loaded.get(name);
   if (!p) {
     p = (async () => {
-      const url = new URL(`models/${name}.bin`, document.baseURI);
+      const url = new URL(`models/${name}.bin`, siteRoot());
       let res: Response;
       try {
         res = await fetch(url);

@@ -1,4 +1,5 @@
 import type { Vec3 } from '../../model/vec.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { h, svg } from '../../ui/dom.ts';
 import { ROLE_COLOURS } from '../../ui/palette.ts';
 import type { computed, NormalsState } from './model.ts';
@@ -22,20 +23,22 @@ export class TriangleDiagram {
   private arrows: SVGGElement;
   private handles: SVGGElement[] = [];
   private caption: HTMLElement;
+  private text: FigureText;
 
   constructor(onMove: (name: 'p0' | 'p1' | 'p2', p: Vec3) => void, current: () => NormalsState) {
     this.root = svg('svg', { 'data-plot': 'triangle', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'group', 'aria-label': 'The triangle, its edge vectors and their cross product' });
+    this.text = new FigureText(this.root);
     const defs = svg('defs', {}, svg('marker', { id: 'nrm-arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 7, markerHeight: 7, orient: 'auto-start-reverse' }, svg('path', { d: 'M0,0 L10,5 L0,10 z', fill: 'context-stroke' })));
     const axes = svg('g', { stroke: '#999', 'stroke-width': 1 });
     for (const [a, label] of [[[8, 0, 0], 'x'], [[0, 8, 0], 'y'], [[0, 0, 8], 'z (toward the eye)']] as const) {
       const [x0, y0] = project([0, 0, 0]), [x1, y1] = project(a as Vec3);
-      axes.append(svg('line', { x1: x0, y1: y0, x2: x1, y2: y1, 'stroke-dasharray': '3 3' }), svg('text', { x: x1 + 4, y: y1 - 4, fill: '#777', stroke: 'none', 'font-size': 13 }, label));
+      axes.append(svg('line', { x1: x0, y1: y0, x2: x1, y2: y1, 'stroke-dasharray': '3 3' }), svg('text', { x: x1 + 4, y: y1 - 4, fill: '#777', stroke: 'none', 'font-size': 13, 'data-priority': 5, 'data-place': 'ne e n s' }, label));
     }
     this.fill = svg('polygon', { 'stroke-width': 2, stroke: '#555' });
     this.arrows = svg('g');
     this.root.append(defs, axes, this.fill, this.arrows);
     (['p0', 'p1', 'p2'] as const).forEach((name, i) => {
-      const g = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': `Vertex ${name} (drag, or arrow keys; Shift for fine steps)` }, svg('circle', { r: 11, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2 }), svg('text', { 'text-anchor': 'middle', dy: -15, 'font-size': 14 }, name));
+      const g = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': `Vertex ${name} (drag, or arrow keys; Shift for fine steps)` }, svg('circle', { r: 11, fill: '#ffb000', stroke: '#7a4a00', 'stroke-width': 2 }), svg('text', { 'text-anchor': 'middle', dy: -15, 'font-size': 14, 'data-priority': 30, 'data-place': 'n s e w' }, name));
       let dragging = false;
       g.addEventListener('pointerdown', (e) => {
         dragging = true;
@@ -92,7 +95,7 @@ export class TriangleDiagram {
     this.arrows.replaceChildren();
     const arrow = (from: Vec3, to: Vec3, colour: string, label: string): void => {
       const [x0, y0] = project(from), [x1, y1] = project(to);
-      this.arrows.append(svg('line', { x1: x0, y1: y0, x2: x1, y2: y1, stroke: colour, 'stroke-width': 3, 'marker-end': 'url(#nrm-arrow)' }), svg('text', { x: x1 + 6, y: y1 + 4, fill: colour, 'font-size': 16, 'paint-order': 'stroke', stroke: '#fff', 'stroke-width': 3 }, label));
+      this.arrows.append(svg('line', { x1: x0, y1: y0, x2: x1, y2: y1, stroke: colour, 'stroke-width': 3, 'marker-end': 'url(#nrm-arrow)' }), svg('text', { x: x1 + 6, y: y1 + 4, fill: colour, 'font-size': 16, 'paint-order': 'stroke', stroke: '#fff', 'stroke-width': 3, 'data-priority': 40, 'data-anchor': `${x1.toFixed(2)} ${y1.toFixed(2)}`, 'data-place': 'e w n s ne se' }, label));
     };
     const a = q[0]!;
     arrow(a, q[1]!, ROLE_COLOURS.light, 'u');
@@ -109,5 +112,6 @@ export class TriangleDiagram {
     this.caption.textContent = c.facing === 'edge-on'
       ? 'The triangle is seen exactly edge-on (or its points are collinear): n·e = 0, neither side faces the eye.'
       : `Sent in the order ${o.map((e) => e.name).join(', ')}, which runs ${front ? 'counter-clockwise' : 'clockwise'} on the screen. The normal points ${front ? 'toward the eye: the front face, drawn' : 'away from the eye: the back face, which back-face culling drops'}. Swap the order and the cross product changes sign.`;
+    this.text.refresh(); // the one text scale, and no label on another
   }
 }
