@@ -17,8 +17,20 @@ export interface LectureState {
 }
 
 export const LECTURE_STATES: readonly LectureState[] = [
-  // in slide order: light sources (43–47), Lambert (54–57), specular and Phong (59–75),
-  // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101)
+  // in slide order: rasterisation (13–16), colour and the monitor (23–27), light sources (43–47),
+  // Lambert (54–57), specular and Phong (59–75), the reflection vector (68–72), OpenGL's model
+  // (79–80), shading (85–101)
+  { slide: 13, name: 'Bilinear interpolation: along two edges, then along the scanline', panel: 'raster', query: 'p=10.5,8.25' },
+  { slide: 14, name: 'Barycentric coordinates: inside, all three ≥ 0', panel: 'raster', query: 'p=11,7.5' },
+  { slide: 14, name: 'Outside the triangle: one coordinate is negative', panel: 'raster', query: 'p=19,12' },
+  { slide: 15, name: 'p at a vertex: α = 1, β = γ = 0', panel: 'raster', query: 'p=3.25,2.5' },
+  { slide: 16, name: 'α, β, γ as area ratios of the sub-triangles', panel: 'raster', query: 'p=12,6' },
+  { slide: 23, name: 'The RGB cube: a colour is three amounts', panel: 'colour', query: 'rgb=0.9,0.55,0.15' },
+  { slide: 24, name: 'Additive and subtractive: yellow light is blue ink left out', panel: 'colour', query: 'rgb=1,1,0' },
+  { slide: 25, name: 'HSV: hue is an angle on the hexcone', panel: 'colour', query: 'rgb=0.2,0.5,0.9' },
+  { slide: 26, name: 'YIQ: pure green is much lighter than red, red than blue', panel: 'colour', query: 'rgb=0,1,0' },
+  { slide: 27, name: 'The monitor: a = 0.5 shows at a^2.2 = 22 %', panel: 'colour', query: 'monitor_gamma=2.2&a=0.5' },
+  { slide: 27, name: 'A steeper monitor: γ = 3', panel: 'colour', query: 'monitor_gamma=3&a=0.5' },
   { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
   { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
   { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },

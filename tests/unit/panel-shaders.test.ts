@@ -9,6 +9,7 @@ import { join, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { chunkName } from '../../src/gl/sources.ts';
 import { ACCURACY_SHADERS } from '../../src/panels/accuracy/chunks.ts';
+import { COLOUR_SHADERS } from '../../src/panels/colour/shaders.ts';
 import { MACH_SHADERS } from '../../src/panels/mach/shaders.ts';
 import { REFLECT_SHADERS } from '../../src/panels/reflect/shaders.ts';
 import { SURFACE_SHADERS } from '../../src/panels/surface-shaders.ts';
@@ -16,7 +17,7 @@ import { includesOf } from '../../src/shaderlib/preprocess.ts';
 
 const PANELS = resolve(import.meta.dirname, '../../src/panels');
 const SHADERS_DIR = resolve(import.meta.dirname, '../../shaders');
-const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, MACH_SHADERS, REFLECT_SHADERS } as const;
+const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, COLOUR_SHADERS, MACH_SHADERS, REFLECT_SHADERS } as const;
 
 /** Which records each panel provides, read from its code: provideChunks(NAME) or provideAccuracyShaders(). */
 function provided(id: string): Map<string, string> {
@@ -31,7 +32,9 @@ function provided(id: string): Map<string, string> {
   return out;
 }
 
-const ids = readdirSync(PANELS, { withFileTypes: true }).filter((e) => e.isDirectory()).map((e) => e.name);
+const codeOf = (id: string): string => readdirSync(join(PANELS, id)).filter((f) => f.endsWith('.ts')).map((f) => readFileSync(join(PANELS, id, f), 'utf8')).join('\n');
+/** panels with WebGL views; an SVG-only panel (raster) provides and names no shaders */
+const ids = readdirSync(PANELS, { withFileTypes: true }).filter((e) => e.isDirectory()).map((e) => e.name).filter((id) => /provideChunks\(|host\.view\(|'programs\//.test(codeOf(id)));
 
 describe('panel shader lists', () => {
   it('are read from shaders/ as they are on disk', () => {
