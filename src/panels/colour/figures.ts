@@ -22,8 +22,8 @@ export class CubeDiagram {
   private point: SVGCircleElement;
   private path: SVGPolylineElement[];
   private text: SVGTextElement;
-  private static readonly O = [150, 312] as const;
-  private static readonly S = 200;
+  private static readonly O = [105, 325] as const;
+  private static readonly S = 185;
 
   static project(c: Rgb): [number, number] {
     const [ox, oy] = CubeDiagram.O, s = CubeDiagram.S;
@@ -32,7 +32,7 @@ export class CubeDiagram {
   }
 
   constructor() {
-    this.element = svg('svg', { 'data-plot': 'cube', class: 'plot colour-cube', viewBox: '0 0 560 370', role: 'img', 'aria-label': 'The RGB colour cube with the current colour marked' });
+    this.element = svg('svg', { 'data-plot': 'cube', class: 'plot colour-cube', viewBox: '0 0 460 390', width: 460, height: 390, role: 'img', 'aria-label': 'The RGB colour cube with the current colour marked' });
     const P = CubeDiagram.project;
     const edges = svg('g', { stroke: '#8a8f99', 'stroke-width': 1.5, fill: 'none' });
     for (const [a] of CORNERS) for (const [b] of CORNERS) {
@@ -103,8 +103,8 @@ export class MixingDiagram {
     const ink: Rgb[] = [[1 - cmy[0], 1, 1], [1, 1 - cmy[1], 1], [1, 1, 1 - cmy[2]]];
     this.add.forEach((d, i) => d.setAttribute('fill', css(add[i]!)));
     this.sub.forEach((d, i) => d.setAttribute('fill', css(ink[i]!)));
-    this.captions[0]!.textContent = `light: r ${rgb[0].toFixed(2)}, g ${rgb[1].toFixed(2)}, b ${rgb[2].toFixed(2)}`;
-    this.captions[1]!.textContent = `ink: c ${cmy[0].toFixed(2)}, m ${cmy[1].toFixed(2)}, y ${cmy[2].toFixed(2)}`;
+    this.captions[0]!.textContent = 'light adds';
+    this.captions[1]!.textContent = 'ink subtracts';
   }
 }
 
@@ -182,7 +182,7 @@ export class LuminanceSwatches {
       this.element.append(
         svg('rect', { x, y: 10, width: 100, height: 50, fill: css(c) }),
         svg('rect', { x, y: 62, width: 100, height: 50, fill: css([y, y, y]), stroke: '#c9ccd2' }),
-        label(x + 50, 134, `${name}: Y = ${y.toFixed(2)}`, { 'text-anchor': 'middle', 'font-size': 14 }),
+        label(x + 50, 134, `Y = ${y.toFixed(2)}`, { 'text-anchor': 'middle', 'font-size': 14, 'aria-label': `${name}: Y = ${y.toFixed(2)}` }),
       );
     });
     this.current = svg('rect', { x: 346, y: 10, width: 100, height: 50, stroke: '#c9ccd2' });
@@ -194,6 +194,6 @@ export class LuminanceSwatches {
   update(rgb: Rgb, y: number): void {
     this.current.setAttribute('fill', css(rgb));
     this.currentGrey.setAttribute('fill', css([y, y, y]));
-    this.currentText.textContent = `yours: Y = ${y.toFixed(2)}`;
+    this.currentText.textContent = `Y = ${y.toFixed(2)}`;
   }
 }

@@ -30,10 +30,10 @@ function mount(host: PanelHost): PanelInstance {
   host.figure(h('figure', { class: 'colour-models' }, h('div', { class: 'colour-row' }, mixing.element, hexcone.element), h('figcaption', { text: 'Left: light adds (monitors), ink subtracts (printers); both centres show your colour. Right: HSV’s hexcone (slide 25) is the cube seen down its grey diagonal: hue is an angle, value = max(r, g, b), saturation = (max − min)/max. A maximum, a division and a case split by the largest channel: no matrix alone converts RGB to HSV.' })));
 
   const swatches = new LuminanceSwatches((c) => yiqOf(c)[0]);
-  host.figure(h('figure', { class: 'colour-yiq' }, swatches.element, h('figcaption', { text: 'YIQ (slide 26): Y = 0.30 R + 0.59 G + 0.11 B is what a black-and-white television shows. Equal amounts of red, green and blue give very different greys: green is much lighter than red, and red lighter than blue.' })));
+  host.figure(h('figure', { class: 'colour-yiq' }, swatches.element, h('figcaption', { text: 'YIQ (slide 26): Y = 0.30 R + 0.59 G + 0.11 B is what a black-and-white television shows. Full red, green and blue (and your colour, right) above the grey of their Y: equal amounts give very different greys: green is much lighter than red, and red lighter than blue.' })));
 
   // the monitor (slide 27)
-  const monitor = new Plot({ name: 'monitor', title: 'The monitor’s response a^γ and gamma correction a^(1/γ)', width: 420, height: 300, x: { domain: [0, 1], label: 'framebuffer value a', ticks: [0, 0.25, 0.5, 0.75, 1] }, y: { domain: [0, 1], label: 'displayed / max intensity', ticks: [0, 0.25, 0.5, 0.75, 1] } });
+  const monitor = new Plot({ name: 'monitor', title: 'The monitor’s response a^γ and gamma correction a^(1/γ)', width: 420, height: 300, x: { domain: [0, 1], label: 'framebuffer value a', ticks: [0, 1] }, y: { domain: [0, 1], label: 'displayed / max', ticks: [0, 0.5, 1] } });
   const monitorCaption = h('figcaption');
   host.figure(h('figure', { class: 'plot-figure' }, monitor.element, monitorCaption));
   const gradient = host.view('gradient', 'A gradient of a from 0 to 1: above as the monitor shows it raw, below gamma-corrected');
@@ -46,7 +46,7 @@ function mount(host: PanelHost): PanelInstance {
   falloff.element.append(h('figcaption', { text: 'Back to lighting: a Lambert sphere’s falloff cos θ, sent raw (left: the monitor shows cos^γ θ, the terminator too sharp and dark) and gamma-corrected (right: the monitor shows cos θ, as Lambert’s law says).' }));
 
   // metamers and gamuts (slides 18–22)
-  const spectra = new Plot({ name: 'spectra', title: 'Two reflectance spectra with the same X, Y, Z, and the CIE colour-matching functions', width: 460, height: 280, x: { domain: [380, 780], label: 'wavelength λ (nm)', ticks: [400, 450, 500, 550, 600, 650, 700, 750] }, y: { domain: [0, 1.8], label: 'reflectance; x̄, ȳ, z̄', ticks: [0, 0.5, 1, 1.5] } });
+  const spectra = new Plot({ name: 'spectra', title: 'Two reflectance spectra with the same X, Y, Z, and the CIE colour-matching functions', width: 460, height: 280, x: { domain: [380, 780], label: 'λ (nm)', ticks: [400, 500, 700] }, y: { domain: [0, 1.8], label: 'reflectance; x̄, ȳ, z̄', ticks: [0, 0.5, 1, 1.5] } });
   const cmfs = WAVELENGTHS.map((l) => [l, ...cmf(l)] as const);
   spectra.line('xbar', cmfs.map((c) => [c[0], c[1]] as const), { stroke: '#c0392b', 'stroke-width': 1.2, 'stroke-dasharray': '2 3' });
   spectra.line('ybar', cmfs.map((c) => [c[0], c[2]] as const), { stroke: '#1b7f3b', 'stroke-width': 1.2, 'stroke-dasharray': '2 3' });
@@ -54,14 +54,14 @@ function mount(host: PanelHost): PanelInstance {
   const pairLine = h('p', { class: 'note' });
   host.figure(h('figure', { class: 'plot-figure' }, spectra.element, pairLine, h('figcaption', { text: 'Solid: a smooth reflectance; thick dashed: its metamer, the same spectrum plus a “metameric black” that x̄, ȳ, z̄ do not see. Dotted: the CIE 1931 colour-matching functions, by the analytic fit of Wyman, Sloan and Shirley (JCGT 2(2), 2013). Under an equal-energy light both give the same X, Y, Z (slides 18, 21).' })));
 
-  const xy = new Plot({ name: 'chromaticity', title: 'CIE xy chromaticity diagram with the sRGB gamut', width: 360, height: 380, x: { domain: [0, 0.8], label: 'x', ticks: [0, 0.2, 0.4, 0.6, 0.8] }, y: { domain: [0, 0.9], label: 'y', ticks: [0, 0.2, 0.4, 0.6, 0.8] } });
+  const xy = new Plot({ name: 'chromaticity', title: 'CIE xy chromaticity diagram with the sRGB gamut', width: 360, height: 380, x: { domain: [0, 0.8], label: 'x', ticks: [0, 0.2, 0.6, 0.8] }, y: { domain: [0, 0.9], label: 'y', ticks: [0, 0.2, 0.4, 0.6, 0.8] } });
   xy.line('locus', [...LOCUS.map(([, x, y]) => [x, y] as const), [LOCUS[0]![1], LOCUS[0]![2]] as const], { stroke: '#333', 'stroke-width': 2 });
   xy.line('gamut', [...SRGB_PRIMARIES, SRGB_PRIMARIES[0]!], { stroke: '#b35900', 'stroke-width': 2.5 });
   for (const l of [450, 500, 520, 550, 600, 650]) {
     const q = LOCUS.find((p) => p[0] === l)!;
     xy.point(`nm${l}`, q[1], q[2], `${l}`, { r: 2.5, fill: '#333' });
   }
-  host.figure(h('figure', { class: 'plot-figure' }, xy.element, h('figcaption', { text: 'Horseshoe: monochromatic light, 400–700 nm (the fit), closed by the line of purples. Orange: the sRGB gamut, the colours a monitor can show (slide 22). Dots: the spectrum pair (one point: metamers) and your colour.' })));
+  host.figure(h('figure', { class: 'plot-figure' }, xy.element, h('figcaption', { text: 'Horseshoe: monochromatic light, 400–700 nm (the fit), closed by the line of purples. Orange: the sRGB gamut, the colours a monitor can show (slide 22). Purple dot: the spectrum pair (one point: metamers); ringed dot: your colour.' })));
 
   // readouts
   const r = {
@@ -121,8 +121,8 @@ function mount(host: PanelHost): PanelInstance {
       spectra.line('s1', WAVELENGTHS.map((l, i) => [l, c.spectrum[i]!] as const), { stroke: '#111', 'stroke-width': 2.5 });
       spectra.line('s2', WAVELENGTHS.map((l, i) => [l, c.metamer[i]!] as const), { stroke: '#7b3fa0', 'stroke-width': 3, 'stroke-dasharray': '7 4' });
       pairLine.replaceChildren('Both spectra look like this: ', h('span', { class: 'swatch', style: `background: ${css(c.srgb.rgb)}` }), ` sRGB (${c.srgb.rgb.map((v) => v.toFixed(3)).join(', ')})${c.srgb.inGamut ? '' : ', clamped: the colour lies outside the sRGB gamut'}.`);
-      xy.point('pair', c.xy[0], c.xy[1], 'spectra', { fill: '#7b3fa0', r: 6 });
-      xy.point('yours', c.xyColour[0], c.xyColour[1], 'yours', { fill: css(s.rgb), stroke: '#111', 'stroke-width': 2, r: 6 });
+      xy.point('pair', c.xy[0], c.xy[1], '', { fill: '#7b3fa0', r: 6 });
+      xy.point('yours', c.xyColour[0], c.xyColour[1], '', { fill: css(s.rgb), stroke: '#111', 'stroke-width': 2, r: 6 });
       spoken = `c ${c.cmy[0].toFixed(2)}, m ${c.cmy[1].toFixed(2)}, y ${c.cmy[2].toFixed(2)}; hue ${c.hsv.h.toFixed(0)} degrees; luminance ${c.yiq[0].toFixed(2)}; displayed ${c.displayed.toFixed(3)}`;
     },
     announce: () => spoken,
