@@ -18,6 +18,8 @@ export default defineConfig({
           include: ['tests/browser/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/browser/global-setup.ts'],
+          // the shared check after every test: no console error or uncaught exception
+          setupFiles: ['tests/browser/setup.ts'],
           // one Chromium on a 2-core machine: files run one after another
           fileParallelism: false,
           testTimeout: 120_000,

@@ -4,7 +4,7 @@ import type { Page } from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
 import { SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { connect, openPage, waitReady } from './harness.ts';
+import { openPage, recordingPage, waitReady } from './harness.ts';
 
 const AXE = resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js');
 
@@ -66,9 +66,7 @@ describe('axe-core finds no violations', () => {
       mkdirSync(dir, { recursive: true });
       const tags = PANEL_INFO.map(({ meta }) => `<shading-lab panel="${meta.id}" params="theme=${theme}" style="--view-size:160px"></shading-lab>`).join('\n');
       writeFileSync(resolve(dir, `a11y-${theme}.html`), `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Course page</title><link rel="icon" href="data:,"><script type="module" src="../shading-lab.js"></script></head><body><main><h1>Course page</h1>${tags}</main></body></html>`);
-      const b = await connect();
-      const page = await b.newPage();
-      await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+      const { page } = await recordingPage();
       await page.goto(`${inject('baseUrl')}/course/a11y-${theme}.html`, { waitUntil: 'load' });
       await page.waitForFunction(() => !!document.querySelector('shading-lab')?.shadowRoot?.querySelector('[data-panel][data-ready]'), { polling: 50 });
       expect(await axe(page)).toEqual([]);

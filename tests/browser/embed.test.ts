@@ -8,7 +8,7 @@ import { dot, normalize } from '../../src/model/vec.ts';
 import { lightDirView } from '../../src/panels/lambert/model.ts';
 import { SPHERE_FILL } from '../../src/panels/lambert/scene.ts';
 import { compareGolden } from './golden.ts';
-import { connect, type Frame } from './harness.ts';
+import { recordingPage, type Frame } from './harness.ts';
 import { decodePng } from './png.ts';
 
 /** A course page in a sub-folder of the built site, loading ../shading-lab.js. */
@@ -53,16 +53,11 @@ interface Opened {
 }
 
 async function open(url: string): Promise<Opened> {
-  const b = await connect();
-  const page = await b.newPage();
-  await page.setViewport({ width: 1100, height: 800, deviceScaleFactor: 1 });
-  const errors: string[] = [], warnings: string[] = [], requests: string[] = [];
+  const { page, errors, requests } = await recordingPage({ width: 1100, height: 800 });
+  const warnings: string[] = [];
   page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-    else warnings.push(m.text());
+    if (m.type() !== 'error') warnings.push(m.text());
   });
-  page.on('pageerror', (e) => errors.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
-  page.on('request', (r) => requests.push(r.url()));
   await page.goto(url, { waitUntil: 'load' });
   return { page, errors, warnings, requests };
 }

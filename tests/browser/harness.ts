@@ -1,5 +1,6 @@
 import puppeteer, { type Browser, type Page } from 'puppeteer';
 import { inject } from 'vitest';
+import { parseRoute } from '../../src/params/url.ts';
 
 let browser: Browser | null = null;
 
@@ -18,17 +19,29 @@ export interface OpenPage {
   errors: string[];
   /** URLs the page requested */
   requests: string[];
+  /**
+   * This test checks this page's errors itself (it expects some): the shared check after the
+   * test (tests/browser/setup.ts) leaves the errors recorded during this test alone.
+   */
+  expectErrors(): void;
   close(): Promise<void>;
 }
 
+interface Tracked {
+  open: OpenPage;
+  /** errors[0..checked) were seen by an earlier check */
+  checked: number;
+  expected: boolean;
+}
+
+/** Every page opened through the harness in this test file, until the check after its close. */
+const tracked: Tracked[] = [];
+
 /**
- * A new page at a fixed size (1280×900, device pixel ratio 1) that records every console
- * error, uncaught exception and request. Tests fail on any error (see expectClean).
- */
-/**
- * A new, blank page at a fixed size that records console errors, uncaught exceptions and
- * requests; in the shared browser unless another is given. Set up interception or init
- * scripts on it, then navigate.
+ * A new, blank page at a fixed size (device pixel ratio 1) that records console errors,
+ * uncaught exceptions and requests; in the shared browser unless another is given. Set up
+ * interception or init scripts on it, then navigate. Any error it records fails the test that
+ * was running (see assertNoPageErrors), unless the test called expectErrors().
  */
 export async function recordingPage(o: { width?: number; height?: number; browser?: Browser } = {}): Promise<OpenPage> {
   const b = o.browser ?? (await connect());
@@ -41,7 +54,30 @@ export async function recordingPage(o: { width?: number; height?: number; browse
   });
   page.on('pageerror', (e) => errors.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
   page.on('request', (r) => requests.push(r.url()));
-  return { page, errors, requests, close: () => page.close() };
+  const t: Tracked = {
+    open: { page, errors, requests, expectErrors: () => void (t.expected = true), close: () => page.close() },
+    checked: 0,
+    expected: false,
+  };
+  tracked.push(t);
+  return t.open;
+}
+
+/**
+ * Called after every browser test (tests/browser/setup.ts): throws when a page opened through
+ * the harness recorded a console error or an uncaught exception during the test, unless the
+ * test said it expects them. Closed pages are checked once more, then forgotten.
+ */
+export function assertNoPageErrors(): void {
+  const found: string[] = [];
+  for (const t of [...tracked]) {
+    const fresh = t.open.errors.slice(t.checked);
+    t.checked = t.open.errors.length;
+    if (!t.expected) for (const e of fresh) found.push(`${t.open.page.isClosed() ? '(closed page) ' : ''}${t.open.page.url()}: ${e}`);
+    t.expected = false;
+    if (t.open.page.isClosed()) tracked.splice(tracked.indexOf(t), 1);
+  }
+  if (found.length) throw new Error(`the page recorded ${found.length} console error(s) or uncaught exception(s):\n${found.join('\n')}`);
 }
 
 export async function openPage(route: string, o: { width?: number; height?: number; waitReady?: boolean } = {}): Promise<OpenPage> {
@@ -56,8 +92,18 @@ export async function waitReady(page: Page, timeout = 60_000): Promise<void> {
   await page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { timeout, polling: 'mutation' });
 }
 
+/**
+ * The number a readout shows (its data-value). Throws when the readout is not on the page or
+ * has no number: a missing or empty data-value must fail the read, never read as 0.
+ */
 export async function readout(page: Page, name: string): Promise<number> {
-  const v = await page.$eval(`[data-readout="${name}"]`, (e) => (e as HTMLElement).dataset.value ?? '');
+  const el = await page.$(`[data-readout="${name}"]`);
+  if (!el) throw new Error(`readout "${name}": no [data-readout="${name}"] on the page`);
+  const v = await el.evaluate((e) => e.getAttribute('data-value'));
+  await el.dispose();
+  if (v === null) throw new Error(`readout "${name}": it has no data-value`);
+  // Number() reads '' and ' ' as 0; a readout with no text is not a zero
+  if (v.trim() === '' || Number.isNaN(Number(v))) throw new Error(`readout "${name}": data-value ${JSON.stringify(v)} is not a number`);
   return Number(v);
 }
 
@@ -78,11 +124,56 @@ export async function notices(page: Page): Promise<string[]> {
   return page.$$eval('[role="alert"] .notice', (els) => els.map((e) => e.textContent ?? ''));
 }
 
-/** Set the hash and wait for the panel to be ready again. */
-export async function navigate(page: Page, route: string): Promise<void> {
-  await page.evaluate((r) => {
+/**
+ * Set the hash and wait until the new state is on screen. A fixed sleep could read the previous
+ * state's data-ready; instead this waits for the page's hashchange to have been handled (the
+ * app's listener was added first, so it has run; it removes or replaces the panel whose
+ * data-ready was set) and then for data-ready on the panel the address names now ('' is the
+ * home page, which is also where an unknown panel goes). Setting the hash it already has
+ * changes nothing, so then the panel on screen is the one to wait for.
+ * Not for lecture mode, which opens its state after a module load: wait on its step there.
+ */
+export async function navigate(page: Page, route: string, timeout = 60_000): Promise<void> {
+  if (/^#?\/lecture\b/.test(route)) throw new Error('navigate() cannot tell when a lecture step is shown; wait on the lecture bar instead');
+  const hash = await page.evaluate(async (r) => {
+    const before = location.hash;
+    let onChange = (): void => {};
+    const handled = new Promise<void>((resolve) => (onChange = resolve));
+    window.addEventListener('hashchange', onChange, { once: true });
     location.hash = r;
+    if (location.hash !== before) await handled;
+    else window.removeEventListener('hashchange', onChange);
+    return location.hash;
   }, route);
-  await new Promise((r) => setTimeout(r, 50));
-  await waitReady(page);
+  await waitPanelReady(page, parseRoute(hash).panel, timeout);
+}
+
+/** Wait for data-ready on the panel with this id ('' = the home page). */
+export async function waitPanelReady(page: Page, id: string, timeout = 60_000): Promise<void> {
+  await page.waitForFunction((id) => [...document.querySelectorAll('[data-panel][data-ready]')].some((e) => e.getAttribute('data-panel') === id), { timeout, polling: 'mutation' }, id);
+}
+
+/**
+ * Lose a view's WebGL context and get it back, waiting on the browser's events rather than on
+ * time: restore only after webglcontextlost has arrived, and return once webglcontextrestored
+ * has been handled (the view's own listener, added first, has invalidated the panel), so that
+ * a waitReady() after this sees the redrawn frame, not the one from before the loss.
+ */
+export async function loseAndRestoreContext(page: Page, view: string): Promise<void> {
+  await page.evaluate(async (name) => {
+    const canvas = document.querySelector<HTMLCanvasElement>(`canvas[data-view="${name}"]`);
+    if (!canvas) throw new Error(`no view ${name}`);
+    const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    const event = (type: string): Promise<void> => new Promise((resolve) => canvas.addEventListener(type, () => resolve(), { once: true }));
+    const lost = event('webglcontextlost');
+    ext.loseContext();
+    await lost;
+    // Our listener runs inside the browser's dispatch of the event, and Chromium allows
+    // restoreContext() only once that dispatch has returned (it reads preventDefault() then):
+    // restore in the next task, not after any amount of time
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    const restored = event('webglcontextrestored');
+    ext.restoreContext();
+    await restored;
+  }, view);
 }

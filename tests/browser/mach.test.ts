@@ -3,7 +3,7 @@ import { toByte } from '../../src/model/encode.ts';
 import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
 import { QUAD_BRIGHT, QUAD_DARK, STIMULUS } from '../../src/panels/mach/scene.ts';
 import { compareGolden } from './golden.ts';
-import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { loseAndRestoreContext, navigate, recordingPage, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 interface Profile {
   row: number;
@@ -267,9 +267,7 @@ describe('#/mach', () => {
     const ext = await readView(p.page, 'plane');
     const caption = await p.page.$eval('.mach-plane figcaption', (e) => e.textContent ?? '');
     expect(caption).toContain('noperspective');
-    const b = await connect();
-    const page = await b.newPage();
-    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    const { page } = await recordingPage();
     await page.evaluateOnNewDocument(() => {
       (globalThis as { __shadingLabNoNoperspective?: boolean }).__shadingLabNoNoperspective = true;
     });
@@ -309,14 +307,7 @@ describe('#/mach', () => {
 
   it('draws the same frame again after the GL context is lost and restored', async () => {
     await navigate(p.page, '#/mach?shading=gouraud');
-    await p.page.evaluate(async () => {
-      const c = document.querySelector('canvas[data-view="mesh"]') as HTMLCanvasElement;
-      const e = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-      e.loseContext();
-      await new Promise((r) => setTimeout(r, 100));
-      e.restoreContext();
-    });
-    await new Promise((r) => setTimeout(r, 300));
+    await loseAndRestoreContext(p.page, 'mesh');
     await waitReady(p.page);
     const f = await readView(p.page, 'mesh');
     const r = await compareGolden(p.page, 'mach-gouraud', f);

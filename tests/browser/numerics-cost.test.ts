@@ -1,7 +1,7 @@
 import type { Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { measureLobeCost } from '../numerics/cost.ts';
-import { connect, url } from './harness.ts';
+import { recordingPage, url } from './harness.ts';
 
 /**
  * The robust lobe's cost beside plain pow (issue 7). Timing is printed, never asserted; what
@@ -11,7 +11,7 @@ import { connect, url } from './harness.ts';
 describe('robust lobe vs plain pow', () => {
   let page: Page;
   beforeAll(async () => {
-    page = await (await connect()).newPage();
+    ({ page } = await recordingPage());
     await page.goto(url('#/'), { waitUntil: 'load' });
   });
   afterAll(async () => {

@@ -11,21 +11,16 @@ const CASES: Case[] = [
   ...(chunkHas('chunks/lights.glsl', 'float spotFactor(float cosAlpha, float cosCutoff, float e)') ? CHUNK_SPOT_CASES : []),
 ];
 const groupOf = (c: Case): string => `${c.model ?? 'phong'}|${JSON.stringify(c.defines ?? {})}`;
-import { connect, url } from './harness.ts';
+import { recordingPage, url } from './harness.ts';
 
 describe('numerics table: TS model, GLSL highp, GLSL fp16 (SwiftShader, RGBA32F)', () => {
   let page: Page;
-  const errors: string[] = [];
+  let errors: string[] = [];
   const rows: Row[] = CASES.map((c) => ({ c, values: { ts: modelValue(c) } }));
   const raw: Array<{ what: string; floats: Float32Array; cases: Case[] }> = [];
 
   beforeAll(async () => {
-    const b = await connect();
-    page = await b.newPage();
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    ({ page, errors } = await recordingPage());
     await page.goto(url('#/'), { waitUntil: 'load' });
     for (const group of new Set(CASES.map(groupOf))) {
       const mine = CASES.filter((c) => groupOf(c) === group);

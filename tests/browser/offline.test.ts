@@ -6,23 +6,14 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { lambertRatio } from '../../src/model/lambert.ts';
 import { compareGolden } from './golden.ts';
-import { connect, readout, readView, waitReady } from './harness.ts';
+import { readout, readView, recordingPage, waitReady } from './harness.ts';
 import { serveStatic, type StaticServer } from './server.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const SINGLE = resolve(import.meta.dirname, '../.dist-single');
 
 async function newPage(): Promise<{ page: Page; errors: string[]; requests: string[] }> {
-  const b = await connect();
-  const page = await b.newPage();
-  await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-  const errors: string[] = [], requests: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
-  page.on('request', (r) => requests.push(r.url()));
-  return { page, errors, requests };
+  return recordingPage();
 }
 
 describe('dist/ from a sub-folder of a static host', () => {

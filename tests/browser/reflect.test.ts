@@ -8,7 +8,7 @@ import { fitFor } from '../../src/panels/reflect/diagram.ts';
 import { derive, EYE, KD, KS, type ReflectState } from '../../src/panels/reflect/model.ts';
 import { ARROW_MAX, PATCH_HALF } from '../../src/panels/reflect/scene.ts';
 import { compareGolden, compareMarkupGolden } from './golden.ts';
-import { connect, navigate, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { loseAndRestoreContext, navigate, recordingPage, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 const D = Math.PI / 180;
 
@@ -297,14 +297,7 @@ describe('#/reflect', () => {
   it('draws again, probe included, after a lost context is restored', async () => {
     const s = state({ theta: -30, ntilt: 20, nlen: 1 });
     await navigate(p.page, route(s));
-    await p.page.evaluate(async () => {
-      const gl = document.querySelector<HTMLCanvasElement>('canvas[data-view="scene3d"]')!.getContext('webgl2')!;
-      const ext = gl.getExtension('WEBGL_lose_context')!;
-      ext.loseContext();
-      await new Promise((r) => setTimeout(r, 50));
-      ext.restoreContext();
-    });
-    await new Promise((r) => setTimeout(r, 100));
+    await loseAndRestoreContext(p.page, 'scene3d');
     await waitReady(p.page);
     const R = closedR(s);
     expect(Math.abs((await readout(p.page, 'gpu_rx')) - R[0])).toBeLessThanOrEqual(2e-6);
@@ -320,14 +313,7 @@ describe('#/reflect', () => {
 
 describe('#/reflect without EXT_color_buffer_float', () => {
   it('reads R back through the 8-bit encoding, within its stated tolerance', async () => {
-    const b = await connect();
-    const page = await b.newPage();
-    await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-    const errors: string[] = [];
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    const { page, errors } = await recordingPage();
     // a GPU that cannot render to float targets
     await page.evaluateOnNewDocument(() => {
       const proto = WebGL2RenderingContext.prototype as unknown as { getExtension(name: string): unknown };
