@@ -16,18 +16,38 @@ export function pick<T>(r: () => number, xs: readonly T[]): T {
   return xs[Math.floor(r() * xs.length)]!;
 }
 
+/**
+ * How deep and with which seed the UI fuzzer runs. `npm test` runs 1,000 actions with the day's
+ * seed (the UTC date as YYYYMMDD): every day explores a new sequence, and a failure replays all
+ * day, and later, from the printed seed. FUZZ_SEED (a number, or `random`) and FUZZ_ACTIONS
+ * override; `npm run fuzz -- --actions N --seed S` sets both for long runs.
+ */
+export function fuzzSettings(env: Record<string, string | undefined>, now = new Date()): { actions: number; seed: number } {
+  const actions = Number(env.FUZZ_ACTIONS ?? 1000);
+  if (!Number.isInteger(actions) || actions < 1) throw new Error(`FUZZ_ACTIONS must be a positive whole number, not ${JSON.stringify(env.FUZZ_ACTIONS)}`);
+  const today = now.getUTCFullYear() * 10000 + (now.getUTCMonth() + 1) * 100 + now.getUTCDate();
+  const seed = env.FUZZ_SEED === undefined || env.FUZZ_SEED === '' ? today : env.FUZZ_SEED === 'random' ? Math.floor(Math.random() * 1e9) : Number(env.FUZZ_SEED);
+  if (!Number.isInteger(seed)) throw new Error(`FUZZ_SEED must be a whole number or "random", not ${JSON.stringify(env.FUZZ_SEED)}`);
+  return { actions, seed };
+}
+
+/** Resolve after the page has rendered two more frames (ResizeObserver callbacks included). */
+export async function afterNextFrame(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+}
+
 /** Panel ids as the home page lists them. */
 export async function panelIds(page: Page): Promise<string[]> {
   return page.$$eval('.panel-list a[href^="#/"]', (as) => as.map((a) => a.getAttribute('href')!.slice(2)));
 }
 
-/** Readouts whose data-value is missing, NaN or infinite. */
+/** Readouts whose data-value is missing, empty, NaN or infinite (Number('') would read 0). */
 export async function badReadouts(page: Page): Promise<string[]> {
   return page.$$eval('[data-readout]', (els) =>
     els
       .filter((e) => !e.closest('[hidden]')) // a hidden readout shows no number
       .map((e) => [e.getAttribute('data-readout') ?? '?', e.getAttribute('data-value')] as const)
-      .filter(([, v]) => v === null || !Number.isFinite(Number(v)))
+      .filter(([, v]) => v === null || v.trim() === '' || !Number.isFinite(Number(v)))
       .map(([n, v]) => `${n}=${v}`),
   );
 }

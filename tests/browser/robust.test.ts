@@ -4,7 +4,7 @@ import puppeteer from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
 import { chromiumArgs } from './browser-path.ts';
 import { navigate, notices, openPage, readView, recordingPage, url, waitReady } from './harness.ts';
-import { badReadouts, JUNK, panelIds, pick, rng } from './robust-util.ts';
+import { afterNextFrame, badReadouts, fuzzSettings, JUNK, panelIds, pick, rng } from './robust-util.ts';
 import { serveStatic } from './server.ts';
 
 type Stats = { draws: number; live: Record<string, number> };
@@ -33,10 +33,7 @@ describe('hostile addresses', () => {
     }
     expect(routes.length).toBeGreaterThanOrEqual(500);
     for (const route of routes) {
-      await p.page.evaluate((rt) => {
-        location.hash = rt;
-      }, route);
-      await waitReady(p.page);
+      await navigate(p.page, route);
       const pwned = await p.page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned);
       expect(pwned, route).toBeUndefined();
       expect(await p.page.$('img[src="x"], main script, [role="alert"] script'), route).toBeNull();
@@ -106,13 +103,20 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
           desc = `set ${el.name} = ${JSON.stringify(el.value).slice(0, 50)}`;
         } else {
           const route = `#/${pick(ids)}${r() < 0.5 ? '' : `?${pick(['theta', 'n', 'kd', 'gamma', 'model'])}=${encodeURIComponent(pick(junk))}`}`;
+          // wait until the router has handled the change (its listener runs first), so that
+          // ready() below cannot see the previous state's data-ready; an unchanged hash changes nothing
+          const before = location.hash;
+          let onChange = (): void => {};
+          const handled = new Promise<void>((res) => (onChange = res));
+          window.addEventListener('hashchange', onChange, { once: true });
           location.hash = route;
-          await new Promise((res) => setTimeout(res, 0));
+          if (location.hash !== before) await handled;
+          else window.removeEventListener('hashchange', onChange);
           desc = `route ${route.slice(0, 60)}`;
         }
         done.push(desc);
         if (!(await ready())) return { done, error: 'data-ready never came back' };
-        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !e.closest('[hidden]') && !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
+        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !e.closest('[hidden]') && !Number.isFinite(Number((e.getAttribute('data-value') ?? '').trim() || 'none')));
         if (bad.length) return { done, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
       }
       return { done };
@@ -125,18 +129,16 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
 }
 
 describe('UI fuzzer', () => {
-  const actions = Number(process.env.FUZZ_ACTIONS ?? 5000);
-  // a fixed default seed keeps CI reproducible (this one passed 5,000 actions over all panels);
-  // FUZZ_SEED=random (or any number) explores other sequences
-  const seed = process.env.FUZZ_SEED === 'random' ? Date.now() % 1e9 : Number(process.env.FUZZ_SEED ?? 201969902);
+  const { actions, seed } = fuzzSettings(process.env);
   it(`survives ${actions} seeded random actions on every panel (seed printed for replay)`, async () => {
-    console.log(`fuzz seed ${seed} (replay: FUZZ_SEED=${seed} FUZZ_ACTIONS=${actions} npx vitest run --project browser tests/browser/robust.test.ts -t fuzzer)`);
+    const replay = `npm run fuzz -- --actions ${actions} --seed ${seed}`;
+    console.log(`fuzz seed ${seed}, ${actions} actions (replay: ${replay})`);
     const r = rng(seed);
     const p = await openPage('#/');
     const ids = await panelIds(p.page);
     const log: string[] = [];
     let count = 0;
-    const fail = (what: string): string => `seed ${seed}, action ${count}: ${what}\nlast actions:\n${log.slice(-8).join('\n')}`;
+    const fail = (what: string): string => `seed ${seed}, action ${count}: ${what}\nreplay: ${replay}\nlast actions:\n${log.slice(-8).join('\n')}`;
     await navigate(p.page, `#/${ids[0]}`);
     const started = Date.now();
     let reported = 0;
@@ -178,9 +180,12 @@ describe('UI fuzzer', () => {
         await p.page.mouse.move(x1, y1, { steps: 3 });
         await p.page.mouse.up();
       } else {
+        // the panel sees a new size in its ResizeObserver, which runs in the next frame: wait two
+        // frames so that waitReady below cannot see data-ready from before the resize
         const width = 320 + Math.floor(r() * 1400), height = 320 + Math.floor(r() * 900), dpr = pick(r, [1, 1, 1.5, 2]);
         desc = `viewport ${width}×${height} @${dpr}`;
         await p.page.setViewport({ width, height, deviceScaleFactor: dpr });
+        await afterNextFrame(p.page);
       }
       log.push(desc);
       try {
@@ -196,7 +201,7 @@ describe('UI fuzzer', () => {
     expect(p.errors).toEqual([]);
     console.log(`fuzzed ${count} actions over ${ids.length} panels, seed ${seed}`);
     await p.close();
-  }, 30 * 60_000);
+  }, Math.max(10 * 60_000, actions * 2_000)); // a slow action takes 1-4 s; most take far less
 });
 
 describe('lost context', () => {
