@@ -1,0 +1,56 @@
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { assertNoPageErrors, navigate, openPage, readout, type OpenPage } from './harness.ts';
+
+/** The harness's own promises: each of these checks could fail if the harness regressed. */
+describe('the browser test harness', () => {
+  let p: OpenPage;
+  beforeAll(async () => {
+    p = await openPage('#/lambert?theta=0');
+  });
+  afterAll(async () => {
+    await p.close();
+  });
+
+  it('navigate() returns only once the new state is shown, on the same panel and on another', async () => {
+    await navigate(p.page, '#/lambert?theta=60');
+    expect(await readout(p.page, 'ratio')).toBeCloseTo(0.5, 15);
+    await navigate(p.page, '#/phong');
+    expect(await p.page.$eval('[data-panel][data-ready]', (e) => e.getAttribute('data-panel'))).toBe('phong');
+    await navigate(p.page, '#/nosuch?x=1'); // an unknown panel shows the home page
+    expect(await p.page.$eval('[data-panel][data-ready]', (e) => e.getAttribute('data-panel'))).toBe('');
+    await navigate(p.page, '#/lambert?theta=0');
+    await navigate(p.page, '#/lambert?theta=0'); // the same address again changes nothing
+    expect(await readout(p.page, 'ratio')).toBe(1);
+  });
+
+  it('readout() throws for a readout that is missing or has no number, never reads 0', async () => {
+    await expect(readout(p.page, 'no-such-readout')).rejects.toThrow(/no \[data-readout="no-such-readout"\]/);
+    for (const v of ['', ' ', 'abc']) {
+      await p.page.$eval('[data-readout="ratio"]', (e, v) => e.setAttribute('data-value', v), v);
+      await expect(readout(p.page, 'ratio'), JSON.stringify(v)).rejects.toThrow(/is not a number/);
+    }
+    await p.page.$eval('[data-readout="ratio"]', (e) => e.removeAttribute('data-value'));
+    await expect(readout(p.page, 'ratio')).rejects.toThrow(/has no data-value/);
+    await navigate(p.page, '#/lambert?theta=60'); // the panel writes its readouts again
+    expect(await readout(p.page, 'ratio')).toBeCloseTo(0.5, 15);
+  });
+
+  it('a console error or an uncaught exception on a harness page fails the check after the test', async () => {
+    await p.page.evaluate(() => {
+      console.error('planted error');
+      setTimeout(() => {
+        throw new Error('planted exception');
+      });
+    });
+    await vi.waitFor(() => expect(p.errors.length).toBeGreaterThanOrEqual(2));
+    expect(() => assertNoPageErrors()).toThrow(/console\.error: planted error[\s\S]*uncaught: .*planted exception/);
+    // the check has now seen them: the one after this test passes
+  });
+
+  it('expectErrors() leaves this test’s errors to the test', async () => {
+    p.expectErrors();
+    await p.page.evaluate(() => console.error('expected error'));
+    await vi.waitFor(() => expect(p.errors.at(-1)).toBe('console.error: expected error'));
+    expect(() => assertNoPageErrors()).not.toThrow();
+  });
+});
