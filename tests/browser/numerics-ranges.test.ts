@@ -67,7 +67,7 @@ describe('every parameter at the ends of its range', () => {
       }
       expect(problems).toEqual([]);
       expect(routes.length).toBeGreaterThanOrEqual(2);
-    });
+    }, 5 * 60_000); // #/lights has over 200 routes: past the suite's 120 s default under load (baseline: timed out)
   }
 });
 

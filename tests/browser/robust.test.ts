@@ -49,9 +49,16 @@ describe('hostile addresses', () => {
  * given junk, route changes. Each waits for data-ready and checks the readouts. Runs inside
  * the page so that thousands of actions stay fast; returns what it did, or the failure.
  */
-async function inPageBatch(page: import('puppeteer').Page, seed: number, n: number, ids: string[], junk: string[]): Promise<{ done: string[]; costs: Array<[string, number]>; error?: string }> {
+/**
+ * How long one action may take to reach data-ready before the fuzzer calls it a hang. The
+ * slowest real action is the accuracy panel's sweep at size=512: 34-45 s on this 2-core machine
+ * while other test runs shared it (20 s, the old limit, failed there without any fault).
+ */
+const HANG_MS = 120_000;
+
+async function inPageBatch(page: import('puppeteer').Page, seed: number, n: number, ids: string[], junk: string[], hangMs: number): Promise<{ done: string[]; costs: Array<[string, number]>; error?: string }> {
   return page.evaluate(
-    async (seed, n, ids, junk) => {
+    async (seed, n, ids, junk, hangMs) => {
       let a = seed >>> 0;
       const r = (): number => {
         a = (a + 0x6d2b79f5) >>> 0;
@@ -65,7 +72,7 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
         new Promise((resolve) => {
           const ok = (): boolean => !!document.querySelector('[data-panel][data-ready]');
           if (ok()) return resolve(true);
-          const t = setTimeout(() => (mo.disconnect(), resolve(false)), 20000);
+          const t = setTimeout(() => (mo.disconnect(), resolve(false)), hangMs);
           const mo = new MutationObserver(() => {
             if (ok()) {
               clearTimeout(t);
@@ -129,6 +136,7 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
     n,
     ids,
     junk,
+    hangMs,
   );
 }
 
@@ -142,14 +150,15 @@ describe('UI fuzzer', () => {
     const ids = await panelIds(p.page);
     const log: string[] = [];
     let count = 0;
-    const fail = (what: string): string => `seed ${seed}, action ${count}: ${what}\nreplay: ${replay}\nlast actions:\n${log.slice(-8).join('\n')}`;
     await navigate(p.page, `#/${ids[0]}`);
     const started = Date.now();
     const costs = new Map<string, { n: number; ms: number }>();
+    const perPanel = (): string => `fuzz cost per action (panel shown after it: actions × mean): ${[...costs].map(([panel, c]) => `${panel || 'home'} ${c.n} × ${(c.ms / c.n).toFixed(0)} ms`).join(', ')}`;
     const cost = (panel: string, ms: number): void => {
       const c = costs.get(panel) ?? { n: 0, ms: 0 };
       costs.set(panel, { n: c.n + 1, ms: c.ms + ms });
     };
+    const fail = (what: string): string => `${perPanel()}\nseed ${seed}, action ${count}: ${what}\nreplay: ${replay}\nlast actions:\n${log.slice(-8).join('\n')}`;
     let reported = 0;
     while (count < actions) {
       if (count - reported >= 500) {
@@ -161,7 +170,7 @@ describe('UI fuzzer', () => {
       let desc = '';
       if (kind < 0.7) {
         const n = Math.min(20, actions - count);
-        const b = await inPageBatch(p.page, Math.floor(r() * 2 ** 31), n, ids, JUNK);
+        const b = await inPageBatch(p.page, Math.floor(r() * 2 ** 31), n, ids, JUNK, HANG_MS);
         count += b.done.length;
         log.push(...b.done);
         for (const [panel, ms] of b.costs) cost(panel, ms);
@@ -200,7 +209,7 @@ describe('UI fuzzer', () => {
       }
       log.push(desc);
       try {
-        await waitReady(p.page, 20_000);
+        await waitReady(p.page, HANG_MS);
       } catch {
         throw new Error(fail('data-ready never came back'));
       }
@@ -209,8 +218,7 @@ describe('UI fuzzer', () => {
       if (p.errors.length) throw new Error(fail(p.errors.join('\n')));
       cost(await p.page.evaluate(() => document.querySelector('[data-panel]')?.getAttribute('data-panel') ?? '?'), Date.now() - t0);
     }
-    const perPanel = [...costs].map(([panel, c]) => `${panel || 'home'} ${c.n} × ${(c.ms / c.n).toFixed(0)} ms`).join(', ');
-    console.log(`fuzz cost per action (panel shown after it: actions × mean): ${perPanel}`);
+    console.log(perPanel());
     expect(await badReadouts(p.page)).toEqual([]);
     console.log(`fuzzed ${count} actions over ${ids.length} panels, seed ${seed}`);
     await p.close();
