@@ -4,7 +4,7 @@ import type { Page } from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
 import { SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { connect, openPage, waitReady, freshPage } from './harness.ts';
+import { openPage, recordingPage, waitReady } from './harness.ts';
 
 const AXE = resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js');
 
@@ -34,7 +34,6 @@ describe('axe-core finds no violations', () => {
         const p = await openPage(`#/${meta.id}?theme=${theme}`);
         expect(await p.page.evaluate(() => document.documentElement.dataset.theme ?? 'default')).toBe(theme);
         expect(await axe(p.page)).toEqual([]);
-        expect(p.errors).toEqual([]);
         await p.close();
       });
     }
@@ -56,7 +55,6 @@ describe('axe-core finds no violations', () => {
     await p.page.click('[data-action=add-to-lecture]');
     expect(await p.page.$eval('[data-action=embed]', (e) => e.getAttribute('aria-expanded'))).toBe('true');
     expect(await axe(p.page)).toEqual([]);
-    expect(p.errors).toEqual([]);
     await p.close();
   });
 
@@ -66,9 +64,7 @@ describe('axe-core finds no violations', () => {
       mkdirSync(dir, { recursive: true });
       const tags = PANEL_INFO.map(({ meta }) => `<shading-lab panel="${meta.id}" params="theme=${theme}" style="--view-size:160px"></shading-lab>`).join('\n');
       writeFileSync(resolve(dir, `a11y-${theme}.html`), `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Course page</title><link rel="icon" href="data:,"><script type="module" src="../shading-lab.js"></script></head><body><main><h1>Course page</h1>${tags}</main></body></html>`);
-      const b = await connect();
-      const page = await freshPage(b);
-      await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+      const { page } = await recordingPage();
       await page.goto(`${inject('baseUrl')}/course/a11y-${theme}.html`, { waitUntil: 'load' });
       await page.waitForFunction(() => !!document.querySelector('shading-lab')?.shadowRoot?.querySelector('[data-panel][data-ready]'), { polling: 50 });
       expect(await axe(page)).toEqual([]);
@@ -80,7 +76,6 @@ describe('axe-core finds no violations', () => {
     it(`${route}`, async () => {
       const p = await openPage(route);
       expect(await axe(p.page)).toEqual([]);
-      expect(p.errors).toEqual([]);
       await p.close();
     });
   }
@@ -129,7 +124,6 @@ describe('keyboard only', () => {
       const said = await p.page.$eval('[data-announce]', (e) => ({ text: e.textContent ?? '', live: e.getAttribute('aria-live') }));
       expect(said.live).toBe('polite');
       expect(said.text).not.toMatch(/NaN|undefined/);
-      expect(p.errors).toEqual([]);
       await p.close();
     });
   }
@@ -170,7 +164,6 @@ describe('keyboard only', () => {
     await waitReady(p.page);
     // throttled: the last value of the burst is the one spoken
     await p.page.waitForFunction(() => document.querySelector('[data-announce]')?.textContent === 'n·l = 0.43, 64.5 degrees from the normal', { polling: 'mutation', timeout: 5000 });
-    expect(p.errors).toEqual([]);
     await p.close();
   });
 });

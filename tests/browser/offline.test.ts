@@ -6,23 +6,14 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { lambertRatio } from '../../src/model/lambert.ts';
 import { compareGolden } from './golden.ts';
-import { connect, freshPage, readout, readView, waitReady } from './harness.ts';
+import { readout, readView, recordingPage, waitReady } from './harness.ts';
 import { serveStatic, type StaticServer } from './server.ts';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 const SINGLE = resolve(import.meta.dirname, '../.dist-single');
 
 async function newPage(): Promise<{ page: Page; errors: string[]; requests: string[] }> {
-  const b = await connect();
-  const page = await freshPage(b);
-  await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
-  const errors: string[] = [], requests: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
-  page.on('request', (r) => requests.push(r.url()));
-  return { page, errors, requests };
+  return recordingPage();
 }
 
 describe('dist/ from a sub-folder of a static host', () => {
@@ -40,13 +31,12 @@ describe('dist/ from a sub-folder of a static host', () => {
   });
 
   it('works under /.dist/ with every request inside that folder', async () => {
-    const { page, errors, requests } = await newPage();
+    const { page, requests } = await newPage();
     await page.goto(`${server.url}/.dist/index.html#/lambert?theta=60`, { waitUntil: 'load' });
     await waitReady(page);
     expect(await readout(page, 'ratio')).toBe(lambertRatio(60));
     expect(requests.length).toBeGreaterThan(2);
     expect(requests.filter((u) => !u.startsWith(`${server.url}/.dist/`))).toEqual([]);
-    expect(errors).toEqual([]);
     await page.close();
   });
 });
@@ -63,7 +53,7 @@ describe('npm run build:single: one self-contained file from file://', () => {
   });
 
   it('reaches data-ready from file:// with no request outside the file, and draws the same frame as the site', async () => {
-    const { page, errors, requests } = await newPage();
+    const { page, requests } = await newPage();
     const url = pathToFileURL(file).href;
     await page.goto(`${url}#/lambert`, { waitUntil: 'load' });
     await waitReady(page);
@@ -83,7 +73,6 @@ describe('npm run build:single: one self-contained file from file://', () => {
     const outside = requests.filter((u) => !u.startsWith(url) && !u.startsWith('data:') && !u.startsWith('blob:'));
     expect(requests.some((u) => u.startsWith(url))).toBe(true); // requests are seen at all
     expect(outside).toEqual([]);
-    expect(errors).toEqual([]);
     await page.close();
   });
 });

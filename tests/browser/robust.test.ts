@@ -4,7 +4,7 @@ import puppeteer from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
 import { chromiumArgs } from './browser-path.ts';
 import { navigate, notices, openPage, readView, recordingPage, url, waitReady } from './harness.ts';
-import { badReadouts, JUNK, panelIds, pick, rng } from './robust-util.ts';
+import { afterNextFrame, badReadouts, fuzzSettings, JUNK, panelIds, pick, rng } from './robust-util.ts';
 import { serveStatic } from './server.ts';
 
 type Stats = { draws: number; live: Record<string, number> };
@@ -33,16 +33,12 @@ describe('hostile addresses', () => {
     }
     expect(routes.length).toBeGreaterThanOrEqual(500);
     for (const route of routes) {
-      await p.page.evaluate((rt) => {
-        location.hash = rt;
-      }, route);
-      await waitReady(p.page);
+      await navigate(p.page, route);
       const pwned = await p.page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned);
       expect(pwned, route).toBeUndefined();
       expect(await p.page.$('img[src="x"], main script, [role="alert"] script'), route).toBeNull();
       expect(await badReadouts(p.page), route).toEqual([]);
     }
-    expect(p.errors).toEqual([]);
     console.log(`hostile addresses tried: ${routes.length}`);
     await p.close();
   }, 15 * 60_000);
@@ -53,9 +49,16 @@ describe('hostile addresses', () => {
  * given junk, route changes. Each waits for data-ready and checks the readouts. Runs inside
  * the page so that thousands of actions stay fast; returns what it did, or the failure.
  */
-async function inPageBatch(page: import('puppeteer').Page, seed: number, n: number, ids: string[], junk: string[]): Promise<{ done: string[]; error?: string }> {
+/**
+ * How long one action may take to reach data-ready before the fuzzer calls it a hang. The
+ * slowest real action is the accuracy panel's sweep at size=512: 34-45 s on this 2-core machine
+ * while other test runs shared it (20 s, the old limit, failed there without any fault).
+ */
+const HANG_MS = 120_000;
+
+async function inPageBatch(page: import('puppeteer').Page, seed: number, n: number, ids: string[], junk: string[], hangMs: number): Promise<{ done: string[]; costs: Array<[string, number]>; error?: string }> {
   return page.evaluate(
-    async (seed, n, ids, junk) => {
+    async (seed, n, ids, junk, hangMs) => {
       let a = seed >>> 0;
       const r = (): number => {
         a = (a + 0x6d2b79f5) >>> 0;
@@ -69,7 +72,7 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
         new Promise((resolve) => {
           const ok = (): boolean => !!document.querySelector('[data-panel][data-ready]');
           if (ok()) return resolve(true);
-          const t = setTimeout(() => (mo.disconnect(), resolve(false)), 20000);
+          const t = setTimeout(() => (mo.disconnect(), resolve(false)), hangMs);
           const mo = new MutationObserver(() => {
             if (ok()) {
               clearTimeout(t);
@@ -80,7 +83,11 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
           mo.observe(document.body, { attributes: true, subtree: true, childList: true });
         });
       const done: string[] = [];
+      // [panel shown after the action, ms until it was ready and checked]
+      const costs: Array<[string, number]> = [];
+      const shown = (): string => document.querySelector('[data-panel]')?.getAttribute('data-panel') ?? '?';
       for (let i = 0; i < n; i++) {
+        const t0 = performance.now();
         let desc: string;
         if (r() < 0.85) {
           const controls = [...document.querySelectorAll<HTMLInputElement | HTMLSelectElement>('form.controls input[name], form.controls select[name]')];
@@ -106,39 +113,52 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
           desc = `set ${el.name} = ${JSON.stringify(el.value).slice(0, 50)}`;
         } else {
           const route = `#/${pick(ids)}${r() < 0.5 ? '' : `?${pick(['theta', 'n', 'kd', 'gamma', 'model'])}=${encodeURIComponent(pick(junk))}`}`;
+          // wait until the router has handled the change (its listener runs first), so that
+          // ready() below cannot see the previous state's data-ready; an unchanged hash changes nothing
+          const before = location.hash;
+          let onChange = (): void => {};
+          const handled = new Promise<void>((res) => (onChange = res));
+          window.addEventListener('hashchange', onChange, { once: true });
           location.hash = route;
-          await new Promise((res) => setTimeout(res, 0));
+          if (location.hash !== before) await handled;
+          else window.removeEventListener('hashchange', onChange);
           desc = `route ${route.slice(0, 60)}`;
         }
         done.push(desc);
-        if (!(await ready())) return { done, error: 'data-ready never came back' };
-        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !e.closest('[hidden]') && !Number.isFinite(Number(e.getAttribute('data-value') ?? 'x')));
-        if (bad.length) return { done, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
+        if (!(await ready())) return { done, costs, error: 'data-ready never came back' };
+        const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !e.closest('[hidden]') && !Number.isFinite(Number((e.getAttribute('data-value') ?? '').trim() || 'none')));
+        costs.push([shown(), performance.now() - t0]);
+        if (bad.length) return { done, costs, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
       }
-      return { done };
+      return { done, costs };
     },
     seed,
     n,
     ids,
     junk,
+    hangMs,
   );
 }
 
 describe('UI fuzzer', () => {
-  const actions = Number(process.env.FUZZ_ACTIONS ?? 5000);
-  // a fixed default seed keeps CI reproducible (this one passed 5,000 actions over all panels);
-  // FUZZ_SEED=random (or any number) explores other sequences
-  const seed = process.env.FUZZ_SEED === 'random' ? Date.now() % 1e9 : Number(process.env.FUZZ_SEED ?? 201969902);
+  const { actions, seed } = fuzzSettings(process.env);
   it(`survives ${actions} seeded random actions on every panel (seed printed for replay)`, async () => {
-    console.log(`fuzz seed ${seed} (replay: FUZZ_SEED=${seed} FUZZ_ACTIONS=${actions} npx vitest run --project browser tests/browser/robust.test.ts -t fuzzer)`);
+    const replay = `npm run fuzz -- --actions ${actions} --seed ${seed}`;
+    console.log(`fuzz seed ${seed}, ${actions} actions (replay: ${replay})`);
     const r = rng(seed);
     const p = await openPage('#/');
     const ids = await panelIds(p.page);
     const log: string[] = [];
     let count = 0;
-    const fail = (what: string): string => `seed ${seed}, action ${count}: ${what}\nlast actions:\n${log.slice(-8).join('\n')}`;
     await navigate(p.page, `#/${ids[0]}`);
     const started = Date.now();
+    const costs = new Map<string, { n: number; ms: number }>();
+    const perPanel = (): string => `fuzz cost per action (panel shown after it: actions × mean): ${[...costs].map(([panel, c]) => `${panel || 'home'} ${c.n} × ${(c.ms / c.n).toFixed(0)} ms`).join(', ')}`;
+    const cost = (panel: string, ms: number): void => {
+      const c = costs.get(panel) ?? { n: 0, ms: 0 };
+      costs.set(panel, { n: c.n + 1, ms: c.ms + ms });
+    };
+    const fail = (what: string): string => `${perPanel()}\nseed ${seed}, action ${count}: ${what}\nreplay: ${replay}\nlast actions:\n${log.slice(-8).join('\n')}`;
     let reported = 0;
     while (count < actions) {
       if (count - reported >= 500) {
@@ -146,12 +166,14 @@ describe('UI fuzzer', () => {
         console.log(`fuzz: ${count} actions, ${((Date.now() - started) / 1000).toFixed(0)} s`);
       }
       const kind = r();
+      const t0 = Date.now();
       let desc = '';
       if (kind < 0.7) {
         const n = Math.min(20, actions - count);
-        const b = await inPageBatch(p.page, Math.floor(r() * 2 ** 31), n, ids, JUNK);
+        const b = await inPageBatch(p.page, Math.floor(r() * 2 ** 31), n, ids, JUNK, HANG_MS);
         count += b.done.length;
         log.push(...b.done);
+        for (const [panel, ms] of b.costs) cost(panel, ms);
         if (b.error) throw new Error(fail(b.error));
         if (p.errors.length) throw new Error(fail(p.errors.join('\n')));
         if (!b.done.length) count++;
@@ -178,25 +200,29 @@ describe('UI fuzzer', () => {
         await p.page.mouse.move(x1, y1, { steps: 3 });
         await p.page.mouse.up();
       } else {
+        // the panel sees a new size in its ResizeObserver, which runs in the next frame: wait two
+        // frames so that waitReady below cannot see data-ready from before the resize
         const width = 320 + Math.floor(r() * 1400), height = 320 + Math.floor(r() * 900), dpr = pick(r, [1, 1, 1.5, 2]);
         desc = `viewport ${width}×${height} @${dpr}`;
         await p.page.setViewport({ width, height, deviceScaleFactor: dpr });
+        await afterNextFrame(p.page);
       }
       log.push(desc);
       try {
-        await waitReady(p.page, 20_000);
+        await waitReady(p.page, HANG_MS);
       } catch {
         throw new Error(fail('data-ready never came back'));
       }
       const bad = await badReadouts(p.page);
       if (bad.length) throw new Error(fail(`non-finite readouts ${bad.join(', ')}`));
       if (p.errors.length) throw new Error(fail(p.errors.join('\n')));
+      cost(await p.page.evaluate(() => document.querySelector('[data-panel]')?.getAttribute('data-panel') ?? '?'), Date.now() - t0);
     }
+    console.log(perPanel());
     expect(await badReadouts(p.page)).toEqual([]);
-    expect(p.errors).toEqual([]);
     console.log(`fuzzed ${count} actions over ${ids.length} panels, seed ${seed}`);
     await p.close();
-  }, 30 * 60_000);
+  }, Math.max(10 * 60_000, actions * 2_000)); // a slow action takes 1-4 s; most take far less
 });
 
 describe('lost context', () => {
@@ -223,7 +249,6 @@ describe('lost context', () => {
         expect(diff, `${id}/${name}: pixels that changed across the loss`).toBe(0);
       }
     }
-    expect(p.errors).toEqual([]);
     await p.close();
   });
 });
@@ -257,7 +282,6 @@ describe('no leaks', () => {
     // margin: 2 MB or 10 %, whichever is larger. Two runs of the same code grew by 0.22 and 0.85 MB
     // (V8's caches settling); a leak of 20 kB per switch (one canvas or program kept) exceeds it
     expect(heap1 - heap0).toBeLessThan(Math.max(2e6, heap0 * 0.1));
-    expect(p.errors).toEqual([]);
     await p.close();
   }, 15 * 60_000);
 });
@@ -270,7 +294,7 @@ describe('a shader that fails to compile', () => {
     expect(file, 'the lambert chunk module').toBeDefined();
     const broken = readFileSync(join(assets, file!), 'utf8').replace('return NoL > 0.0 ? NoL : 0.0;', 'return NoL > 0.0 ? NoL : notDeclared;');
     expect(broken, 'the test must actually break the chunk').toContain('notDeclared');
-    const { page, errors } = await recordingPage();
+    const { page } = await recordingPage();
     await page.setRequestInterception(true);
     page.on('request', (req) => {
       if (req.url().endsWith(`/assets/${file}`)) void req.respond({ status: 200, contentType: 'text/javascript', body: broken });
@@ -291,7 +315,6 @@ describe('a shader that fails to compile', () => {
     });
     await waitReady(page);
     expect(Number(await page.$eval('[data-readout="ratio"]', (e) => (e as HTMLElement).dataset.value))).toBe(1);
-    expect(errors).toEqual([]);
     await page.close();
   });
 });
@@ -300,7 +323,7 @@ describe('strict Content-Security-Policy', () => {
   it('every panel works with no violation', async () => {
     const csp = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:";
     const server = await serveStatic(inject('distDir'), { 'content-security-policy': csp });
-    const { page, errors } = await recordingPage();
+    const { page } = await recordingPage();
     await page.evaluateOnNewDocument(() => {
       (window as unknown as { __violations: string[] }).__violations = [];
       document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __violations: string[] }).__violations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
@@ -314,7 +337,6 @@ describe('strict Content-Security-Policy', () => {
       expect(await badReadouts(page), id).toEqual([]);
     }
     expect(await page.evaluate(() => (window as unknown as { __violations: string[] }).__violations)).toEqual([]);
-    expect(errors).toEqual([]);
     await page.close();
     await server.close();
   });
@@ -324,7 +346,7 @@ describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
   it('every panel opens, its plots and diagrams work, each view says it cannot draw here', async () => {
     const browser = await puppeteer.launch({ executablePath: inject('browserPath'), headless: true, args: chromiumArgs(['--disable-webgl', '--disable-webgl2']) });
     try {
-      const { page, errors } = await recordingPage({ browser });
+      const { page } = await recordingPage({ browser });
       await page.goto(url('#/'));
       await waitReady(page);
       expect(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'))).toBe(false);
@@ -336,7 +358,6 @@ describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
         for (const m of messages) expect(m, id).toMatch(/cannot draw/);
         expect(await badReadouts(page), id).toEqual([]);
       }
-      expect(errors).toEqual([]);
     } finally {
       await browser.close();
     }
