@@ -13,6 +13,11 @@ async function readFloat(p: OpenPage, size: number, what: 'reference' | { method
 
 const SIZE = 48; // small renders: the sweep is 39 points, each measured and timed
 
+/** Wait until every point of the sweep is measured (data-ready comes after the selected one). */
+async function swept(p: OpenPage): Promise<void> {
+  await p.page.waitForFunction(() => !!document.querySelector('[data-panel="accuracy"][data-ready][data-sweep="done"]'), { polling: 'mutation', timeout: 120_000 });
+}
+
 describe('#/accuracy', () => {
   let p: OpenPage;
   beforeAll(async () => {
@@ -47,6 +52,7 @@ describe('#/accuracy', () => {
 
   it('shows readouts of the selected point, consistent with its table row and plot point', async () => {
     await navigate(p.page, `#/accuracy?size=${SIZE}&method=phong&mesh=uv64`);
+    await swept(p);
     const rmse = await readout(p.page, 'rmse'), maxerr = await readout(p.page, 'maxerr'), ms = await readout(p.page, 'ms');
     const p99 = await readout(p.page, 'p99');
     expect(rmse).toBeGreaterThan(0);
@@ -113,6 +119,7 @@ describe('#/accuracy', () => {
 
   it('selects a point by clicking it in the plot, and the address follows', async () => {
     await navigate(p.page, `#/accuracy?size=${SIZE}&method=phong&mesh=uv64`);
+    await swept(p);
     await p.page.click('[data-plot="error-time"] [data-point="flat:ico2"] circle');
     await p.page.waitForFunction(() => location.hash.includes('method=flat') && location.hash.includes('mesh=ico2') && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
     expect(await readout(p.page, 'triangles')).toBe(320);
@@ -133,9 +140,44 @@ describe('#/accuracy', () => {
   });
 
   it('says who wins where, from the Pareto front', async () => {
+    await swept(p);
     const lesson = await p.page.$eval('[data-lesson]', (e) => e.textContent ?? '');
     expect(lesson).toMatch(/^Who wins where: (flat|gouraud|phong) /);
     expect(lesson).toContain('Gouraud shading and');
+  });
+
+  it('never blocks on its sweep: the selected point is ready first, the other points follow, and a change cancels them', async () => {
+    // record what the sweep was doing at the moment data-ready came back
+    const watch = (): Promise<void> =>
+      p.page.evaluate(() => {
+        const w = window as unknown as { __sweepAtReady?: string };
+        delete w.__sweepAtReady;
+        const root = document.querySelector('[data-panel="accuracy"]')!;
+        const mo = new MutationObserver(() => {
+          if (root.hasAttribute('data-ready') && w.__sweepAtReady === undefined) {
+            w.__sweepAtReady = `${root.getAttribute('data-sweep')}:${document.querySelectorAll('[data-plot="error-time"] [data-point]').length}`;
+            mo.disconnect();
+          }
+        });
+        mo.observe(root, { attributes: true });
+      });
+    await navigate(p.page, `#/accuracy?size=256&n=77&method=gouraud&mesh=uv32`);
+    await watch();
+    await p.page.evaluate(() => {
+      location.hash = '#/accuracy?size=256&n=78&method=gouraud&mesh=uv32';
+    });
+    await p.page.waitForFunction(() => (window as unknown as { __sweepAtReady?: string }).__sweepAtReady !== undefined, { polling: 100, timeout: 120_000 });
+    const [state, points] = (await p.page.evaluate(() => (window as unknown as { __sweepAtReady: string }).__sweepAtReady)).split(':');
+    expect(state).toBe('running');
+    expect(Number(points)).toBeLessThan(39);
+    expect(await readout(p.page, 'triangles')).toBe(960); // the selected point's readouts are there at once
+    // the rest arrive without another change
+    await swept(p);
+    expect(await p.page.$$eval('[data-plot="error-time"] [data-point]', (r) => r.length)).toBe(39);
+    // back to a finished state: immediate, from the cache
+    await navigate(p.page, `#/accuracy?size=256&n=77&method=gouraud&mesh=uv32`);
+    await navigate(p.page, `#/accuracy?size=256&n=78&method=phong&mesh=ico1`);
+    expect(await p.page.$eval('[data-panel="accuracy"]', (e) => e.getAttribute('data-sweep'))).toBe('done');
   });
 
   it('has no console errors, and leaves no GL objects behind when closed', async () => {

@@ -115,8 +115,6 @@ function mount(host: PanelHost): PanelInstance {
   const tableBox = h('div', { class: 'table-box' }, table);
   host.figure(tableBox);
 
-  let sweep: Sweep | null = null;
-  let sweepKey = '';
   let generation = 0;
 
   const select = (method: Method, mesh: string): void => host.set({ method, mesh });
@@ -191,60 +189,107 @@ function mount(host: PanelHost): PanelInstance {
   }
 
   /**
-   * The host may call update() again while a sweep is still running (a resize, a new value).
-   * Runs are chained, a superseded sweep is abandoned, and every call resolves only once the
-   * latest state is on screen, so data-ready never shows an older frame.
+   * The panel never blocks on its sweep (39 points, seconds at large sizes on a software GPU):
+   * a change measures the selected point first, shows its picture and readouts (data-ready),
+   * and measures the other points afterwards, one at a time, drawing each into the plot and the
+   * table as it lands (data-sweep="running", then "done"). A newer state cancels the rest; each
+   * state's finished sweep is kept, so going back to it is immediate.
+   *
+   * GL work is one thing at a time (`exclusive`): a point's timing never interleaves with a draw.
    */
-  let chain: Promise<void> = Promise.resolve();
+  let gate: Promise<unknown> = Promise.resolve();
+  const exclusive = <T>(f: () => Promise<T>): Promise<T> => {
+    const r = gate.then(f);
+    gate = r.catch(() => undefined);
+    return r;
+  };
   const times = new Map<string, ReturnType<typeof summarize>>();
-  let requestedKey = '';
+  /** finished sweeps by state (the most recent few: a point's image is size² floats) */
+  const finished = new Map<string, Sweep>();
+  const KEEP = 8;
+  /** the state being swept now, and the points it has so far */
+  let partial: { key: string; sweep: Sweep } | null = null;
+  let background = '';
   const keyOf = (s: AccuracyState): string => `${s.model}|${s.n}|${s.light}|${s.size}`;
+  const has = (sw: Sweep, method: Method, mesh: string): boolean => sw.points.some((p) => p.method === method && p.mesh === mesh);
+  /** the sweep with these points added (a point measured twice, in the foreground and behind, counts once) */
+  const merged = (sw: Sweep, more: Sweep): Sweep => ({ ...sw, points: [...sw.points, ...more.points.filter((p) => !has(sw, p.method, p.mesh))] });
+  /** the sweep's points in the table's order (mesh by mesh, method by method) */
+  const ordered = (sw: Sweep): Sweep => ({ ...sw, points: MESH_IDS.flatMap((m) => METHODS.flatMap((t) => sw.points.filter((p) => p.mesh === m && p.method === t))) });
+
+  const measureOne = (s: AccuracyState, method: Method, mesh: string, gen: number): Promise<Sweep | null> =>
+    exclusive(async () => {
+      if (gen !== generation || !view.available) return null;
+      scene.state = { model: s.model, n: s.n, light: s.light };
+      const r = await scene.measure(s.size, [mesh], [method], { repeats: REPEATS, batch: BATCH, times, onProgress: () => gen === generation });
+      return r && gen === generation ? r : null;
+    });
+
   const update = async (values: ParamValues): Promise<void> => {
-    const key = keyOf(stateOf(values));
-    if (key !== requestedKey) {
-      generation++; // abandon a sweep of an older state
-      requestedKey = key;
+    const s = stateOf(values);
+    const key = keyOf(s);
+    if (partial && partial.key !== key) {
+      generation++; // abandon the sweep of an older state
+      partial = null;
     }
-    const next = chain.then(() => run(values));
-    chain = next.catch(() => undefined);
-    await next;
-    let p: Promise<void>;
-    do {
-      p = chain;
-      await p;
-    } while (p !== chain);
+    const gen = generation;
+    scene.state = { model: s.model, n: s.n, light: s.light };
+    scene.selected = { method: s.method, mesh: s.mesh };
+    if (!(await exclusive(async () => view.available && view.draw()))) {
+      status.textContent = 'Nothing can be measured without WebGL2.';
+      host.root.dataset.sweep = 'none';
+      return;
+    }
+    let sw = finished.get(key) ?? (partial?.key === key ? partial.sweep : null);
+    if (!sw || !has(sw, s.method, s.mesh)) {
+      status.textContent = 'Measuring the selected point…';
+      const first = await measureOne(s, s.method, s.mesh, gen);
+      if (!first || gen !== generation) return; // a newer state is on its way
+      sw = sw ? merged(sw, first) : first;
+      partial = { key, sweep: sw };
+    }
+    const shown = sw;
+    await exclusive(async () => show(shown, s));
+    if (!finished.has(key)) void sweepRest(key, gen);
   };
 
-  async function run(values: ParamValues): Promise<void> {
-      const s = stateOf(values);
-      scene.state = { model: s.model, n: s.n, light: s.light };
-      scene.selected = { method: s.method, mesh: s.mesh };
-      const key = keyOf(s);
-      if (!view.available || !view.draw()) {
-        status.textContent = 'Nothing can be measured without WebGL2.';
-        return;
+  /** The other points of this state, one at a time, each shown as it lands. */
+  async function sweepRest(key: string, gen: number): Promise<void> {
+    if (background === key) return;
+    background = key;
+    try {
+      for (const mesh of MESH_IDS) {
+        for (const method of METHODS) {
+          if (gen !== generation || partial?.key !== key) return;
+          if (has(partial.sweep, method, mesh)) continue;
+          const r = await measureOne(stateOf(host.values()), method, mesh, gen);
+          if (!r || gen !== generation || partial?.key !== key) return;
+          const part = (partial.sweep = merged(partial.sweep, r));
+          await exclusive(async () => show(part, stateOf(host.values())));
+        }
       }
-      if (key !== sweepKey || !sweep) {
-        const gen = generation;
-        const result = await scene.measure(s.size, MESH_IDS, METHODS, {
-          repeats: REPEATS,
-          batch: BATCH,
-          times,
-          onProgress: (done, total) => {
-            status.textContent = `Measuring ${done + 1} of ${total}…`;
-            return gen === generation;
-          },
-        });
-        if (!result || gen !== generation) return; // a newer state is being measured
-        sweep = result;
-        sweepKey = key;
-      }
-      const sw = sweep;
-      status.textContent =
-        (sw.source === 'gpu-timer' ? 'Times: GPU time of one draw (EXT_disjoint_timer_query_webgl2), disjoint frames discarded.' : 'Times: CPU time around a batch of draws ended by a 1-pixel readPixels (this browser has no GPU timer), so they include driver overhead.') +
-        (sw.float ? ' Errors from a 32-bit float readback.' : ' Errors from an 8-bit readback (no EXT_color_buffer_float): steps below 1/255 are not resolved.') +
-        ` ${REPEATS} samples per point; medians. Times are measured once per size and model: n and the light change the picture, not the work.`;
-      const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh)!;
+      const done = ordered(partial!.sweep);
+      finished.set(key, done);
+      while (finished.size > KEEP) finished.delete(finished.keys().next().value!);
+      partial = null;
+      await exclusive(async () => show(done, stateOf(host.values())));
+    } finally {
+      if (background === key) background = '';
+    }
+  }
+
+  function show(part: Sweep, s: AccuracyState): void {
+    const total = MESH_IDS.length * METHODS.length;
+    const complete = part.points.length >= total;
+    const sw = complete ? part : ordered(part);
+    host.root.dataset.sweep = complete ? 'done' : 'running';
+    status.textContent =
+      (complete ? '' : `Measured ${sw.points.length} of ${total} points; the rest follow (the controls stay live). `) +
+      (sw.source === 'gpu-timer' ? 'Times: GPU time of one draw (EXT_disjoint_timer_query_webgl2), disjoint frames discarded.' : 'Times: CPU time around a batch of draws ended by a 1-pixel readPixels (this browser has no GPU timer), so they include driver overhead.') +
+      (sw.float ? ' Errors from a 32-bit float readback.' : ' Errors from an 8-bit readback (no EXT_color_buffer_float): steps below 1/255 are not resolved.') +
+      ` ${REPEATS} samples per point; medians. Times are measured once per size and model: n and the light change the picture, not the work.`;
+    const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh);
+    if (sel) {
       measured.hidden = false;
       rmse.set(sel.rmse);
       maxerr.set(sel.maxerr);
@@ -254,10 +299,12 @@ function mount(host: PanelHost): PanelInstance {
       hl.set(sel.highlightMax);
       sil.set(sel.silhouette);
       errorImage.show(sel.image, sw.size, sel.p99 > 0 ? sel.p99 : sel.maxerr, sel.maxerr, `${sel.method} shading, ${sel.mesh} (${sel.triangles} triangles)`);
-      drawTable(sw, s);
-      drawPlot(sw, s);
       viewCaption.textContent = `${sel.method} shading of ${sel.mesh}, ${sel.triangles} triangles (${s.model} lighting${s.model === 'lambert' ? '' : `, n = ${s.n}`}).`;
-      view.draw();
+    }
+    drawTable(sw, s);
+    drawPlot(sw, s);
+    if (!complete) lesson.textContent = 'Who wins where is said once every point is measured.';
+    view.draw();
   }
 
   // inspection hook for tests and the curious: float readbacks of the reference and of a point
