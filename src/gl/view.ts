@@ -1,6 +1,18 @@
 import { ShaderCompileError } from '../shaderlib/assemble.ts';
 import { ProgramCache } from './program.ts';
 
+/** Names that keep their capital in mid-sentence. */
+const PROPER = /^(Mach|Lambert|Phong|Gouraud|Blinn|Gooch|OpenGL|CIE|RGB|HSV|YIQ|CMY|[0-9])/;
+
+/**
+ * A view's label as the object of a sentence ("cannot draw the lit sphere, seen by the
+ * camera"): a leading article goes, and a capital that only started the label is lowered.
+ */
+export function asObject(label: string): string {
+  const t = label.trim().replace(/^(the|a|an)\s+/i, '');
+  return /^[A-Z][a-z]/.test(t) && !PROPER.test(t) ? t[0]!.toLowerCase() + t.slice(1) : t;
+}
+
 /** What a view draws. The view owns the context; the scene owns its GL objects. */
 export interface ViewScene {
   /** create GL objects (again, after a lost context was restored) */
@@ -73,7 +85,7 @@ export class GLView {
     parent.append(this.element);
     this.gl = this.canvas.getContext('webgl2', { antialias: false, alpha: false, depth: true, preserveDrawingBuffer: false, powerPreference: 'default' });
     if (!this.gl) {
-      this.showMessage(`This browser cannot draw the ${label}: it has no WebGL2. The diagrams and plots still work.`);
+      this.showMessage(`This browser cannot draw the ${asObject(label)}: it has no WebGL2. The diagrams and plots still work.`);
       this.canvas.hidden = true;
       return;
     }
@@ -111,7 +123,7 @@ export class GLView {
     this.lost = true;
     this.created = false;
     if (this.hold !== 'live') return; // on purpose: the snapshot shows the frame meanwhile
-    this.showMessage(`The graphics context of the ${this.label} was lost (the GPU was reset or is busy). The lab will redraw it when the browser gives it back.`);
+    this.showMessage(`The graphics context of the ${asObject(this.label)} was lost (the GPU was reset or is busy). The lab will redraw it when the browser gives it back.`);
   };
 
   private onRestored = (): void => {
@@ -169,7 +181,7 @@ export class GLView {
     } catch (e) {
       if (e instanceof ShaderCompileError) {
         this.failed = true;
-        this.showMessage(`The ${this.label} could not be drawn: its shader did not compile. ${e.message}`);
+        this.showMessage(`The ${asObject(this.label)} could not be drawn: its shader did not compile. ${e.message}`);
         this.message.classList.add('view-error');
         console.warn(e.message);
         return false;

@@ -13,3 +13,4 @@ export function formatNumber(x: number, digits = 3): string {
 export function formatPercent(x: number, digits = 3): string {
   return `${formatNumber(x * 100, digits)} %`;
 }
+
