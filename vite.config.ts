@@ -1,5 +1,6 @@
-import { readFile } from 'node:fs/promises';
-import { resolve } from 'node:path';
+import { createHash } from 'node:crypto';
+import { readdir, readFile } from 'node:fs/promises';
+import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { stripGlslComments } from './src/shaderlib/strip.ts';
 
@@ -69,6 +70,40 @@ export function stripShaderComments(): Plugin {
   };
 }
 
+/**
+ * `npm run build` writes dist/sw.js, the service worker that keeps the site usable offline
+ * (scripts/sw-template.js): it lists every file of the build and of public/, and a version that
+ * changes with their content, so a new deployment replaces the old cache on the next visit.
+ */
+function serviceWorker(): Plugin {
+  return {
+    name: 'shading-lab:service-worker',
+    apply: 'build',
+    enforce: 'post',
+    generateBundle: {
+      order: 'post', // after the HTML is written: index.html is in the list and the version
+      async handler(_options, bundle) {
+      const files = new Map<string, string | Uint8Array>();
+      for (const [name, f] of Object.entries(bundle)) files.set(name, f.type === 'chunk' ? f.code : f.source);
+      const publicDir = resolve(root, 'public');
+      const walk = async (dir: string, prefix: string): Promise<void> => {
+        for (const e of await readdir(dir, { withFileTypes: true })) {
+          if (e.isDirectory()) await walk(join(dir, e.name), `${prefix}${e.name}/`);
+          else files.set(`${prefix}${e.name}`, await readFile(join(dir, e.name)));
+        }
+      };
+      await walk(publicDir, '');
+      const names = [...files.keys()].filter((n) => !n.endsWith('.map')).sort();
+      const hash = createHash('sha256');
+      for (const n of names) hash.update(n).update(files.get(n)!);
+      const template = await readFile(resolve(root, 'scripts/sw-template.js'), 'utf8');
+      const source = template.replace('__VERSION__', JSON.stringify(hash.digest('hex').slice(0, 16))).replace('__FILES__', JSON.stringify(['./', ...names]));
+      this.emitFile({ type: 'asset', fileName: 'sw.js', source });
+      },
+    },
+  };
+}
+
 // base './': the built site works from any sub-folder of any static host.
 export default defineConfig(({ mode }) => {
   if (mode === 'single') {
@@ -88,7 +123,7 @@ export default defineConfig(({ mode }) => {
   }
   return {
     base: './',
-    plugins: [stripShaderComments()],
+    plugins: [stripShaderComments(), serviceWorker()],
     build: {
       outDir: 'dist',
       target: 'es2022',

@@ -279,7 +279,10 @@ document.addEventListener('keydown', (e) => {
 });
 
 window.addEventListener('hashchange', () => void route());
-void route();
+void route().then(() => {
+  // after the first frame: caching the whole site for the hall's network never delays it
+  setTimeout(() => void import('./shell/offline.ts').then((m) => m.keepOffline((msg) => notices.show(msg, 'updated'))), 3000);
+});
 
 /** Inspection hooks for tests and for the curious: counts, views, frame readback. */
 declare global {
