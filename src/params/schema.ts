@@ -28,6 +28,12 @@ export interface NumberParam extends Common {
   /** 'log' sliders need logMin > 0: the smallest positive value on the slider (min may be 0) */
   scale?: 'linear' | 'log';
   logMin?: number;
+  /**
+   * The slider's upper end when it is below max (default: max). The number box and the address
+   * still take min..max: a slider spread over a range the lesson uses (n = 1..1000, slide 66's
+   * 1..100 over two thirds of its travel) while the stiff values stay one typed number away.
+   */
+  sliderMax?: number;
   /** slider resolution for linear sliders (default: range / 1000, 1 for integers) */
   step?: number;
 }
@@ -98,7 +104,7 @@ export function describeRange(p: ParamSpec): string {
   switch (p.type) {
     case 'number':
     case 'integer':
-      return `${p.min}..${p.max}${p.unit ? ' ' + p.unit : ''}${p.scale === 'log' ? ' (log)' : ''}`;
+      return `${p.min}..${p.max}${p.unit ? ' ' + p.unit : ''}${p.scale === 'log' ? ' (log)' : ''}${p.sliderMax !== undefined ? `, slider to ${p.sliderMax}` : ''}`;
     case 'boolean':
       return '0 | 1';
     case 'enum':
@@ -123,6 +129,7 @@ export function validateSchema(schema: Schema): string[] {
     if (p.type === 'number' || p.type === 'integer') {
       if (!(p.min <= p.default && p.default <= p.max)) errors.push(`${p.name}: default outside range`);
       if (p.scale === 'log' && !(p.logMin !== undefined && p.logMin > 0 && p.logMin < p.max)) errors.push(`${p.name}: log slider needs 0 < logMin < max`);
+      if (p.sliderMax !== undefined && !(p.sliderMax > (p.scale === 'log' ? (p.logMin ?? p.min) : p.min) && p.sliderMax <= p.max)) errors.push(`${p.name}: sliderMax outside the range`);
       if (p.type === 'integer' && !Number.isInteger(p.default)) errors.push(`${p.name}: integer default`);
     }
     if (p.type === 'enum' && !p.options.includes(p.default)) errors.push(`${p.name}: default not an option`);

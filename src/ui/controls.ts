@@ -2,20 +2,28 @@ import { colourToHex, formatValue, parseColour, parseNumber } from '../params/ur
 import { SHELL_PARAMS, type NumberParam, type ParamSpec, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
 import { h, uid } from './dom.ts';
 
-/** Slider positions of a logarithmic slider: 0 is the parameter's min, 1..LOG_STEPS span logMin..max. */
+/**
+ * Slider positions of a logarithmic slider: 0 is the parameter's min, 1..LOG_STEPS span
+ * logMin..sliderMax (sliderMax defaults to max; a value above it pins the slider at its end).
+ */
 const LOG_STEPS = 1000;
+
+/** The slider's upper end: `sliderMax` where the schema gives one, else the range's max. */
+export function sliderTop(p: NumberParam): number {
+  return Math.min(p.max, p.sliderMax ?? p.max);
+}
 
 export function logSliderToValue(p: NumberParam, pos: number): number {
   if (pos <= 0) return p.min;
   const lo = Math.max(p.logMin ?? p.min, Number.MIN_VALUE);
-  const v = lo * Math.pow(p.max / lo, (pos - 1) / (LOG_STEPS - 1));
-  return Math.min(p.max, roundSig(v));
+  const v = lo * Math.pow(sliderTop(p) / lo, (pos - 1) / (LOG_STEPS - 1));
+  return Math.min(sliderTop(p), roundSig(v));
 }
 
 export function valueToLogSlider(p: NumberParam, v: number): number {
   const lo = Math.max(p.logMin ?? p.min, Number.MIN_VALUE);
   if (v < lo) return 0;
-  return Math.round(1 + ((LOG_STEPS - 1) * Math.log(v / lo)) / Math.log(p.max / lo));
+  return Math.min(LOG_STEPS, Math.round(1 + ((LOG_STEPS - 1) * Math.log(v / lo)) / Math.log(sliderTop(p) / lo)));
 }
 
 /** Three significant digits: slider values people can read and type back. */
@@ -111,7 +119,7 @@ function addInput(row: HTMLElement, p: ParamSpec, id: string, o: ControlOptions)
     case 'integer': {
       const log = p.scale === 'log';
       const step = p.step ?? (p.type === 'integer' ? 1 : (p.max - p.min) / 1000);
-      const slider = h('input', { id, type: 'range', name: p.name, min: log ? 0 : p.min, max: log ? LOG_STEPS : p.max, step: log ? 1 : step });
+      const slider = h('input', { id, type: 'range', name: p.name, min: log ? 0 : p.min, max: log ? LOG_STEPS : sliderTop(p), step: log ? 1 : step });
       const box = h('input', { type: 'number', name: p.name, min: p.min, max: p.max, step: 'any', 'aria-label': `${p.label}, exact value`, class: 'exact' });
       slider.addEventListener('input', () => {
         const pos = Number(slider.value);

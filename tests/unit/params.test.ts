@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { defaults, validateSchema, withCommon, type Schema } from '../../src/params/schema.ts';
+import { defaults, validateSchema, withCommon, type NumberParam, type Schema } from '../../src/params/schema.ts';
 import { coerce, formatRoute, parseColour, parseNumber, parseQuery, parseRoute, serializeQuery } from '../../src/params/url.ts';
 import { logSliderToValue, valueToLogSlider } from '../../src/ui/controls.ts';
+import { schema as phongSchema } from '../../src/panels/phong/schema.ts';
 import { PANEL_INFO } from './panels.ts';
 
 const schema: Schema = withCommon([
@@ -130,5 +131,20 @@ describe('logarithmic slider', () => {
   it('puts a value back within half a slider step (7 decades over 999 steps: ×1.0163 a step) plus 3-digit rounding', () => {
     for (const v of [0.1, 1, 10, 100, 1e4, 1e6]) expect(Math.abs(logSliderToValue(n, valueToLogSlider(n, v)) / v - 1)).toBeLessThan(0.0082 + 0.005);
     expect(valueToLogSlider(n, 0)).toBe(0);
+  });
+});
+
+describe('a slider shorter than its number box (sliderMax)', () => {
+  const phongN = phongSchema.find((p) => p.name === 'n') as NumberParam;
+  it('the Phong n slider runs 1..1000, with slide 66’s 1..100 over two thirds of its travel', () => {
+    expect(logSliderToValue(phongN, 0)).toBe(0);
+    expect(logSliderToValue(phongN, 1)).toBe(1);
+    expect(logSliderToValue(phongN, 1000)).toBe(1000);
+    // the share of the travel that n = 1..100 takes
+    expect((valueToLogSlider(phongN, 100) - valueToLogSlider(phongN, 1)) / 999).toBeGreaterThan(0.66);
+    // values beyond the slider pin it at its end; the range itself still reaches 10⁶
+    expect(valueToLogSlider(phongN, 1e6)).toBe(1000);
+    expect(phongN.max).toBe(1e6);
+    expect(validateSchema([{ ...phongN, sliderMax: 2e6 }])).toEqual(['n: sliderMax outside the range']);
   });
 });

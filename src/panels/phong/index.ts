@@ -101,7 +101,7 @@ function mount(host: PanelHost): PanelInstance {
       falloff.update(s);
       intensity.update(s);
       const reachable = sig3(r.blinnmatch) <= 1e6;
-      matchButton.textContent = s.model !== 'phong' ? 'Blinn-Phong is on: compare the dashed Phong curve of the same n' : reachable ? `Show Blinn-Phong with n′ = ${formatNumber(sig3(r.blinnmatch))} (same half width)` : `Blinn-Phong would need n′ = ${formatNumber(sig3(r.blinnmatch))}, beyond the slider’s 10⁶`;
+      matchButton.textContent = s.model !== 'phong' ? 'Blinn-Phong is on: compare the dashed Phong curve of the same n' : reachable ? `Show Blinn-Phong with n′ = ${formatNumber(sig3(r.blinnmatch))} (same half width)` : `Blinn-Phong would need n′ = ${formatNumber(sig3(r.blinnmatch))}, beyond the largest n, 10⁶`;
       matchButton.disabled = s.model !== 'phong' || !reachable;
       falloffCaption.textContent = `Bold: the ${s.model === 'phong' ? 'Phong' : 'Blinn-Phong'} lobe for n = ${formatNumber(s.n)}; grey: n = ${FAMILY.join(', ')}; dashed: ${s.model === 'phong' ? `Blinn-Phong with n′ = ${formatNumber(r.blinnmatch, 4)}, equal near the peak, wider in the tails (thin orange: Blinn-Phong minus Phong)` : `Phong with the same n, about four times narrower`}.${s.precision === 'mediump' ? ' Red: what a half-float (mediump) shader computes with pow.' : ''}`;
       const step = halfLobeFirstStep(s.n);

@@ -6,7 +6,7 @@ export const COMPARED_N = [1, 5, 10, 30, 100] as const;
 export const MAIN_COMPARED_N = 10;
 
 export const schema: Schema = [
-  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1e6, default: 10, scale: 'log', logMin: 0.1, help: 'exponent of the lobe (cos φ)^n: larger is a tighter, shinier highlight', when: (v) => v.compare !== 'n' },
+  { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1e6, default: 10, scale: 'log', logMin: 1, sliderMax: 1000, help: 'exponent of the lobe (cos φ)^n: larger is a tighter, shinier highlight. The slider runs 1..1000 (slide 66’s 1..100 over two thirds of it); type up to 10⁶ in the box', when: (v) => v.compare !== 'n' },
   { name: 'compare', label: 'Compare side by side', type: 'enum', options: ['none', 'n'], default: 'none', help: `n: spheres for n = ${COMPARED_N.join(', ')} in one row (slide 67), the same light, viewer and coefficients` },
   { name: 'phi', label: 'Viewer angle φ from r', type: 'number', unit: '°', min: -90, max: 90, default: 10, step: 0.1, help: 'angle between v and the mirror direction r, in the plane of incidence' },
   { name: 'theta', label: 'Light angle θ from the normal', type: 'number', unit: '°', min: 0, max: 90, default: 45, step: 0.5, help: 'angle of incidence of l' },
