@@ -27,7 +27,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 55, name: 'Lambert: 60° gives 50 %', panel: 'lambert', query: 'theta=60&kd=1' },
   { slide: 55, name: 'Lambert: 85° gives 9 %', panel: 'lambert', query: 'theta=85&kd=1' },
   { slide: 57, name: 'Why only 0° to 90°? Beyond 90°, n·l < 0', panel: 'lambert', query: 'theta=120&kd=1&clamp=0' },
-  { slide: 59, name: 'Specular: a highlight on a shiny sphere', panel: 'phong', query: 'n=10&theta=45&phi=0' },
+  { slide: 59, name: 'Specular: a highlight on a shiny sphere', panel: 'phong', query: 'n=10&theta=30&phi=0' },
   { slide: 66, name: 'n_shiny = 1: a broad, dull lobe', panel: 'phong', query: 'n=1' },
   { slide: 66, name: 'n_shiny = 10', panel: 'phong', query: 'n=10' },
   { slide: 66, name: 'n_shiny = 100: a small, sharp highlight', panel: 'phong', query: 'n=100' },

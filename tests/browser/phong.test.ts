@@ -31,7 +31,7 @@ function lobeBase(model: Model, n: Vec3, l: Vec3): number {
 
 /** The double-precision model of one grey sphere pixel (one white light, ambient 1·k_a). */
 function expected(s: PhongState, n: Vec3, lobe: (c: number) => number = (c) => specularLobe(c, s.n)): number {
-  const l = lightDirView(s.theta);
+  const l = lightDirView(s.theta, s.phi);
   const NoL = dot(n, l);
   const spec = NoL > 0 ? s.ks * lobe(lobeBase(s.model, n, l)) * (s.normalized ? normalizationOf(s.model, s.n) : 1) : 0;
   return encodeColour([s.ka + s.kd * Math.max(0, NoL) + spec, 0, 0], { gamma: false })[0];
@@ -101,7 +101,7 @@ describe('#/phong', () => {
   }
 
   it('highp: ≥ 100 sphere pixels within 1/255 of the double-precision model', async () => {
-    for (const q of ['n=1', 'n=10', 'n=100&theta=30&ka=0&kd=0.3&ks=1', 'model=blinn&n=1', 'model=blinn&n=10', 'model=blinn&n=100&theta=70', 'n=5&normalized=1&ks=0.3', 'model=blinn&n=0&theta=80&ks=0.2', 'n=10&lobe=robust', 'model=blinn&n=40&lobe=robust']) {
+    for (const q of ['n=1', 'n=10', 'n=100&theta=30&ka=0&kd=0.3&ks=1', 'model=blinn&n=1', 'model=blinn&n=10', 'model=blinn&n=100&theta=70&phi=-60', 'n=5&normalized=1&ks=0.3', 'model=blinn&n=0&theta=80&phi=-80&ks=0.2', 'n=10&lobe=robust', 'model=blinn&n=40&lobe=robust', 'n=10&theta=30&phi=-30', 'model=blinn&n=20&theta=20&phi=40']) {
       await navigate(p.page, `#/phong?${q}`);
       const s = state(q);
       const f = await readView(p.page, 'sphere');
@@ -109,7 +109,7 @@ describe('#/phong', () => {
       grid(f, (_x, _y, n, px) => {
         // the mask n·l > 0 is a step: where the mesh's normal and the analytic one straddle it
         // the two may disagree by the whole highlight, so the terminator itself is left out
-        if (Math.abs(dot(n, lightDirView(s.theta))) < 0.02) return;
+        if (Math.abs(dot(n, lightDirView(s.theta, s.phi))) < 0.02) return;
         count++;
         const e = expected(s, n);
         if (e > s.ka + 0.05) lit++;
@@ -133,7 +133,7 @@ describe('#/phong', () => {
       let count = 0, modelMax = 0, frameMax = 0;
       grid(hi, (x, y, n) => {
         count++;
-        const l = lightDirView(s.theta);
+        const l = lightDirView(s.theta, s.phi);
         const c = lobeBase(model, n, l);
         modelMax = Math.max(modelMax, Math.abs(specularLobe(roundHalf(c), 1) - specularLobe(c, 1)));
         const i = (y * hi.width + x) * 4;
@@ -149,7 +149,7 @@ describe('#/phong', () => {
     for (const model of ['phong', 'blinn'] as const) {
       const q = `model=${model}&n=1000&ka=0&kd=0.2&ks=0.8`;
       const s = state(q);
-      const l = lightDirView(s.theta);
+      const l = lightDirView(s.theta, s.phi);
       await navigate(p.page, `#/phong?${q}`);
       const hi = await readView(p.page, 'sphere');
       await navigate(p.page, `#/phong?${q}&precision=mediump`);
@@ -211,8 +211,8 @@ describe('#/phong', () => {
     };
     const robust = await frame('lobe=robust'), pow = await frame('lobe=pow');
     const halfRobust = await frame('lobe=robust&precision=mediump'), halfPow = await frame('lobe=pow&precision=mediump');
-    const [cx, cy] = viewCentre(s.theta, s.magnify);
-    const l = lightDirView(s.theta);
+    const [cx, cy] = viewCentre(s.theta, s.phi, s.magnify);
+    const l = lightDirView(s.theta, s.phi);
     let modelHalf = 0, robustHalf = 0, powSteps = 0, flat = 0, robustHalfMax = 0, total = 0;
     for (let y = 0; y < robust.height; y++) {
       for (let x = 0; x < robust.width; x++) {
@@ -243,15 +243,16 @@ describe('#/phong', () => {
 
   it('a light below the horizon leaks no highlight (specular masked by n·l > 0)', async () => {
     for (const model of ['phong', 'blinn'] as const) {
-      await navigate(p.page, `#/phong?model=${model}&theta=90&n=1&ka=0&kd=0&ks=1`);
+      // θ = 90°, φ = −90°: the eye looks along the diagram's normal, the light grazes from the left
+      await navigate(p.page, `#/phong?model=${model}&theta=90&phi=-90&n=1&ka=0&kd=0&ks=1`);
       const f = await readView(p.page, 'sphere');
       let dark = 0, bright = 0;
       grid(f, (_x, _y, n, px) => {
-        const NoL = dot(n, lightDirView(90));
+        const NoL = dot(n, lightDirView(90, -90));
         if (NoL < -0.02) {
           dark++;
           expect(px, `${model} n·l = ${NoL}`).toBe(0);
-        } else if (NoL > 0.2 && lobeBase(model, n, lightDirView(90)) > 0.3) {
+        } else if (NoL > 0.2 && lobeBase(model, n, lightDirView(90, -90)) > 0.3) {
           bright++;
           expect(px).toBeGreaterThan(50);
         }
@@ -259,6 +260,51 @@ describe('#/phong', () => {
       expect(dark).toBeGreaterThan(50);
       expect(bright).toBeGreaterThan(10);
     }
+  });
+
+  it('θ and φ mean in the sphere what they mean in the diagram: the light on the left, φ moves the eye', async () => {
+    // v along the diagram's normal (θ + φ = 0): the light 30° left of the view axis lights the
+    // left of the sphere; the right half beyond the terminator is ambient only
+    await navigate(p.page, '#/phong?theta=30&phi=-30&ka=0&kd=1&ks=0');
+    const f = await readView(p.page, 'sphere');
+    const at = (fx: number): number => f.data[(Math.floor(f.height / 2) * f.width + Math.floor(f.width * fx)) * 4]!;
+    expect(at(0.3)).toBeGreaterThan(at(0.7) + 30);
+    // the same light with φ = 0: the eye moved, so the picture did (the light stays on the sphere)
+    await navigate(p.page, '#/phong?theta=30&phi=0&ka=0&kd=1&ks=0');
+    const g = await readView(p.page, 'sphere');
+    let changed = 0;
+    for (let i = 0; i < f.data.length; i += 4) if (Math.abs(f.data[i]! - g.data[i]!) > 4) changed++;
+    expect(changed).toBeGreaterThan(1000);
+  });
+
+  it('a viewer below the surface (θ = 85°, φ = 20°) sees nothing: specular 0, and the panel says why', async () => {
+    const q = 'theta=85&phi=20';
+    await navigate(p.page, `#/phong?${q}`);
+    expect(await readout(p.page, 'specular')).toBe(0);
+    expect(readouts(state(q)).specular).toBe(0);
+    // the lobe itself is not zero: it is what a viewer there would get
+    expect(await readout(p.page, 'phong')).toBeGreaterThan(0.2);
+    const note = await p.page.$eval('[data-note="viewer-below"]', (e) => ((e as HTMLElement).hidden ? '' : e.textContent ?? ''));
+    expect(note).toContain('below the surface');
+    const caption = await p.page.$eval('[data-plot="reflection"]', (e) => e.closest('figure')?.querySelector('figcaption')?.textContent ?? '');
+    expect(caption).toContain('I_specular = 0');
+    // no lobe under the ground (the surface line is at y = 240 of the diagram)
+    const d = await p.page.$eval('[data-plot="reflection"] [data-layer="lobe"]', (e) => e.getAttribute('d') ?? '');
+    const ys = [...d.matchAll(/[ML][-\d.]+,([-\d.]+)/g)].map((m) => Number(m[1]));
+    expect(ys.length).toBeGreaterThan(10);
+    expect(Math.max(...ys)).toBeLessThanOrEqual(240.01);
+    // the light is 190° from this eye: every sphere pixel is ambient only, no highlight
+    const f = await readView(p.page, 'sphere');
+    let sphere = 0;
+    grid(f, (_x, _y, _n, px) => {
+      sphere++;
+      expect(Math.abs(px - 0.1 * 255)).toBeLessThanOrEqual(1);
+    });
+    expect(sphere).toBeGreaterThan(100);
+    // above the surface again: the note goes, the specular comes back
+    await navigate(p.page, '#/phong?theta=45&phi=10');
+    expect(await readout(p.page, 'specular')).toBeGreaterThan(0.3);
+    expect(await p.page.$eval('[data-note="viewer-below"]', (e) => (e as HTMLElement).hidden)).toBe(true);
   });
 
   it('readouts equal the model at extremes of every parameter, with no console errors', async () => {

@@ -1,11 +1,10 @@
-import { cosDeg } from '../../model/lambert.ts';
 import { phongLobeAngle } from '../../model/phong.ts';
 import { FigureText } from '../../plot/figure-text.ts';
 import { polarPath, polarPoint } from '../../plot/polar.ts';
 import { samplePeaked } from '../../plot/sample.ts';
 import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
-import { blinnInPlane, type PhongState } from './model.ts';
+import { blinnInPlane, viewerAbove, type PhongState } from './model.ts';
 import { halfMaxAngleOf } from '../../model/phong.ts';
 
 const W = 400, H = 300;
@@ -68,7 +67,7 @@ export class ReflectionDiagram {
   constructor(private readonly onPhi: (phiDeg: number) => void) {
     const root = svg('svg', { 'data-plot': 'reflection', class: 'plot', viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: 'group', 'aria-label': 'The plane of incidence: n, l, r, v and the specular lobe' });
     const surface = svg('g', {}, svg('rect', { x: 10, y: O.y, width: W - 20, height: 16, fill: '#d9d4c7' }), svg('line', { x1: 10, x2: W - 10, y1: O.y, y2: O.y, stroke: '#555', 'stroke-width': 2 }));
-    this.lobe = svg('path', { fill: '#0b5cad', 'fill-opacity': 0.12, stroke: '#0b5cad', 'stroke-width': 1.5 });
+    this.lobe = svg('path', { 'data-layer': 'lobe', fill: '#0b5cad', 'fill-opacity': 0.12, stroke: '#0b5cad', 'stroke-width': 1.5 });
     this.para = svg('path', { fill: 'none', stroke: '#8a8f99', 'stroke-dasharray': '4 3' });
     this.mark = svg('circle', { r: 4, fill: '#0b5cad' });
     this.markText = svg('text', { fill: '#0b5cad', 'data-priority': 10 });
@@ -131,9 +130,10 @@ export class ReflectionDiagram {
     let value: number;
     let markAngle: number;
     if (s.model === 'phong') {
-      const pts = samplePeaked((a) => phongLobeAngle(a - s.theta, s.n), s.theta - 90, s.theta + 90, { peak: s.theta, width });
+      // only above the surface: a lobe under the ground would promise light to nobody
+      const pts = samplePeaked((a) => phongLobeAngle(a - s.theta, s.n), s.theta - 90, Math.min(90, s.theta + 90), { peak: s.theta, width });
       this.lobe.setAttribute('d', polarPath(pts, O.x, O.y, LOBE, true));
-      value = phongLobeAngle(s.phi, s.n);
+      value = viewerAbove(s.theta, s.phi) ? phongLobeAngle(s.phi, s.n) : 0;
       markAngle = alphaV;
       this.sA.g.setAttribute('visibility', 'hidden');
       this.hA.g.setAttribute('visibility', 'hidden');
@@ -146,7 +146,7 @@ export class ReflectionDiagram {
       const l = at(-s.theta), v = at(alphaV);
       const sx = l[0] + v[0] - O.x, sy = l[1] + v[1] - O.y; // l + v, drawn to scale
       const len = Math.hypot(sx - O.x, sy - O.y) / U;
-      value = blinnInPlane(s.theta, s.phi, s.n);
+      value = viewerAbove(s.theta, s.phi) ? blinnInPlane(s.theta, s.phi, s.n) : 0;
       markAngle = s.phi / 2;
       this.sA.g.setAttribute('visibility', len > 1e-9 ? 'visible' : 'hidden');
       this.para.setAttribute('visibility', len > 1e-9 ? 'visible' : 'hidden');
@@ -166,7 +166,7 @@ export class ReflectionDiagram {
     this.markText.setAttribute('y', (my - 6).toFixed(2));
     this.markText.setAttribute('data-anchor', `${mx.toFixed(2)} ${my.toFixed(2)}`);
     this.markText.textContent = formatNumber(value, 3);
-    if (cosDeg(alphaV) < 0) this.caption.textContent += ' (v is below the surface: no viewer can stand there.)';
+    if (!viewerAbove(s.theta, s.phi)) this.caption.textContent += ` But v is ${formatNumber(alphaV)}° from n, below the surface: no viewer can stand there, so nothing of the lobe reaches it (I_specular = 0).`;
     this.text.refresh();
   }
 }

@@ -2,7 +2,7 @@ import { halfMaxAngleOf, specularLobeHalf, blinnMatchingExponent } from '../../m
 import { Plot } from '../../plot/plot.ts';
 import { samplePeaked } from '../../plot/sample.ts';
 import { formatNumber } from '../../ui/format.ts';
-import { lobeOf, type PhongState } from './model.ts';
+import { lobeOf, viewerAbove, type PhongState } from './model.ts';
 
 /** The faint family of slide 66 for comparison. */
 export const FAMILY = [1, 2, 5, 10, 50, 100, 1000] as const;
@@ -64,6 +64,12 @@ export class FalloffPlot {
       p.remove('halfmax');
       p.remove('halfmin');
     }
-    p.point('current-point', Math.max(-span, Math.min(span, s.phi)), lobeOf(s.model, s.phi, s.n), '', { fill: '#b35900', r: 5 });
+    // beyond φ = 90° − θ the viewer is below the surface: the lobe is still drawn (it is the
+    // formula), but nothing reaches a viewer there, so the viewer's point drops to 0
+    const horizon = 90 - s.theta;
+    if (horizon < span) p.vline('horizon', horizon, 'v below the surface beyond');
+    else p.remove('horizon');
+    const seen = viewerAbove(s.theta, s.phi);
+    p.point('current-point', Math.max(-span, Math.min(span, s.phi)), seen ? lobeOf(s.model, s.phi, s.n) : 0, seen ? '' : 'viewer below: 0', { fill: '#b35900', r: 5 });
   }
 }

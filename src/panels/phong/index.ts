@@ -11,7 +11,7 @@ import { readoutList } from '../../ui/readout.ts';
 import { ReflectionDiagram } from './diagram.ts';
 import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
-import { readouts, ROBUST_FROM, stateOf, useRobust } from './model.ts';
+import { readouts, ROBUST_FROM, stateOf, useRobust, viewerAbove } from './model.ts';
 import { PhongScene, SPHERE_FILL } from './scene.ts';
 import './phong.css';
 import { COMPARED_N, MAIN_COMPARED_N, schema } from './schema.ts';
@@ -82,6 +82,9 @@ function mount(host: PanelHost): PanelInstance {
     host.set({ model: 'blinn', n: Math.min(1e6, sig3(readouts(s).blinnmatch)) });
   });
   host.side.append(h('p', {}, matchButton));
+  // why I_specular reads 0 while the lobe does not: the viewer stands below the surface
+  const belowNote = h('p', { class: 'note', 'data-note': 'viewer-below', hidden: true });
+  host.side.append(belowNote);
   const precisionNote = h('p', { class: 'note' });
   host.side.append(precisionNote);
 
@@ -111,7 +114,12 @@ function mount(host: PanelHost): PanelInstance {
       precisionNote.textContent = s.precision === 'mediump'
         ? `mediump (fp16, 11 significant bits): ${robust ? robustNote : powNote}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504); the shader keeps n in float and rounds n · log c.` : ''}`
         : `highp (fp32): the lobe is evaluated ${robust ? 'robustly, from 1 − c = |a × b|² / (1 + c) and log1p' : 'as exp2(n · log2 c)'}${s.lobe === 'auto' ? ` (auto: robust from n = ${ROBUST_FROM})` : ''}. Plain pow steps by about n · 6·10⁻⁸ near the peak: ${formatNumber(s.n * 6e-8 * 100, 2)} % here.`;
-      viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
+      const vFromN = s.theta + s.phi;
+      const above = viewerAbove(s.theta, s.phi);
+      const highlightAt = (2 * s.theta + s.phi) / 2; // from the view axis: where the normal bisects l and v
+      belowNote.hidden = above;
+      belowNote.textContent = above ? '' : `I_specular = 0: v is θ + φ = ${formatNumber(vFromN)}° from n, below the surface. The lobe's value (${formatNumber(s.model === 'phong' ? r.phong : r.blinn, 4)}) is what a viewer there would get, if one could stand there.`;
+      viewCaption.textContent = `One white light, fixed to the sphere, on the left. At the diagram's point (normal n, ${formatNumber(vFromN)}° left of the view axis) l is θ = ${formatNumber(s.theta)}° from n and the eye is θ + φ = ${formatNumber(vFromN)}° from n: φ moves the eye around the sphere. The highlight sits where the normal bisects l and v, ${formatNumber(highlightAt)}° from the view axis${Math.abs(highlightAt) >= 90 ? ': on the far side, this eye cannot see it' : ''}.${above ? '' : ' The diagram\'s point faces away from this eye (v is below its surface): its specular reaches no one.'}${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
       // next to the n control: what this view cannot show honestly at this n (src/model/honesty.ts)
       const radiusPx = (Math.min(view.canvas.width, view.canvas.height) / 2) * SPHERE_FILL * s.magnify;
       showHonestyNotes(host.root, ['n'], honestyNotes({ model: s.model, n: s.n, radiusPx, precision: s.precision, robust, peak: s.ks * (s.normalized ? r.normalization : 1), gamma: values.gamma === true }));

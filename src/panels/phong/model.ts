@@ -70,14 +70,16 @@ export interface Readouts {
 
 /**
  * The panel's readouts for the in-plane configuration: l at −θ, r at +θ, v at θ + φ from n.
- * specular is masked by n·l > 0 (θ = 90° is grazing: no light, no highlight).
+ * phong and blinn are the lobes' values; specular is what reaches the viewer, masked by n·l > 0
+ * (θ = 90° is grazing: no light, no highlight) and by v·n > 0 (a viewer below the surface sees
+ * nothing of it: |θ + φ| ≥ 90°).
  */
 export function readouts(s: PhongState): Readouts {
   const phong = phongLobeAngle(s.phi, s.n);
   const blinn = blinnInPlane(s.theta, s.phi, s.n);
   const lobe = s.model === 'phong' ? phong : blinn;
   const normalization = normalizationOf(s.model, s.n);
-  const lit = cosDeg(s.theta) > 0 ? 1 : 0;
+  const lit = cosDeg(s.theta) > 0 && viewerAbove(s.theta, s.phi) ? 1 : 0;
   return {
     phong,
     blinn,
@@ -103,21 +105,51 @@ export function planeDir(aDeg: number): Vec3 {
   return [cosDeg(90 - aDeg), cosDeg(aDeg), 0];
 }
 
-/** Direction toward the light in view space for the sphere: θ from the view axis +z, toward +x. */
-export function lightDirView(thetaDeg: number): Vec3 {
-  return [cosDeg(90 - thetaDeg), 0, cosDeg(thetaDeg)];
+/*
+ * The sphere view is the diagram's plane of incidence in 3D. θ and φ mean there what they mean
+ * in the diagram and on the sliders: at the diagram's point (normal n) the light is θ from n on
+ * the left, r is θ on the right and the viewer v is θ + φ from n, φ beyond r. The light is fixed
+ * to the sphere; φ moves the eye, an orthographic camera looking along −v. In view space v = +z
+ * for every pixel, the diagram's normal lies θ + φ from the view axis and l lies 2θ + φ from it,
+ * both toward −x: the light is on the left of the picture, as in the diagram.
+ */
+
+/** A unit vector in the view's x–z plane, a degrees from the view axis +z, toward −x (left). */
+function leftOfViewAxis(aDeg: number): Vec3 {
+  return [-Math.sin((aDeg * Math.PI) / 180), 0, cosDeg(aDeg)];
+}
+
+/** Direction toward the light in the sphere's view space: 2θ + φ from the view axis, on the left. */
+export function lightDirView(thetaDeg: number, phiDeg: number): Vec3 {
+  return leftOfViewAxis(2 * thetaDeg + phiDeg);
+}
+
+/** The diagram's normal n in the sphere's view space: θ + φ from the view axis, on the left. */
+export function pointNormalView(thetaDeg: number, phiDeg: number): Vec3 {
+  return leftOfViewAxis(thetaDeg + phiDeg);
+}
+
+/**
+ * Whether the viewer stands above the diagram's surface (v·n > 0, i.e. |θ + φ| < 90°). Below
+ * it the point faces away from the eye: it is on the far side of the sphere, and no highlight
+ * from it can be seen.
+ */
+export function viewerAbove(thetaDeg: number, phiDeg: number): boolean {
+  return Math.abs(thetaDeg + phiDeg) < 90;
 }
 
 /**
  * Where the sphere view is centred (view-space x, y on the unit sphere) when magnified M times:
  * moving from the sphere's centre (M = 1) toward the highlight, the point whose normal bisects
- * l and v = +z, (sin θ/2, 0), as (1 − 1/M²) of the way: continuous from M = 1, and within a
- * third of a pixel of the highlight at M = 200.
+ * l and v = +z, (2θ + φ)/2 from the view axis on the left (kept on the visible half), as
+ * (1 − 1/M²) of the way: continuous from M = 1, and within a third of a pixel of the highlight
+ * at M = 200.
  */
-export function viewCentre(thetaDeg: number, magnify: number): [number, number] {
+export function viewCentre(thetaDeg: number, phiDeg: number, magnify: number): [number, number] {
   const m = Math.max(1, magnify);
   const k = 1 - 1 / (m * m);
-  return [k * Math.sin((thetaDeg * Math.PI) / 360), 0];
+  const half = Math.max(-90, Math.min(90, (2 * thetaDeg + phiDeg) / 2));
+  return [k * leftOfViewAxis(half)[0], 0];
 }
 
 /** The incidence angles of slide 74's intensity plots. */

@@ -15,7 +15,8 @@ export const CLEAR: readonly [number, number, number] = [0.08, 0.08, 0.1];
 
 /**
  * A shiny sphere seen along −z by an orthographic camera (v = +z everywhere), lit by one white
- * directional light θ from the view axis, per-pixel lighting. The model, the precision and the
+ * directional light 2θ + φ from the view axis on the left (model.ts: the diagram's θ and φ at
+ * the point whose normal is θ + φ from the view axis), per-pixel lighting. The model, the precision and the
  * lobe's form select the program's defines: nothing is branched on at run time.
  */
 export class PhongScene implements ViewScene {
@@ -66,7 +67,7 @@ export class PhongScene implements ViewScene {
     const m = Math.max(1, s.magnify);
     const sx = (aspect >= 1 ? SPHERE_FILL / aspect : SPHERE_FILL) * m;
     const sy = (aspect >= 1 ? SPHERE_FILL : SPHERE_FILL * aspect) * m;
-    const [cx, cy] = viewCentre(s.theta, m);
+    const [cx, cy] = viewCentre(s.theta, s.phi, m);
     // orthographic, magnified m times about (cx, cy): v stays +z for every pixel
     p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, -sx * cx, -sy * cy, 0, 1]);
     p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
@@ -76,7 +77,7 @@ export class PhongScene implements ViewScene {
     // one white light: ambient, diffuse and specular parts 1 (no separate global ambient)
     const white = [1, 1, 1];
     p.set('u_ambientProduct', [0, 0, 0]);
-    p.set('u_dirLightDirView[0]', lightDirView(s.theta));
+    p.set('u_dirLightDirView[0]', lightDirView(s.theta, s.phi));
     p.set('u_dirLightProduct[0].ambient', lightProduct(white, [s.ka, s.ka, s.ka]));
     p.set('u_dirLightProduct[0].diffuse', lightProduct(white, [s.kd, s.kd, s.kd]));
     p.set('u_dirLightProduct[0].specular', lightProduct(white, [s.ks, s.ks, s.ks]));
