@@ -1,4 +1,4 @@
-// Blinn-Phong's specular term, slide 75: (n·h)^n with h the normalised halfway vector.
+// The specular term of Blinn-Phong, slide 75: (n·h)^n with h the normalised halfway vector.
 // The lecture writes h = (l + v) / 2; that is not unit length, so h is normalised here.
 // Matches blinnSpecular() in src/model/phong.ts.
 #include <lobe>

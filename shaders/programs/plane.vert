@@ -1,4 +1,4 @@
-// A plane seen at a grazing angle (slides 92–93). Its colour is a function of u, the
+// A plane seen at a grazing angle (slides 93–94). Its colour is a function of u, the
 // across-the-plane coordinate, and the question is how u is interpolated between vertices:
 //   INTERP_PERSPECTIVE: as the GPU does by default, correct on the plane;
 //   INTERP_AFFINE:      linearly in screen space, as if the plane were parallel to the screen.

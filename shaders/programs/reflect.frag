@@ -1,4 +1,4 @@
-// The lit surface of the reflect panel's 3D view: Lambert plus Phong's (v·r)^n (slides 64–72).
+// The lit surface of the reflect panel's 3D view: Lambert plus Phong's (v·r)^n (slide 68), r from slides 69–72.
 //
 // N comes in as the application gives it. The formula below is only right for unit N: with
 // |N| ≠ 1 you get the wrong R (and a too bright or too dark n·l), which the panel's |N|

@@ -1,4 +1,4 @@
-// Mach-band stimuli (slides 90–91), drawn exactly as stated: nothing here brightens an edge.
+// Mach-band stimuli (slides 91–92), drawn exactly as stated: nothing here brightens an edge.
 //   top half:    a staircase of u_bands uniform greys, each band one constant value
 //   bottom half: dark, then a linear ramp from u_ramp.x to u_ramp.y (pixels), then light
 // Any bright or dark line you see at a step or at the ramp's knees is made by your eye.

@@ -1,7 +1,7 @@
 import { clamp } from './vec.ts';
 
 /**
- * Distance attenuation of a point or spot light, slide 77: 1 / (a r² + b r + c),
+ * Distance attenuation, slide 77, of a point or spot light: 1 / (a r² + b r + c),
  * with r the distance from the light to the shaded point in scene units.
  * OpenGL's names: k_q = a, k_l = b, k_c = c. Coefficients are ≥ 0 and not all zero (checked at
  * input). A denominator that reaches 0 (all zero, or r = 0 with c = 0) has no finite value; the

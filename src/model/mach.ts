@@ -1,5 +1,5 @@
 /**
- * Mach bands (slides 90–91): the eye reports bright and dark bands where the *slope* of the
+ * Mach bands (slides 91–92): the eye reports bright and dark bands where the *slope* of the
  * intensity changes, although the light there is not brighter or darker. A classic account is
  * lateral inhibition: each receptor's signal is its centre's light minus a fraction of its
  * surround's, a difference of Gaussians (DoG) applied along a row:

@@ -66,7 +66,7 @@ export function phongSpecular(ks: number, intensity: number, v: Vec3, r: Vec3, n
   return ks * intensity * specularLobe(dot(v, r), n);
 }
 
-/** Blinn-Phong specular term, slide 75: k_s · I_light · max(0, n·h)^n, masked by n·l > 0. */
+/** The specular term of Blinn-Phong, slide 75: k_s · I_light · max(0, n·h)^n, masked by n·l > 0. */
 export function blinnSpecular(ks: number, intensity: number, normal: Vec3, l: Vec3, v: Vec3, n: number): number {
   if (!(dot(normal, l) > 0)) return 0;
   return ks * intensity * specularLobe(dot(normal, halfVector(l, v)), n);

@@ -42,7 +42,7 @@ function decadeDomain(values: number[], floor: number): [number, number] {
 
 /**
  * What the plot teaches, read off this sweep: which method is on the front in which time range,
- * and what Gouraud shading does to the highlight (slide 89) at the same mesh.
+ * and what Gouraud shading does to the highlight (slide 90) at the same mesh.
  */
 export function lessonOf(sw: Sweep, front: readonly Measurement[]): string {
   const runs: Array<{ method: Method; from: Measurement; to: Measurement }> = [];

@@ -312,7 +312,7 @@ function mount(host: PanelHost): PanelInstance {
     planeView.draw();
     planeCaption.textContent =
       s.interp === 'affine'
-        ? `Affine (screen-space) interpolation${planeScene.noperspective ? ' with the noperspective qualifier' : ' by interpolating (u·w, w) and dividing'}: the stripes bend where the triangles meet and slide as the camera moves (slides 92–93).`
+        ? `Affine (screen-space) interpolation${planeScene.noperspective ? ' with the noperspective qualifier' : ' by interpolating (u·w, w) and dividing'}: the stripes bend where the triangles meet and slide as the camera moves (slides 93–94).`
         : 'Perspective-correct interpolation: straight stripes meeting at the vanishing point, whatever the camera does. Switch interpolation to affine and move the camera.';
   };
 

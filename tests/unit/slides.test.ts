@@ -1,0 +1,189 @@
+/**
+ * Every slide number the lab cites (in src/, shaders/ and each lecture state's `slide`) points at
+ * a slide about that topic. The lecture's text (tests/fixtures/lecture.txt, a copy of
+ * /work/shared/lecture/000_d4683b62620221a5.txt) gives each slide's number AFTER its content,
+ * so the file is split at those trailing numbers. A citation's topic is the topic keyword nearest
+ * to it in the source (TOPICS below); the cited slide (each slide of a range) must mention that
+ * topic's slide keyword. A citation with no topic keyword near it fails too: the table must grow
+ * with the lab, so that a wrong number cannot pass unseen.
+ */
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
+
+const ROOT = resolve(import.meta.dirname, '../..');
+const LECTURE = join(ROOT, 'tests/fixtures/lecture.txt');
+
+/** The lecture's slides by number. A slide ends at a line that is only its number, or at a line
+ * that ends with `<sub>N</sub>` or with a link followed by N; slides without a number (the
+ * export lost a few) join the next numbered one. */
+export function splitSlides(text: string): Map<number, string> {
+  const slides = new Map<number, string>();
+  let body: string[] = [];
+  for (const line of text.split('\n')) {
+    const m = /^\s*(\d{1,3})\s*$/.exec(line) ?? /<sub>(\d{1,3})<\/sub>\s*$/.exec(line) ?? /\S>\s+(\d{1,3})\s*$/.exec(line);
+    if (m) {
+      body.push(line.slice(0, m.index));
+      const n = Number(m[1]);
+      slides.set(n, (slides.get(n) ?? '') + body.join('\n'));
+      body = [];
+    } else body.push(line);
+  }
+  return slides;
+}
+
+interface Topic {
+  name: string;
+  /** words in the lab's text that say a citation is about this topic */
+  cite: RegExp;
+  /** what the cited slide's text must contain */
+  slide: RegExp;
+}
+
+/** Topics, by the words the lab uses and the words the slides use. */
+const TOPICS: readonly Topic[] = [
+  { name: 'Mach bands', cite: /Mach/, slide: /Mach bands/ },
+  { name: 'perspective interpolation', cite: /perspective|affine|grazing|swim/i, slide: /perspective/ },
+  { name: 'the lost highlight', cite: /highlight/i, slide: /specular component|highlights/ },
+  { name: 'Gouraud shading', cite: /Gouraud/, slide: /Gouraud/ },
+  { name: 'Phong shading', cite: /Phong shading|per-pixel lighting|in hardware/i, slide: /Phong Shading/ },
+  { name: 'shading models summary', cite: /summary|where lighting is computed|which shading wins/i, slide: /Shading Models Summary/ },
+  { name: 'flat shading', cite: /flat|facet/i, slide: /Flat Shading|facet/ },
+  { name: 'vertex normals', cite: /averag|vertex normals/i, slide: /averaging the normals/ },
+  { name: 'polygon orientation', cite: /diagonal|orientation/i, slide: /orientation/ },
+  { name: 'silhouettes', cite: /silhouette/i, slide: /silhouette/i },
+  { name: 'winding', cite: /winding|counter-?clockwise/i, slide: /counterclockwise/ },
+  { name: 'computing normals', cite: /facet normal|normal of a polygon/i, slide: /Computing Normals/ },
+  { name: 'lights in world or camera space', cite: /camera space|camera coordinates|world space|lights are set|headlight|modelview|fixed to the world|attached to the camera/i, slide: /camera coordinate/ },
+  { name: 'light sources', cite: /OpenGL(?:'|’)s (?:model|per-light)|Light types|presets of/i, slide: /Light Sources|Lighting in OpenGL/ },
+  { name: 'ambient light', cite: /ambient only|ambient light/i, slide: /[Aa]mbient light/ },
+  { name: 'directional light', cite: /directional/i, slide: /[Dd]irectional/ },
+  { name: 'point light', cite: /point \+|point and|point light/i, slide: /[Pp]oint [Ll]ight/ },
+  { name: 'spot light', cite: /spot/i, slide: /spot lights/ },
+  { name: 'distance falloff', cite: /attenuation|distance falloff|falloff with distance|1 \/ \(|k_c/i, slide: /ar\^2 \+ br \+ c|power per unit area/ },
+  { name: 'colours multiply', cite: /percentage reflected|multiply|red light|green surface/i, slide: /multiply components/ },
+  { name: 'OpenGL calls', cite: /OpenGL 1\.x|glLight|glMaterial|materials:/i, slide: /glMaterialfv/ },
+  { name: 'the full model', cite: /full (?:Phong )?(?:model|equation)|lighting model|k_s·I_ambient|k_s I_ambient/i, slide: /Phong Lighting Model/ },
+  { name: 'the ambient slip of Phong shading', cite: /k_d·I_ambient|k_d I_ambient/i, slide: /k_d I_\{ambient\}/ },
+  { name: 'intensity plots', cite: /intensity plots|reflected intensity|reflected toward|incidence angles|φ_i/i, slide: /Intensity Plots/ },
+  { name: 'Blinn-Phong', cite: /Blinn|halfway|n·h/, slide: /Blinn|halfway/ },
+  { name: 'v·r', cite: /v·r|r·v/, slide: /mathbf\{v\} \\cdot \\mathbf\{r\}/ },
+  { name: 'reflection vector', cite: /reflection vector|R = 2N|four steps|R, step|wrong R|r from/, slide: /R Vector|efficiently calculate/ },
+  { name: 'Phong examples', cite: /Phong examples|side by side|in one row|n = 1, 5/i, slide: /Phong Examples/ },
+  { name: 'shininess', cite: /n_shiny|shini|n = 1\.\.|slider runs|family/i, slide: /n_\{\\text\{shiny\}\}/ },
+  { name: 'the lobe against φ', cite: /cos φ|lobe against|falloff/i, slide: /falloff|drops off|cos \\phi/ },
+  { name: 'mirror reflection', cite: /Snell|plane of incidence|mirror/i, slide: /reflect/ },
+  { name: 'Lambert table', cite: /table|Light Measurement|cross-section|beam/i, slide: /Light Measurement Handbook|cross-sectional/ },
+  { name: 'only 0° to 90°', cite: /0° to 90°|from behind|negative light|clamp/i, slide: /0° to 90°/ },
+  { name: 'Lambert', cite: /Lambert|cosine law|diffuse/i, slide: /Lambert|[Dd]iffuse/ },
+  { name: 'specular', cite: /specular|shiny/i, slide: /[Ss]pecular/ },
+];
+
+/** The topic whose citing words come nearest to position `at` of `text`, those before it first. */
+function topicNear(text: string, at: number): Topic | undefined {
+  let best: Topic | undefined, bestDistance = Infinity;
+  for (const t of TOPICS) {
+    for (const m of text.matchAll(new RegExp(t.cite.source, t.cite.flags.includes('g') ? t.cite.flags : t.cite.flags + 'g'))) {
+      // "Mach bands (slide 92)": words before a citation name its topic; words after it count
+      // only when nothing before comes near ("Slide 74: reflected intensity …")
+      const d = m.index! >= at ? 40 + m.index! - at : Math.max(0, at - (m.index! + m[0].length));
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = t;
+      }
+    }
+  }
+  return best;
+}
+
+/** "slide 74", "slides 93–94", "slides 41–47, 79–80": every slide number cited. */
+const CITATION = /\bslides?\s+(\d+(?:\s*[–-]\s*\d+)?(?:\s*(?:,|and)\s*\d+(?:\s*[–-]\s*\d+)?)*)/gi;
+
+function citedNumbers(list: string): number[] {
+  const out: number[] = [];
+  for (const part of list.split(/,|and/)) {
+    const [a, b] = part.split(/[–-]/).map((x) => Number(x.trim()));
+    for (let n = a!; n <= (b ?? a!); n++) out.push(n);
+  }
+  return out;
+}
+
+interface Citation {
+  where: string;
+  slides: number[];
+  context: string;
+  at: number;
+}
+
+function filesUnder(dir: string): string[] {
+  return readdirSync(dir).flatMap((f) => {
+    const p = join(dir, f);
+    return statSync(p).isDirectory() ? filesUnder(p) : /\.(ts|glsl|vert|frag|md)$/.test(f) ? [p] : [];
+  });
+}
+
+/** Citations in the lab's sources, each with the text around it (its line and the two before). */
+export function sourceCitations(): Citation[] {
+  const out: Citation[] = [];
+  for (const file of [...filesUnder(join(ROOT, 'src')), ...filesUnder(join(ROOT, 'shaders'))]) {
+    if (file.endsWith('lecture-states.ts')) continue; // its `slide` fields are checked below
+    const lines = readFileSync(file, 'utf8').split('\n');
+    lines.forEach((line, i) => {
+      for (const m of line.matchAll(CITATION)) {
+        const before = lines.slice(Math.max(0, i - 2), i).join('\n') + '\n';
+        // a window of the text around the citation: the nearest topic word wins
+        const lo = Math.max(0, m.index! - 200);
+        const context = before.slice(-200) + line.slice(lo, m.index! + m[0].length + 200);
+        out.push({ where: `${file.slice(ROOT.length + 1)}:${i + 1}`, slides: citedNumbers(m[1]!), context, at: before.slice(-200).length + m.index! - lo });
+      }
+    });
+  }
+  return out;
+}
+
+/** What is wrong with one citation (empty: nothing). */
+export function checkCitation(slides: Map<number, string>, c: Citation): string[] {
+  const topic = topicNear(c.context, c.at);
+  if (!topic) return [`${c.where}: no topic word near "slide ${c.slides.join(',')}" (add one to TOPICS): …${c.context.slice(Math.max(0, c.at - 60), c.at + 40)}…`];
+  return c.slides.filter((n) => !topic.slide.test(slides.get(n) ?? '')).map((n) => `${c.where}: slide ${n} is cited for ${topic.name}, but its text does not mention ${topic.slide}`);
+}
+
+const slides = splitSlides(readFileSync(LECTURE, 'utf8'));
+
+describe('the lecture, split at its trailing slide numbers', () => {
+  it('finds the slides the lab is about, each with its own text', () => {
+    expect(slides.get(55)).toMatch(/E_0 = E \\cdot \\cos\(\\theta\)/);
+    expect(slides.get(73)).toMatch(/Phong Lighting Model/);
+    expect(slides.get(77)).toMatch(/ar\^2 \+ br \+ c/);
+    expect(slides.get(92)).toMatch(/Mach bands/);
+    expect(slides.get(94)).toMatch(/hardly ever done/);
+    expect(slides.get(105)).toMatch(/cool-to-warm/);
+    expect(slides.get(30)).toMatch(/Photorealistic/);
+    for (let n = 30; n <= 111; n++) expect(slides.has(n), `slide ${n}`).toBe(true);
+  });
+});
+
+describe('slide numbers cited by the lab', () => {
+  const cites = sourceCitations();
+  it('finds the citations in src/ and shaders/', () => {
+    expect(cites.length).toBeGreaterThan(50);
+  });
+  it('each cited slide is about the topic it is cited for', () => {
+    expect(cites.flatMap((c) => checkCitation(slides, c))).toEqual([]);
+  });
+  it('each lecture state names a slide about its topic', () => {
+    const problems = LECTURE_STATES.flatMap((s) => checkCitation(slides, { where: `lecture state "${s.name}"`, slides: [s.slide], context: s.name, at: 0 }));
+    expect(problems).toEqual([]);
+  });
+  it('fails a wrong number: perspective interpolation is not slide 92, Mach bands not 90, the lost highlight not 89', () => {
+    const at = (context: string, n: number) => checkCitation(slides, { where: 'x', slides: [n], context, at: context.indexOf('(slide') });
+    expect(at('affine interpolation bends (slide 92)', 92)).toHaveLength(1);
+    expect(at('affine interpolation bends (slide 93)', 93)).toEqual([]);
+    expect(at('Mach bands (slide 90)', 90)).toHaveLength(1);
+    expect(at('Mach bands (slide 91)', 91)).toEqual([]);
+    expect(at('what Gouraud does to the highlight (slide 89)', 89)).toHaveLength(1);
+    expect(at('what Gouraud does to the highlight (slide 90)', 90)).toEqual([]);
+    expect(at('no topic word here (slide 90)', 90)[0]).toMatch(/no topic word/);
+  });
+});
