@@ -2,14 +2,15 @@ import { clamp, dot, rad, type Vec3 } from './vec.ts';
 
 /**
  * Lambert's cosine law (lecture slides 53–56): the energy arriving per unit area of a surface
- * lit by a parallel beam at angle θ from the normal is E = E₀ · cos θ, because the beam's
+ * lit by a parallel beam at angle θ from the normal is E₀ = E · cos θ (slide 55's letters: E what the beam
+ * carries per unit of its cross-section, E₀ what the surface receives), because the beam's
  * footprint grows as 1 / cos θ.
  *
  * @param thetaDeg angle between the surface normal and the direction toward the light, degrees
  *   (any real value; −180..180 at the interface).
  * @param clampNegative true applies the renderer's max(0, ·): light from behind the surface
  *   contributes nothing (slide 57, "why only 0° to 90°").
- * @returns E / E₀, dimensionless: in [0, 1] with the clamp, in [−1, 1] without.
+ * @returns E₀ / E, dimensionless: in [0, 1] with the clamp, in [−1, 1] without.
  */
 export function lambertRatio(thetaDeg: number, clampNegative = true): number {
   const c = cosDeg(thetaDeg);

@@ -20,7 +20,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   // in slide order: light sources (43–47), Lambert (54–57), specular and Phong (59–75),
   // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101)
   { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
-  { slide: 45, name: 'Directional and ambient light', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25' },
+  { slide: 45, name: 'Directional and ambient light: a diffuse surface, so the viewer does not matter', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25&ks=0,0,0' },
   { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },
   { slide: 54, name: 'Lambert: light along the normal, 100 %', panel: 'lambert', query: 'theta=0&kd=1' },
   { slide: 55, name: 'Lambert: 30° gives 87 %', panel: 'lambert', query: 'theta=30&kd=1' },

@@ -87,7 +87,10 @@ function topicNear(text: string, at: number): Topic | undefined {
     for (const m of text.matchAll(new RegExp(t.cite.source, t.cite.flags.includes('g') ? t.cite.flags : t.cite.flags + 'g'))) {
       // "Mach bands (slide 92)": words before a citation name its topic; words after it count
       // only when nothing before comes near ("Slide 74: reflected intensity …")
-      const d = m.index! >= at ? 40 + m.index! - at : Math.max(0, at - (m.index! + m[0].length));
+      // ("… k_s·I_ambient. Slide 97 says …": a word before the sentence the citation is in does not count)
+      const end = m.index! + m[0].length;
+      if (m.index! < at && /[.!?;]\s/.test(text.slice(end, at))) continue;
+      const d = m.index! >= at ? 40 + m.index! - at : Math.max(0, at - end);
       if (d < bestDistance) {
         bestDistance = d;
         best = t;

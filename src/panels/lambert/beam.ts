@@ -111,7 +111,7 @@ export class BeamDiagram {
       this.footprint.setAttribute('visibility', 'visible');
       this.footLabel.setAttribute('x', String(O.x));
       this.footLabel.textContent = half / cos > maxHalf ? 'footprint w / cos θ → ∞ at grazing light' : 'footprint = w / cos θ';
-      this.caption.textContent = `The beam (width w) covers w / cos θ of the surface, so each unit of area receives cos θ of the energy: E = E₀ cos θ.`;
+      this.caption.textContent = `The beam (width w) covers w / cos θ of the surface, so each unit of area receives cos θ of the energy: E₀ = E · cos θ (slide 55: E arriving, E₀ received per unit area).`;
     } else {
       this.footprint.setAttribute('visibility', 'hidden');
       this.footLabel.setAttribute('x', String(O.x));

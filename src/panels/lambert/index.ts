@@ -21,14 +21,14 @@ function mount(host: PanelHost): PanelInstance {
 
   const plot = new Plot({
     name: 'cosine',
-    title: 'E / E₀ against the angle of incidence θ',
+    title: 'E₀ / E against the angle of incidence θ',
     width: 460,
     height: 260,
     x: { domain: [-180, 180], label: 'θ (degrees from the normal)', ticks: [-180, -135, -90, -45, 0, 45, 90, 135, 180] },
-    y: { domain: [-1.05, 1.2], label: 'E / E₀', ticks: [-1, -0.5, 0, 0.5, 1] },
+    y: { domain: [-1.05, 1.2], label: 'E₀ / E', ticks: [-1, -0.5, 0, 0.5, 1] },
   });
   plot.hline('zero', 0);
-  const plotFigure = h('figure', { class: 'plot-figure' }, plot.element, h('figcaption', { text: 'Lambert: E = E₀ cos θ. Points: the lecture’s table (0° → 100 %, 30° → 87 %, 60° → 50 %, 85° → 9 %).' }));
+  const plotFigure = h('figure', { class: 'plot-figure' }, plot.element, h('figcaption', { text: 'Slide 55: E₀ = E · cos θ. E is the energy per unit area the beam carries (what a surface facing it receives), E₀ what the surface tilted θ from the beam receives per unit area. Points: the lecture’s table (0° → 100 %, 30° → 87 %, 60° → 50 %, 85° → 9 %).' }));
 
   const view = host.view('sphere', 'Lambertian sphere', { primary: true });
   host.figure(plotFigure);
@@ -38,9 +38,9 @@ function mount(host: PanelHost): PanelInstance {
   const scene = new LambertScene();
   view.setScene(scene);
 
-  const ratio = host.readout('ratio', 'E / E₀', (x) => `${formatNumber(x, 4)} (${formatPercent(x, 3)})`);
-  const diffuse = host.readout('diffuse', 'I_diffuse = k_d · I_light · E/E₀', (x) => formatNumber(x, 4));
-  host.side.append(readoutList([['E / E₀ = cos θ', ratio], ['I_diffuse', diffuse]]));
+  const ratio = host.readout('ratio', 'E₀ / E', (x) => `${formatNumber(x, 4)} (${formatPercent(x, 3)})`);
+  const diffuse = host.readout('diffuse', 'I_diffuse = k_d · I_light · E₀/E', (x) => formatNumber(x, 4));
+  host.side.append(readoutList([['E₀ / E = cos θ', ratio], ['I_diffuse', diffuse]]));
 
   const table = h('table', { class: 'lecture-table' }, h('caption', { text: 'The lecture’s table against cos θ' }), h('tr', {}, h('th', { text: 'θ' }), h('th', { text: 'lecture' }), h('th', { text: 'cos θ' })));
   for (const [deg, pct] of LECTURE_TABLE) table.append(h('tr', {}, h('td', { text: `${deg}°` }), h('td', { text: `${pct} %` }), h('td', { text: formatPercent(lambertRatio(deg), 4) })));

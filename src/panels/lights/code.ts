@@ -35,7 +35,7 @@ export class CodeListing {
     this.element = h(
       'figure',
       { class: 'code-figure' },
-      h('figcaption', { text: 'The same scene in OpenGL 1.x calls (slide 80). Drag a highlighted number sideways, or focus it and use ↑/↓ (Shift: fine steps).' }),
+      h('figcaption', { text: 'The same scene in OpenGL 1.x calls (slide 80), whose specular is always Blinn-Phong’s. Drag a highlighted number sideways, or focus it and use ↑/↓ (Shift: fine steps).' }),
       this.pre,
       h('details', {}, h('summary', { text: 'GLSL uniform values the lab sets (this frame)' }), this.uniformsPre),
     );
@@ -76,6 +76,7 @@ export class CodeListing {
           L.push([`GLfloat pos${l.index}[] = `, ...vec(`${p}pos`, 3, l.type === 'directional' ? '0' : '1'), ';']);
           L.push([`glLightfv(${gl}, GL_POSITION, pos${l.index});`]);
           if (l.type !== 'directional') {
+            L.push(['// attenuation, slide 77: 1 / (a r² + b r + c) with a = QUADRATIC (k_q), b = LINEAR (k_l), c = CONSTANT (k_c)']);
             L.push([`glLightf(${gl}, GL_CONSTANT_ATTENUATION, `, { param: `${p}kc` }, ');']);
             L.push([`glLightf(${gl}, GL_LINEAR_ATTENUATION, `, { param: `${p}kl` }, ');']);
             L.push([`glLightf(${gl}, GL_QUADRATIC_ATTENUATION, `, { param: `${p}kq` }, ');']);
@@ -113,6 +114,14 @@ export class CodeListing {
     L.push(['glMaterialfv(GL_FRONT, GL_SPECULAR, (GLfloat[])', ...vec('ks', 3, '1'), ');']);
     L.push(['glMaterialfv(GL_FRONT, GL_EMISSION, (GLfloat[])', ...vec('emission', 3, '1'), ');']);
     L.push(['glMaterialf(GL_FRONT, GL_SHININESS, ', { param: 'shininess' }, ');']);
+    if (s.specular === 'phong') {
+      // OpenGL 1.x's fixed pipeline only has Blinn-Phong's (n·h)^n: the calls above cannot give
+      // the picture of model=phong. Say so, and show the GLSL line that computes it (the lab's
+      // shaders/chunks/phong.glsl).
+      L.push(['// model = phong: fixed-function OpenGL cannot do this. Its specular is always']);
+      L.push(['// Blinn-Phong, (n·h)^n with h = normalize(l + v). Phong’s (r·v)^n needs a shader:']);
+      L.push(['//   GLSL:  float spec = pow(max(dot(reflect(-l, n), v), 0.0), shininess);']);
+    }
     L.push(['glutSolidSphere(1.0, 64, 32);']);
     return L;
   }

@@ -113,7 +113,7 @@ function mount(host: PanelHost): PanelInstance {
   });
 
   // ---- falloff plots ----
-  const attPlot = new Plot({ name: 'attenuation', title: 'Distance attenuation 1 / (k_c + k_l r + k_q r²)', width: 360, height: 220, x: { domain: [0, 10], label: 'distance r from the light' }, y: { domain: [0, 1.05], label: 'attenuation', ticks: [0, 0.25, 0.5, 0.75, 1] } });
+  const attPlot = new Plot({ name: 'attenuation', title: 'Distance attenuation 1 / (k_q r² + k_l r + k_c), slide 77’s 1 / (a r² + b r + c)', width: 360, height: 220, x: { domain: [0, 10], label: 'distance r from the light' }, y: { domain: [0, 1.05], label: 'attenuation', ticks: [0, 0.25, 0.5, 0.75, 1] } });
   const spotPlot = new Plot({ name: 'spot', title: 'Spot factor cos^e α against the angle α from the axis', width: 360, height: 220, x: { domain: [0, 180], label: 'angle α from the spot axis (°)', ticks: [0, 30, 60, 90, 120, 150, 180] }, y: { domain: [0, 1.05], label: 'spot factor', ticks: [0, 0.25, 0.5, 0.75, 1] } });
   const attCaption = h('figcaption');
   const spotCaption = h('figcaption');
@@ -237,9 +237,9 @@ function mount(host: PanelHost): PanelInstance {
         attPlot.remove('at');
       }
       // a curve flat at 1 shows nothing: one line says why until the coefficients change
-      host.collapse(attFigure, !att ? 'Distance falloff: no point or spot light is on, and directional and ambient lights do not fall off.' : att.kl === 0 && att.kq === 0 ? `Distance falloff is off: 1 / (${att.kc} + 0·r + 0·r²) is the same at every distance r. Raise k_l or k_q (b or a on slide 77) to see it.` : null);
+      host.collapse(attFigure, !att ? 'Distance falloff: no point or spot light is on, and directional and ambient lights do not fall off.' : att.kl === 0 && att.kq === 0 ? `Distance falloff is off: 1 / (0·r² + 0·r + ${att.kc}) is the same at every distance r. Raise k_l or k_q (b or a on slide 77, where a = k_q, b = k_l, c = k_c) to see it.` : null);
       host.collapse(spotFigure, spot ? null : 'Spot factor: no spot light is on (a point light’s factor is 1 in every direction). Set a light’s type to spot to see its cone.');
-      attCaption.textContent = att ? `Light ${att.index}: 1 / (${att.kc} + ${att.kl} r + ${att.kq} r²). The mark is the probe point's distance from it.` : 'No point or spot light: directional and ambient lights do not fall off.';
+      attCaption.textContent = att ? `Light ${att.index}: 1 / (${att.kq} r² + ${att.kl} r + ${att.kc}), slide 77’s 1 / (a r² + b r + c) with a = k_q, b = k_l, c = k_c. The mark is the probe point's distance from it.` : 'No point or spot light: directional and ambient lights do not fall off.';
       const sL = spot ?? { cutoff: 180, exponent: 0, index: -1 };
       spotPlot.line('curve', sampleUniform((a) => spotFactor(Math.cos((a * Math.PI) / 180), sL.cutoff, sL.exponent), 0, 180, 720), { stroke: '#0b5cad', 'stroke-width': 2.5 });
       if (sL.cutoff < 180) spotPlot.vline('cutoff', sL.cutoff, `cutoff ${formatNumber(sL.cutoff)}°`, { stroke: '#a00' });

@@ -56,9 +56,9 @@ function lightParams(k: number): ParamSpec[] {
     { name: `${p}ambient`, label: `${who}: ambient part (× colour)`, type: 'number', min: 0, max: 1, default: 0, step: 0.01, help: 'GL_AMBIENT = this × colour (an ambient light uses its colour)' },
     { name: `${p}diffuse`, label: `${who}: diffuse part (× colour)`, type: 'number', min: 0, max: 1, default: 1, step: 0.01, help: 'GL_DIFFUSE = this × colour' },
     { name: `${p}specular`, label: `${who}: specular part (× colour)`, type: 'number', min: 0, max: 1, default: 1, step: 0.01, help: 'GL_SPECULAR = this × colour' },
-    { name: `${p}kc`, label: `${who}: constant attenuation k_c`, type: 'number', min: 0, max: 10, default: 1, step: 0.01, help: '1 / (k_c + k_l r + k_q r²); k_c, k_l, k_q ≥ 0, not all zero' },
-    { name: `${p}kl`, label: `${who}: linear attenuation k_l`, type: 'number', min: 0, max: 10, default: 0, step: 0.01 },
-    { name: `${p}kq`, label: `${who}: quadratic attenuation k_q`, type: 'number', min: 0, max: 10, default: 0, step: 0.01 },
+    { name: `${p}kc`, label: `${who}: constant attenuation k_c (slide 77’s c)`, type: 'number', min: 0, max: 10, default: 1, step: 0.01, help: '1 / (k_q r² + k_l r + k_c), slide 77’s 1 / (a r² + b r + c): a = k_q, b = k_l, c = k_c; all ≥ 0, not all zero' },
+    { name: `${p}kl`, label: `${who}: linear attenuation k_l (slide 77’s b)`, type: 'number', min: 0, max: 10, default: 0, step: 0.01 },
+    { name: `${p}kq`, label: `${who}: quadratic attenuation k_q (slide 77’s a)`, type: 'number', min: 0, max: 10, default: 0, step: 0.01 },
     { name: `${p}cutoff`, label: `${who}: spot cutoff`, type: 'number', unit: '°', min: 0, max: 180, default: k === 4 ? 30 : 180, step: 0.5, help: 'cone half-angle 0..90, or 180 for no cone' },
     { name: `${p}exponent`, label: `${who}: spot exponent`, type: 'number', min: 0, max: 128, default: k === 4 ? 8 : 0, step: 0.5, help: 'cos^e of the angle from the axis; 0 is uniform inside the cone' },
   ];

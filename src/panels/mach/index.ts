@@ -125,7 +125,9 @@ function mount(host: PanelHost): PanelInstance {
   host.side.append(readoutList([['triangles', triangles], ['vertices (sent to the GPU)', vertices]]), profileReadouts);
   const explain = h('p', { class: 'note' });
   const precisionNote = h('p', { class: 'note' });
-  host.side.append(explain, precisionNote, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
+  // where the lecture slips or dates: said where a student meets it, as the Snell's-law slip is
+  const lectureNotes = h('p', { class: 'note', 'data-note': 'lecture-slips', text: 'Slide 96 writes Phong shading’s ambient term as k_d·I_ambient; k_a·I_ambient is meant (slide 73 has k_s·I_ambient: the same slip), and this lab uses k_a. Slide 97’s “no direct support in hardware” is dated: every GPU since about 2002 runs per-pixel lighting in a fragment shader, as this lab’s Phong shading does.' });
+  host.side.append(explain, precisionNote, lectureNotes, h('p', { class: 'note', text: 'Light: white, directional, 60° left of the view axis at eye level (its highlight lies on the middle row, 30° left of centre). Material grey, k_a·I_a = 0.06, k_d = 0.6, k_s = 0.32: nothing saturates, so the profile is the lighting itself. The camera is orthographic.' }));
 
   // the row: drag in the view, or the handle's arrow keys
   const rowFromPointer = (e: PointerEvent): void => {
@@ -313,7 +315,7 @@ function mount(host: PanelHost): PanelInstance {
     planeCaption.textContent =
       s.interp === 'affine'
         ? `Affine (screen-space) interpolation${planeScene.noperspective ? ' with the noperspective qualifier' : ' by interpolating (u·w, w) and dividing'}: the stripes bend where the triangles meet and slide as the camera moves (slides 93–94).`
-        : 'Perspective-correct interpolation: straight stripes meeting at the vanishing point, whatever the camera does. Switch interpolation to affine and move the camera.';
+        : 'Perspective-correct interpolation (slide 94 says it is “hardly ever done” for colours, expensive in 2005: every GPU now does it for every varying, free): straight stripes meeting at the vanishing point, whatever the camera does. Switch interpolation to affine and move the camera.';
   };
 
   return {

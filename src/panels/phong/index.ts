@@ -60,7 +60,7 @@ function mount(host: PanelHost): PanelInstance {
     else delete row.dataset.views;
     host.setPrimary(on ? row : view.canvas);
   };
-  host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
+  host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. The rows are labelled φi as on the slide: there φi is the angle of incidence, l from n (the θ of the other figures), not the φ between v and r. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
 
   const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));
   const rBlinn = host.readout('blinn', '(n·h)^n', (x) => formatNumber(x, 4));

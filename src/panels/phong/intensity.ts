@@ -15,7 +15,8 @@ const COLUMNS: ReadonlyArray<[keyof IntensityParts, string, string]> = [
 
 /**
  * Slide 74: polar plots of the reflected intensity against the viewing direction, for light at
- * incidence 60°, 25° and 0°: ambient (a half circle k_a), diffuse (a half circle k_d cos θi),
+ * incidence 60°, 25° and 0°. The slide labels its rows φ_i; that φ_i is the angle of incidence
+ * (l from n, the θ of the other figures), not the φ between v and r of the falloff plot: ambient (a half circle k_a), diffuse (a half circle k_d cos θi),
  * specular (the lobe around r) and their sum. One scale for all twelve; curves beyond a cell
  * are clipped.
  */
@@ -27,14 +28,14 @@ export class IntensityPlots {
 
   constructor() {
     const w = LEFT + CW * 4 + 8, hgt = TOP + CH * 3 + 22;
-    this.element = svg('svg', { 'data-plot': 'intensity', class: 'plot', viewBox: `0 0 ${w} ${hgt}`, width: w, height: hgt, role: 'img', 'aria-label': 'Polar plots of ambient, diffuse, specular and total reflected intensity for incidence 60°, 25° and 0°' });
+    this.element = svg('svg', { 'data-plot': 'intensity', class: 'plot', viewBox: `0 0 ${w} ${hgt}`, width: w, height: hgt, role: 'img', 'aria-label': 'Polar plots of ambient, diffuse, specular and total reflected intensity for incidence φi = 60°, 25° and 0°' });
     const clipBase = `cell-${Math.random().toString(36).slice(2, 8)}`;
     const defs = svg('defs');
     this.element.append(defs);
     COLUMNS.forEach(([, label], j) => this.element.append(svg('text', { x: LEFT + CW * j + CW / 2, y: 14, 'text-anchor': 'middle' }, label)));
     SLIDE74_INCIDENCE.forEach((ti, i) => {
       const row: SVGPathElement[] = [];
-      this.element.append(svg('text', { x: 4, y: TOP + CH * i + CH / 2 + 4, 'data-text': 'tick' }, `θi = ${ti}°`));
+      this.element.append(svg('text', { x: 4, y: TOP + CH * i + CH / 2 + 4, 'data-text': 'tick' }, `φi = ${ti}°`));
       COLUMNS.forEach(([, , colour], j) => {
         const x0 = LEFT + CW * j, y0 = TOP + CH * i;
         const id = `${clipBase}-${i}-${j}`;
