@@ -18,10 +18,14 @@ export interface LectureState {
 
 export const LECTURE_STATES: readonly LectureState[] = [
   // in slide order: light sources (43–47), Lambert (54–57), specular and Phong (59–75),
-  // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101)
+  // the reflection vector (68–72), the full model (73), falloff (76–77), OpenGL's model
+  // (79–80), shading (85–101). Slides 86–87 (flat shading with a point light or a perspective
+  // eye) have no state: #/mach has one directional light and an orthographic camera.
   { slide: 44, name: 'Ambient light only: no shape, no direction', panel: 'lights', query: 'lights=1&type=ambient' },
   { slide: 45, name: 'Directional and ambient light: a diffuse surface, so the viewer does not matter', panel: 'lights', query: 'lights=2&type=directional&pos=1,1,1&ambient=0&l1_type=ambient&l1_color=0.25,0.25,0.25&ks=0,0,0' },
   { slide: 46, name: 'Point and ambient light', panel: 'lights', query: 'lights=2&type=point&pos=1.2,1.2,1.8&ambient=0&kq=0.05&l1_type=ambient&l1_color=0.25,0.25,0.25' },
+  { slide: 47, name: 'Lights fixed to the world: the eye moves, the lit side stays (see the outside view)', panel: 'lights', query: 'lights=1&type=point&pos=2,2,3&space=world&eye=4,1,3' },
+  { slide: 47, name: 'Lights attached to the camera, like car headlights: they move with the eye', panel: 'lights', query: 'lights=1&type=point&pos=2,2,3&space=camera&eye=4,1,3' },
   { slide: 54, name: 'Lambert: light along the normal, 100 %', panel: 'lambert', query: 'theta=0&kd=1' },
   { slide: 55, name: 'Lambert: 30° gives 87 %', panel: 'lambert', query: 'theta=30&kd=1' },
   { slide: 55, name: 'Lambert: 60° gives 50 %', panel: 'lambert', query: 'theta=60&kd=1' },
@@ -37,15 +41,24 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 72, name: 'R, step 3: 2P = R + L', panel: 'reflect', query: 'theta=40&step=3' },
   { slide: 72, name: 'R = 2N(N·L) − L', panel: 'reflect', query: 'theta=40&step=4' },
   { slide: 72, name: 'Always normalise: |N| = 1.5 gives a wrong R', panel: 'reflect', query: 'theta=40&step=4&nlen=1.5' },
+  { slide: 73, name: 'The full Phong model, term by term, with the numbers in', panel: 'lights', query: 'model=phong' },
   { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
+  { slide: 76, name: 'Quadratic falloff with distance: the inverse square law', panel: 'lights', query: 'lights=1&type=point&pos=2,2,3&kc=0&kl=0&kq=0.1' },
+  { slide: 77, name: 'OpenGL’s attenuation 1 / (a r² + b r + c): a = k_q, b = k_l, c = k_c', panel: 'lights', query: 'lights=1&type=point&pos=2,2,3&kc=0.5&kl=0.2&kq=0.05' },
   { slide: 79, name: 'Red light on a green surface is black', panel: 'lambert', query: 'theta=0&kd=1&light=1,0,0&surface=0,1,0' },
   { slide: 80, name: 'OpenGL materials: brass', panel: 'lights', query: 'preset=brass' },
   { slide: 85, name: 'Flat shading: one colour per polygon', panel: 'mach', query: 'shading=flat' },
+  { slide: 88, name: 'Vertex normals averaged from the facets', panel: 'mach', query: 'shading=phong&normals=average&shownormals=vertex' },
+  { slide: 88, name: 'Vertex normals from the sphere itself (analytic)', panel: 'mach', query: 'shading=phong&normals=analytic&shownormals=vertex' },
   { slide: 89, name: 'Gouraud shading: lighting at the vertices', panel: 'mach', query: 'shading=gouraud' },
   { slide: 90, name: 'Gouraud loses the highlight between vertices', panel: 'mach', query: 'shading=gouraud&turn=15' },
   { slide: 91, name: 'Mach bands: the eye sees the slope change', panel: 'mach', query: 'shading=gouraud&wire=1&focus=bands' },
+  { slide: 93, name: 'Affine interpolation under perspective: the stripes bend', panel: 'mach', query: 'interp=affine&pan=0.5' },
+  { slide: 94, name: 'Perspective-correct interpolation: “hardly ever done” in 2005, what every GPU does now', panel: 'mach', query: 'interp=perspective&pan=0.5' },
   { slide: 95, name: 'Phong shading keeps the highlight', panel: 'mach', query: 'shading=phong&turn=15' },
   { slide: 95, name: 'Turned 15°: flat | Gouraud | Phong, only Phong keeps the highlight', panel: 'mach', query: 'compare=shading&turn=15' },
+  { slide: 98, name: 'Silhouettes stay polygonal, whatever the shading', panel: 'mach', query: 'shading=phong&slices=8&stacks=4' },
+  { slide: 99, name: 'Orientation: the same vertex colours, split along different diagonals', panel: 'mach', query: 'shading=gouraud' },
   { slide: 101, name: 'Shading models summary: flat | Gouraud | Phong side by side', panel: 'mach', query: 'compare=shading' },
   { slide: 101, name: 'Error against run time: which shading wins where', panel: 'accuracy', query: '' },
 ];

@@ -309,6 +309,37 @@ describe('#/lights', () => {
     expect((await notices(p.page)).filter((n) => /shader|compile/i.test(n))).toEqual([]);
   });
 
+  it('shows slide 73’s whole model with the probe’s numbers in, and marks the term whose view is shown', async () => {
+    const route = '#/lights?lights=1&type=directional&pos=1,1,2&ambient=0.2&ka=0.5,0.4,0.3&kd=0.8,0.5,0.25&ks=0.6,0.6,0.6&shininess=20&model=phong&probe=0.45,0.45';
+    await navigate(p.page, route);
+    const s = stateFor(route);
+    const f = await readView(p.page, 'scene');
+    const [x, y] = probePixel(s, f.width, f.height);
+    const hit = shadePixel(s, f.width, f.height, x, y)!;
+    expect(hit).not.toBeNull();
+    const ls = hit.result.lights[0]!;
+    const three = (v: number): string => String(Number(v.toPrecision(3)));
+    const text = await p.page.$eval('[data-equation="numbers"] .katex-html', (e) => e.textContent ?? '');
+    // red channel: light 0's ambient part 0.2 × k_a 0.5, diffuse 1 · 0.8 · n·l, specular 1 · 0.6 · (v·r)^20, the total
+    for (const want of [three(0.2), three(0.5), three(0.8), three(ls.nDotL), three(ls.rDotV), '20', three(hit.result.total[0])]) expect(text, want).toContain(want);
+    expect(await p.page.$$eval('.equation-figure .eq-on', (els) => els.length)).toBe(0);
+    await navigate(p.page, `${route}&terms=diffuse`);
+    const marked = await p.page.$$eval('.equation-figure .eq-on', (els) => els.map((e) => e.className));
+    expect(marked.length).toBeGreaterThanOrEqual(2); // in the symbolic line and the numbers
+    for (const c of marked) expect(c).toContain('eq-diffuse');
+    expect(await p.page.$eval('.equation-figure', (e) => (e as HTMLElement).dataset.highlight)).toBe('diffuse');
+    // the GL listing: fixed-function GL has only Blinn-Phong; with model=phong it says so and gives the GLSL
+    const code = await p.page.$eval('[data-code="opengl"]', (e) => e.textContent ?? '');
+    expect(code).toContain('fixed-function OpenGL cannot do this');
+    expect(code).toContain('reflect(-l, n)');
+    await navigate(p.page, route.replace('model=phong', 'model=blinn'));
+    expect(await p.page.$eval('[data-code="opengl"]', (e) => e.textContent ?? '')).not.toContain('cannot do this');
+    // attenuation: slide 77's letters beside the GL names
+    await navigate(p.page, '#/lights?lights=1&type=point&kc=0.5&kl=0.2&kq=0.05');
+    const att = await p.page.$eval('[data-plot="attenuation"]', (e) => e.closest('figure')?.textContent ?? '');
+    expect(att).toContain('a = k_q, b = k_l, c = k_c');
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
   });

@@ -307,6 +307,18 @@ describe('#/phong', () => {
     expect(await p.page.$eval('[data-note="viewer-below"]', (e) => (e as HTMLElement).hidden)).toBe(true);
   });
 
+  it('shows slide 73’s model with this state’s numbers; the specular term is 0 for a viewer below the surface', async () => {
+    await navigate(p.page, '#/phong?theta=60&phi=10&n=10&ka=0.1&kd=0.5&ks=0.5');
+    const text = async (): Promise<string> => p.page.$eval('[data-equation="numbers"] .katex-html', (e) => e.textContent ?? '');
+    const three = (v: number): string => String(Number(v.toPrecision(3)));
+    const c = Math.cos((10 * Math.PI) / 180);
+    for (const want of ['0.1', '0.5', three(Math.cos(Math.PI / 3)), three(c), three(0.1 + 0.5 * 0.5 + 0.5 * c ** 10)]) expect(await text(), want).toContain(want);
+    await navigate(p.page, '#/phong?theta=85&phi=20&n=10&ka=0.1&kd=0.5&ks=0.5');
+    const below = await text();
+    expect(below).not.toContain(three(Math.cos((20 * Math.PI) / 180))); // no lobe base: the term is masked
+    expect(below).toContain(three(0.1 + 0.5 * Math.cos((85 * Math.PI) / 180)));
+  });
+
   it('readouts equal the model at extremes of every parameter, with no console errors', async () => {
     const routes = [
       'n=0', 'n=1e6', 'n=1e6&precision=mediump', 'n=1e6&model=blinn', 'n=1e6&model=blinn&precision=mediump', 'n=1e6&lobe=pow', 'n=1e6&normalized=1',

@@ -1,7 +1,7 @@
 import { provideChunks } from '../../gl/sources.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { attenuation, spotFactor } from '../../model/lights.ts';
-import type { MaterialPresetName } from '../../model/lighting.ts';
+import type { Light, MaterialPresetName, ShadeResult } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
 import type { ParamValue } from '../../params/schema.ts';
 import { FigureText, textSizes } from '../../plot/figure-text.ts';
@@ -12,6 +12,7 @@ import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import type { Readout } from '../../ui/readout.ts';
 import { CodeListing } from './code.ts';
+import { LiveEquation, type EquationNumbers, type LightTerm } from './equation.ts';
 import './lights.css';
 import { LIGHT_PRESETS, mainView, modelLights, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
@@ -163,6 +164,10 @@ function mount(host: PanelHost): PanelInstance {
   const clampNote = h('p', { class: 'note' });
   host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
 
+  // slide 73's whole model at the probe, the numbers in (red channel: the slide's model is one channel)
+  const equation = new LiveEquation('Slide 73’s model at the probe point, red channel, with the numbers in: L0, L1, … are the lights; a number before a bracket is that light’s attenuation × spot factor. Slide 73 writes the first term k_s·I_ambient: k_a·I_ambient is meant, and this lab uses k_a. A term shown alone (Show terms) is marked.');
+  host.figure(equation.element);
+
   const shaderSummary = h('summary', { text: 'Compiled fragment shader' }); // named before the first frame fills in its size
   const shaderPre = h('pre', { class: 'gl-code', 'data-shader': 'fragment' });
   host.figures.append(h('details', { class: 'shader-source' }, shaderSummary, shaderPre));
@@ -257,6 +262,7 @@ function mount(host: PanelHost): PanelInstance {
       const probeAlpha = spot && ph ? ` The dot is the probe point, α = ${formatNumber((Math.acos(Math.max(-1, Math.min(1, -dot(ph.result.lights[spot.index]!.l, spotAxisView(spot.index, s))))) * 180) / Math.PI, 3)}°.` : '';
       spotCaption.textContent = spot ? `Light ${spot.index}: cos^${spot.exponent} α inside the ${spot.cutoff >= 180 ? 'whole sphere (cutoff 180: no cone)' : `cone of ${spot.cutoff}°`}, 0 beyond.${probeAlpha}` : 'No spot light in the scene: this is a point light’s factor (1 everywhere). Set a light’s type to spot.';
 
+      equation.update(ph ? equationNumbers(s, ph.result, modelLights(placed, mainView(s))) : null, s.terms === 'all' ? null : s.terms, s.specular === 'phong' ? 'v·r' : 'n·h');
       code.update(s, host.values(), scene.uniforms);
       const prog = scene.program;
       if (prog && prog.key !== shownKey) {
@@ -270,6 +276,34 @@ function mount(host: PanelHost): PanelInstance {
       // the views (and their scenes) are disposed by the host
     },
   };
+}
+
+/** The numbers of slide 73's model at the probe, red channel (c = 0), term by term. */
+function equationNumbers(s: LightsState, r: ShadeResult, lights: readonly Light[], c = 0): EquationNumbers {
+  const m = s.material;
+  let ambientLight = 0;
+  const terms: LightTerm[] = [];
+  r.lights.forEach((ls, k) => {
+    const L = lights[k]!;
+    ambientLight += ls.attenuation * ls.spot * L.ambient[c]!;
+    if (L.kind === 'ambient') return;
+    terms.push({
+      index: k,
+      factor: ls.attenuation * ls.spot,
+      diffuseLight: L.diffuse[c]!,
+      specularLight: L.specular[c]!,
+      kd: m.kd[c]!,
+      ks: m.ks[c]!,
+      nDotL: Math.max(0, ls.nDotL),
+      base: Math.max(0, s.specular === 'phong' ? ls.rDotV : ls.nDotH),
+      baseName: s.specular === 'phong' ? 'v·r' : 'n·h',
+      shininess: m.shininess,
+      masked: !(ls.nDotL > 0),
+      diffuse: ls.diffuse[c]!,
+      specular: ls.specular[c]!,
+    });
+  });
+  return { ambientLight, ka: m.ka[c]!, ambient: r.ambient[c]!, emission: r.emission[c]!, lights: terms, total: r.total[c]! };
 }
 
 /** The spot axis of light k in the main camera's space. */

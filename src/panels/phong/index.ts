@@ -11,6 +11,8 @@ import { readoutList } from '../../ui/readout.ts';
 import { ReflectionDiagram } from './diagram.ts';
 import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
+import { LiveEquation } from '../lights/equation.ts';
+import { cosDeg } from '../../model/lambert.ts';
 import { readouts, ROBUST_FROM, stateOf, useRobust, viewerAbove } from './model.ts';
 import { PhongScene, SPHERE_FILL } from './scene.ts';
 import './phong.css';
@@ -62,6 +64,10 @@ function mount(host: PanelHost): PanelInstance {
   };
   host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. The rows are labelled φi as on the slide: there φi is the angle of incidence, l from n (the θ of the other figures), not the φ between v and r. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
 
+  // slide 73's model at the diagram's point, with this panel's numbers (one white light, I = 1)
+  const equation = new LiveEquation('Slide 73’s model at the diagram’s point: one white light (I_a = I_l = 1), n·l = cos θ, and the lobe’s base v·r = cos φ (Phong) or n·h = cos(φ/2) (Blinn-Phong). Slide 73 writes the first term k_s·I_ambient: k_a·I_ambient is meant. The specular term is 0 when the light or the viewer is below the surface.');
+  host.figure(equation.element);
+
   const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));
   const rBlinn = host.readout('blinn', '(n·h)^n', (x) => formatNumber(x, 4));
   const rHalf = host.readout('halfmax', 'half-maximum angle', (x) => `${formatNumber(x, 4)}°`);
@@ -101,6 +107,14 @@ function mount(host: PanelHost): PanelInstance {
       rMatch.set(r.blinnmatch);
       rNorm.set(r.normalization);
       diagram.update(s);
+      const nDotL = Math.max(0, cosDeg(s.theta));
+      const masked = !(cosDeg(s.theta) > 0) || !viewerAbove(s.theta, s.phi) || (s.model === 'blinn' && r.blinn === 0 && s.n > 0);
+      const base = Math.max(0, cosDeg(s.model === 'phong' ? s.phi : s.phi / 2));
+      equation.update({
+        ambientLight: 1, ka: s.ka, ambient: s.ka, emission: 0,
+        lights: [{ index: 0, factor: 1, diffuseLight: 1, specularLight: 1, kd: s.kd, ks: s.ks, nDotL, base, baseName: s.model === 'phong' ? 'v·r' : 'n·h', shininess: s.n, lobeScale: s.normalized ? r.normalization : 1, masked, diffuse: s.kd * nDotL, specular: r.specular }],
+        total: s.ka + s.kd * nDotL + r.specular,
+      }, null, s.model === 'phong' ? 'v·r' : 'n·h');
       falloff.update(s);
       intensity.update(s);
       const reachable = sig3(r.blinnmatch) <= 1e6;
