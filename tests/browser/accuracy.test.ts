@@ -134,7 +134,7 @@ describe('#/accuracy', () => {
 
   it('says who wins where, from the Pareto front', async () => {
     const lesson = await p.page.$eval('[data-lesson]', (e) => e.textContent ?? '');
-    expect(lesson).toMatch(/^Who wins where: (flat|gouraud|phong) /);
+    expect(lesson).toMatch(/^Who wins where, on this machine's renderer.*?: (flat|gouraud|phong) /);
     expect(lesson).toContain('Gouraud shading and');
   });
 

@@ -44,7 +44,7 @@ function decadeDomain(values: number[], floor: number): [number, number] {
  * What the plot teaches, read off this sweep: which method is on the front in which time range,
  * and what Gouraud shading does to the highlight (slide 90) at the same mesh.
  */
-export function lessonOf(sw: Sweep, front: readonly Measurement[]): string {
+export function lessonOf(sw: Sweep, front: readonly Measurement[], renderer = ''): string {
   const runs: Array<{ method: Method; from: Measurement; to: Measurement }> = [];
   for (const p of front) {
     const last = runs[runs.length - 1];
@@ -52,7 +52,13 @@ export function lessonOf(sw: Sweep, front: readonly Measurement[]): string {
     else runs.push({ method: p.method, from: p, to: p });
   }
   const span = (r: (typeof runs)[number]): string => (r.from === r.to ? `${r.method} ${r.from.mesh} (${formatNumber(r.from.ms)} ms)` : `${r.method} from ${r.from.mesh} to ${r.to.mesh} (${formatNumber(r.from.ms)}–${formatNumber(r.to.ms)} ms)`);
-  let text = `Who wins where: ${runs.map(span).join(', then ')}.`;
+  // two neighbours on the front whose times differ by less than their timing spread (the larger
+  // interquartile range of the repeats) are not ranked: the next load may swap them
+  const joins = runs.slice(1).map((r, i) => (Math.abs(r.from.ms - runs[i]!.to.ms) <= Math.max(r.from.msIqr, runs[i]!.to.msIqr) ? ' or, no faster within the timing spread, ' : ', then '));
+  let text = `Who wins where, on this machine's renderer${renderer ? ` (${renderer})` : ''}: ${runs.map((r, i) => (i ? joins[i - 1]! : '') + span(r)).join('')}.`;
+  text += /swiftshader|llvmpipe|software/i.test(renderer)
+    ? ' This is a software rasteriser: it prices a fragment far higher against a vertex than a GPU does, so per-pixel (Phong) shading looks dearer here than on a graphics card.'
+    : ' Timings change from load to load and from GPU to GPU; a software rasteriser prices a fragment differently from a GPU.';
   const g = sw.points.find((p) => p.method === 'gouraud' && p.mesh === 'uv64'), ph = sw.points.find((p) => p.method === 'phong' && p.mesh === 'uv64');
   if (g && ph && ph.highlightMax > 0) text += ` On the same 64-segment sphere the largest error inside the highlight is ${formatNumber(g.highlightMax)} with Gouraud shading and ${formatNumber(ph.highlightMax)} with Phong shading: interpolated colours cannot hold a highlight smaller than a triangle.`;
   return text;
@@ -187,7 +193,7 @@ function mount(host: PanelHost): PanelInstance {
     const sel = sw.points.find((p) => p.method === s.method && p.mesh === s.mesh);
     if (sel) plot.point('selected-ring', t(sel), err(sel), '', { fill: 'none', stroke: '#111', 'stroke-width': 2, r: 11 });
     plotCaption.textContent = `Lower left is better. The wide green band is the Pareto front: the points that no other point beats on both time and ${METRIC_LABEL[s.metric]}.`;
-    lesson.textContent = lessonOf(sw, front.map((i) => sw.points[i]!));
+    lesson.textContent = lessonOf(sw, front.map((i) => sw.points[i]!), scene.renderer);
   }
 
   /**

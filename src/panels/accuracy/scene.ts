@@ -65,9 +65,16 @@ export class AccuracyScene implements ViewScene {
   state: SceneState = { model: 'phong', n: 32, light: 30 };
   selected: { method: Method; mesh: string } = { method: 'phong', mesh: 'uv64' };
 
+  /** the GPU's name for the lesson's sentence (UNMASKED_RENDERER_WEBGL where the browser gives it) */
+  renderer = '';
+
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.gl = gl;
     this.programs = programs;
+    // Chromium now gives the real name as RENDERER; others mask it and need the debug extension
+    const plain = String(gl.getParameter(gl.RENDERER) ?? '');
+    const info = /^(WebKit WebGL|Mozilla)?$/.test(plain) ? gl.getExtension('WEBGL_debug_renderer_info') : null;
+    this.renderer = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? plain) : plain;
     this.emptyVao = gl.createVertexArray();
     track('vertexArray', 1);
   }
