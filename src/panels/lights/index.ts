@@ -12,7 +12,7 @@ import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import type { Readout } from '../../ui/readout.ts';
 import { CodeListing } from './code.ts';
-import { LiveEquation, type EquationNumbers, type LightTerm } from './equation.ts';
+import { LiveEquation, type EquationNumbers, type LightTerm } from '../equation.ts';
 import './lights.css';
 import { LIGHT_PRESETS, mainView, modelLights, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
@@ -164,8 +164,8 @@ function mount(host: PanelHost): PanelInstance {
   const clampNote = h('p', { class: 'note' });
   host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
 
-  // slide 73's whole model at the probe, the numbers in (red channel: the slide's model is one channel)
-  const equation = new LiveEquation('Slide 73’s model at the probe point, red channel, with the numbers in: L0, L1, … are the lights; a number before a bracket is that light’s attenuation × spot factor. Slide 73 writes the first term k_s·I_ambient: k_a·I_ambient is meant, and this lab uses k_a. A term shown alone (Show terms) is marked.');
+  // the full model of slide 73 at the probe, the numbers in (red channel: the slide's model is one channel)
+  const equation = new LiveEquation('The full model of slide 73 at the probe point, red channel, with the numbers in: L0, L1, … are the lights; a number before a bracket is that light’s attenuation × spot factor. The first term is written k_s·I_ambient on slide 73; k_a·I_ambient is meant, and this lab uses k_a. A term shown alone (Show terms) is marked.');
   host.figure(equation.element);
 
   const shaderSummary = h('summary', { text: 'Compiled fragment shader' }); // named before the first frame fills in its size
@@ -278,7 +278,7 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-/** The numbers of slide 73's model at the probe, red channel (c = 0), term by term. */
+/** The numbers of the full model (slide 73) at the probe, red channel (c = 0), term by term. */
 function equationNumbers(s: LightsState, r: ShadeResult, lights: readonly Light[], c = 0): EquationNumbers {
   const m = s.material;
   let ambientLight = 0;

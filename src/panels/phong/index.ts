@@ -11,7 +11,7 @@ import { readoutList } from '../../ui/readout.ts';
 import { ReflectionDiagram } from './diagram.ts';
 import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
-import { LiveEquation } from '../lights/equation.ts';
+import { LiveEquation } from '../equation.ts';
 import { cosDeg } from '../../model/lambert.ts';
 import { readouts, ROBUST_FROM, stateOf, useRobust, viewerAbove } from './model.ts';
 import { PhongScene, SPHERE_FILL } from './scene.ts';
@@ -64,8 +64,8 @@ function mount(host: PanelHost): PanelInstance {
   };
   host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. The rows are labelled φi as on the slide: there φi is the angle of incidence, l from n (the θ of the other figures), not the φ between v and r. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
 
-  // slide 73's model at the diagram's point, with this panel's numbers (one white light, I = 1)
-  const equation = new LiveEquation('Slide 73’s model at the diagram’s point: one white light (I_a = I_l = 1), n·l = cos θ, and the lobe’s base v·r = cos φ (Phong) or n·h = cos(φ/2) (Blinn-Phong). Slide 73 writes the first term k_s·I_ambient: k_a·I_ambient is meant. The specular term is 0 when the light or the viewer is below the surface.');
+  // the full model of slide 73 at the diagram's point, with this panel's numbers (one white light, I = 1)
+  const equation = new LiveEquation('The full model of slide 73 at the diagram’s point: one white light (I_a = I_l = 1), n·l = cos θ, and the lobe’s base v·r = cos φ (Phong) or n·h = cos(φ/2) (Blinn-Phong). The first term is written k_s·I_ambient on slide 73; k_a·I_ambient is meant. The specular term is 0 when the light or the viewer is below the surface.');
   host.figure(equation.element);
 
   const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));

@@ -10,7 +10,7 @@
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import './equation.css';
-import { h } from '../../ui/dom.ts';
+import { h } from '../ui/dom.ts';
 
 export type TermName = 'ambient' | 'diffuse' | 'specular';
 
