@@ -1,7 +1,7 @@
 import { provideChunks } from '../../gl/sources.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { attenuation, spotFactor } from '../../model/lights.ts';
-import type { MaterialPresetName } from '../../model/lighting.ts';
+import type { Light, MaterialPresetName, ShadeResult } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
 import type { ParamValue } from '../../params/schema.ts';
 import { FigureText, textSizes } from '../../plot/figure-text.ts';
@@ -12,6 +12,7 @@ import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import type { Readout } from '../../ui/readout.ts';
 import { CodeListing } from './code.ts';
+import { LiveEquation, type EquationNumbers, type LightTerm } from '../equation.ts';
 import './lights.css';
 import { LIGHT_PRESETS, mainView, modelLights, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
@@ -113,7 +114,7 @@ function mount(host: PanelHost): PanelInstance {
   });
 
   // ---- falloff plots ----
-  const attPlot = new Plot({ name: 'attenuation', title: 'Distance attenuation 1 / (k_c + k_l r + k_q r²)', width: 360, height: 220, x: { domain: [0, 10], label: 'distance r from the light' }, y: { domain: [0, 1.05], label: 'attenuation', ticks: [0, 0.25, 0.5, 0.75, 1] } });
+  const attPlot = new Plot({ name: 'attenuation', title: 'Distance attenuation 1 / (k_q r² + k_l r + k_c), slide 77’s 1 / (a r² + b r + c)', width: 360, height: 220, x: { domain: [0, 10], label: 'distance r from the light' }, y: { domain: [0, 1.05], label: 'attenuation', ticks: [0, 0.25, 0.5, 0.75, 1] } });
   const spotPlot = new Plot({ name: 'spot', title: 'Spot factor cos^e α against the angle α from the axis', width: 360, height: 220, x: { domain: [0, 180], label: 'angle α from the spot axis (°)', ticks: [0, 30, 60, 90, 120, 150, 180] }, y: { domain: [0, 1.05], label: 'spot factor', ticks: [0, 0.25, 0.5, 0.75, 1] } });
   const attCaption = h('figcaption');
   const spotCaption = h('figcaption');
@@ -162,6 +163,10 @@ function mount(host: PanelHost): PanelInstance {
   termTable.append(h('tr', { class: 'total-row' }, h('th', { text: 'total' }), ...total.map((r) => h('td', {}, r.element))));
   const clampNote = h('p', { class: 'note' });
   host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), termTable, clampNote), code.element);
+
+  // the full model of slide 73 at the probe, the numbers in (red channel: the slide's model is one channel)
+  const equation = new LiveEquation('The full model of slide 73 at the probe point, red channel, with the numbers in: L0, L1, … are the lights; a number before a bracket is that light’s attenuation × spot factor. The first term is written k_s·I_ambient on slide 73; k_a·I_ambient is meant, and this lab uses k_a. A term shown alone (Show terms) is marked.');
+  host.figure(equation.element);
 
   const shaderSummary = h('summary', { text: 'Compiled fragment shader' }); // named before the first frame fills in its size
   const shaderPre = h('pre', { class: 'gl-code', 'data-shader': 'fragment' });
@@ -237,9 +242,9 @@ function mount(host: PanelHost): PanelInstance {
         attPlot.remove('at');
       }
       // a curve flat at 1 shows nothing: one line says why until the coefficients change
-      host.collapse(attFigure, !att ? 'Distance falloff: no point or spot light is on, and directional and ambient lights do not fall off.' : att.kl === 0 && att.kq === 0 ? `Distance falloff is off: 1 / (${att.kc} + 0·r + 0·r²) is the same at every distance r. Raise k_l or k_q (b or a on slide 77) to see it.` : null);
+      host.collapse(attFigure, !att ? 'Distance falloff: no point or spot light is on, and directional and ambient lights do not fall off.' : att.kl === 0 && att.kq === 0 ? `Distance falloff is off: 1 / (0·r² + 0·r + ${att.kc}) is the same at every distance r. Raise k_l or k_q (b or a on slide 77, where a = k_q, b = k_l, c = k_c) to see it.` : null);
       host.collapse(spotFigure, spot ? null : 'Spot factor: no spot light is on (a point light’s factor is 1 in every direction). Set a light’s type to spot to see its cone.');
-      attCaption.textContent = att ? `Light ${att.index}: 1 / (${att.kc} + ${att.kl} r + ${att.kq} r²). The mark is the probe point's distance from it.` : 'No point or spot light: directional and ambient lights do not fall off.';
+      attCaption.textContent = att ? `Light ${att.index}: 1 / (${att.kq} r² + ${att.kl} r + ${att.kc}), slide 77’s 1 / (a r² + b r + c) with a = k_q, b = k_l, c = k_c. The mark is the probe point's distance from it.` : 'No point or spot light: directional and ambient lights do not fall off.';
       const sL = spot ?? { cutoff: 180, exponent: 0, index: -1 };
       spotPlot.line('curve', sampleUniform((a) => spotFactor(Math.cos((a * Math.PI) / 180), sL.cutoff, sL.exponent), 0, 180, 720), { stroke: '#0b5cad', 'stroke-width': 2.5 });
       if (sL.cutoff < 180) spotPlot.vline('cutoff', sL.cutoff, `cutoff ${formatNumber(sL.cutoff)}°`, { stroke: '#a00' });
@@ -257,6 +262,7 @@ function mount(host: PanelHost): PanelInstance {
       const probeAlpha = spot && ph ? ` The dot is the probe point, α = ${formatNumber((Math.acos(Math.max(-1, Math.min(1, -dot(ph.result.lights[spot.index]!.l, spotAxisView(spot.index, s))))) * 180) / Math.PI, 3)}°.` : '';
       spotCaption.textContent = spot ? `Light ${spot.index}: cos^${spot.exponent} α inside the ${spot.cutoff >= 180 ? 'whole sphere (cutoff 180: no cone)' : `cone of ${spot.cutoff}°`}, 0 beyond.${probeAlpha}` : 'No spot light in the scene: this is a point light’s factor (1 everywhere). Set a light’s type to spot.';
 
+      equation.update(ph ? equationNumbers(s, ph.result, modelLights(placed, mainView(s))) : null, s.terms === 'all' ? null : s.terms, s.specular === 'phong' ? 'v·r' : 'n·h');
       code.update(s, host.values(), scene.uniforms);
       const prog = scene.program;
       if (prog && prog.key !== shownKey) {
@@ -270,6 +276,34 @@ function mount(host: PanelHost): PanelInstance {
       // the views (and their scenes) are disposed by the host
     },
   };
+}
+
+/** The numbers of the full model (slide 73) at the probe, red channel (c = 0), term by term. */
+function equationNumbers(s: LightsState, r: ShadeResult, lights: readonly Light[], c = 0): EquationNumbers {
+  const m = s.material;
+  let ambientLight = 0;
+  const terms: LightTerm[] = [];
+  r.lights.forEach((ls, k) => {
+    const L = lights[k]!;
+    ambientLight += ls.attenuation * ls.spot * L.ambient[c]!;
+    if (L.kind === 'ambient') return;
+    terms.push({
+      index: k,
+      factor: ls.attenuation * ls.spot,
+      diffuseLight: L.diffuse[c]!,
+      specularLight: L.specular[c]!,
+      kd: m.kd[c]!,
+      ks: m.ks[c]!,
+      nDotL: Math.max(0, ls.nDotL),
+      base: Math.max(0, s.specular === 'phong' ? ls.rDotV : ls.nDotH),
+      baseName: s.specular === 'phong' ? 'v·r' : 'n·h',
+      shininess: m.shininess,
+      masked: !(ls.nDotL > 0),
+      diffuse: ls.diffuse[c]!,
+      specular: ls.specular[c]!,
+    });
+  });
+  return { ambientLight, ka: m.ka[c]!, ambient: r.ambient[c]!, emission: r.emission[c]!, lights: terms, total: r.total[c]! };
 }
 
 /** The spot axis of light k in the main camera's space. */

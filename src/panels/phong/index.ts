@@ -11,7 +11,9 @@ import { readoutList } from '../../ui/readout.ts';
 import { ReflectionDiagram } from './diagram.ts';
 import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
-import { readouts, ROBUST_FROM, stateOf, useRobust } from './model.ts';
+import { LiveEquation } from '../equation.ts';
+import { cosDeg } from '../../model/lambert.ts';
+import { readouts, ROBUST_FROM, stateOf, useRobust, viewerAbove } from './model.ts';
 import { PhongScene, SPHERE_FILL } from './scene.ts';
 import './phong.css';
 import { COMPARED_N, MAIN_COMPARED_N, schema } from './schema.ts';
@@ -60,7 +62,11 @@ function mount(host: PanelHost): PanelInstance {
     else delete row.dataset.views;
     host.setPrimary(on ? row : view.canvas);
   };
-  host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
+  host.figure(h('figure', { class: 'plot-figure' }, intensity.element, h('figcaption', { text: 'Slide 74: reflected intensity against the viewing direction for three angles of incidence. The rows are labelled φi as on the slide: there φi is the angle of incidence, l from n (the θ of the other figures), not the φ between v and r. Ambient and diffuse are the same for every viewer; only the specular lobe depends on where you stand.' })));
+
+  // the full model of slide 73 at the diagram's point, with this panel's numbers (one white light, I = 1)
+  const equation = new LiveEquation('The full model of slide 73 at the diagram’s point: one white light (I_a = I_l = 1), n·l = cos θ, and the lobe’s base v·r = cos φ (Phong) or n·h = cos(φ/2) (Blinn-Phong). The first term is written k_s·I_ambient on slide 73; k_a·I_ambient is meant. The specular term is 0 when the light or the viewer is below the surface.');
+  host.figure(equation.element);
 
   const rPhong = host.readout('phong', '(cos φ)^n', (x) => formatNumber(x, 4));
   const rBlinn = host.readout('blinn', '(n·h)^n', (x) => formatNumber(x, 4));
@@ -82,6 +88,9 @@ function mount(host: PanelHost): PanelInstance {
     host.set({ model: 'blinn', n: Math.min(1e6, sig3(readouts(s).blinnmatch)) });
   });
   host.side.append(h('p', {}, matchButton));
+  // why I_specular reads 0 while the lobe does not: the viewer stands below the surface
+  const belowNote = h('p', { class: 'note', 'data-note': 'viewer-below', hidden: true });
+  host.side.append(belowNote);
   const precisionNote = h('p', { class: 'note' });
   host.side.append(precisionNote);
 
@@ -98,10 +107,18 @@ function mount(host: PanelHost): PanelInstance {
       rMatch.set(r.blinnmatch);
       rNorm.set(r.normalization);
       diagram.update(s);
+      const nDotL = Math.max(0, cosDeg(s.theta));
+      const masked = !(cosDeg(s.theta) > 0) || !viewerAbove(s.theta, s.phi) || (s.model === 'blinn' && r.blinn === 0 && s.n > 0);
+      const base = Math.max(0, cosDeg(s.model === 'phong' ? s.phi : s.phi / 2));
+      equation.update({
+        ambientLight: 1, ka: s.ka, ambient: s.ka, emission: 0,
+        lights: [{ index: 0, factor: 1, diffuseLight: 1, specularLight: 1, kd: s.kd, ks: s.ks, nDotL, base, baseName: s.model === 'phong' ? 'v·r' : 'n·h', shininess: s.n, lobeScale: s.normalized ? r.normalization : 1, masked, diffuse: s.kd * nDotL, specular: r.specular }],
+        total: s.ka + s.kd * nDotL + r.specular,
+      }, null, s.model === 'phong' ? 'v·r' : 'n·h');
       falloff.update(s);
       intensity.update(s);
       const reachable = sig3(r.blinnmatch) <= 1e6;
-      matchButton.textContent = s.model !== 'phong' ? 'Blinn-Phong is on: compare the dashed Phong curve of the same n' : reachable ? `Show Blinn-Phong with n′ = ${formatNumber(sig3(r.blinnmatch))} (same half width)` : `Blinn-Phong would need n′ = ${formatNumber(sig3(r.blinnmatch))}, beyond the slider’s 10⁶`;
+      matchButton.textContent = s.model !== 'phong' ? 'Blinn-Phong is on: compare the dashed Phong curve of the same n' : reachable ? `Show Blinn-Phong with n′ = ${formatNumber(sig3(r.blinnmatch))} (same half width)` : `Blinn-Phong would need n′ = ${formatNumber(sig3(r.blinnmatch))}, beyond the largest n, 10⁶`;
       matchButton.disabled = s.model !== 'phong' || !reachable;
       falloffCaption.textContent = `Bold: the ${s.model === 'phong' ? 'Phong' : 'Blinn-Phong'} lobe for n = ${formatNumber(s.n)}; grey: n = ${FAMILY.join(', ')}; dashed: ${s.model === 'phong' ? `Blinn-Phong with n′ = ${formatNumber(r.blinnmatch, 4)}, equal near the peak, wider in the tails (thin orange: Blinn-Phong minus Phong)` : `Phong with the same n, about four times narrower`}.${s.precision === 'mediump' ? ' Red: what a half-float (mediump) shader computes with pow.' : ''}`;
       const step = halfLobeFirstStep(s.n);
@@ -111,7 +128,12 @@ function mount(host: PanelHost): PanelInstance {
       precisionNote.textContent = s.precision === 'mediump'
         ? `mediump (fp16, 11 significant bits): ${robust ? robustNote : powNote}.${s.n > 65504 ? ` n = ${formatNumber(s.n)} is not even a half float (the largest is 65504); the shader keeps n in float and rounds n · log c.` : ''}`
         : `highp (fp32): the lobe is evaluated ${robust ? 'robustly, from 1 − c = |a × b|² / (1 + c) and log1p' : 'as exp2(n · log2 c)'}${s.lobe === 'auto' ? ` (auto: robust from n = ${ROBUST_FROM})` : ''}. Plain pow steps by about n · 6·10⁻⁸ near the peak: ${formatNumber(s.n * 6e-8 * 100, 2)} % here.`;
-      viewCaption.textContent = `One white light ${formatNumber(s.theta)}° from the view axis; the highlight sits where the normal bisects l and v.${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
+      const vFromN = s.theta + s.phi;
+      const above = viewerAbove(s.theta, s.phi);
+      const highlightAt = (2 * s.theta + s.phi) / 2; // from the view axis: where the normal bisects l and v
+      belowNote.hidden = above;
+      belowNote.textContent = above ? '' : `I_specular = 0: v is θ + φ = ${formatNumber(vFromN)}° from n, below the surface. The lobe's value (${formatNumber(s.model === 'phong' ? r.phong : r.blinn, 4)}) is what a viewer there would get, if one could stand there.`;
+      viewCaption.textContent = `One white light, fixed to the sphere, on the left. At the diagram's point (normal n, ${formatNumber(vFromN)}° left of the view axis) l is θ = ${formatNumber(s.theta)}° from n and the eye is θ + φ = ${formatNumber(vFromN)}° from n: φ moves the eye around the sphere. The highlight sits where the normal bisects l and v, ${formatNumber(highlightAt)}° from the view axis${Math.abs(highlightAt) >= 90 ? ': on the far side, this eye cannot see it' : ''}.${above ? '' : ' The diagram\'s point faces away from this eye (v is below its surface): its specular reaches no one.'}${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
       // next to the n control: what this view cannot show honestly at this n (src/model/honesty.ts)
       const radiusPx = (Math.min(view.canvas.width, view.canvas.height) / 2) * SPHERE_FILL * s.magnify;
       showHonestyNotes(host.root, ['n'], honestyNotes({ model: s.model, n: s.n, radiusPx, precision: s.precision, robust, peak: s.ks * (s.normalized ? r.normalization : 1), gamma: values.gamma === true }));
