@@ -279,10 +279,7 @@ document.addEventListener('keydown', (e) => {
 });
 
 window.addEventListener('hashchange', () => void route());
-void route().then(() => {
-  // after the first frame: caching the whole site for the hall's network never delays it
-  setTimeout(() => void import('./shell/offline.ts').then((m) => m.keepOffline((msg) => notices.show(msg, 'updated'))), 3000);
-});
+void route().then(() => import('./shell/offline.ts').then((m) => m.keepOffline((msg) => notices.show(msg, 'updated'))));
 
 /** Inspection hooks for tests and for the curious: counts, views, frame readback. */
 declare global {

@@ -14,7 +14,10 @@ export function keepOffline(say: (message: string) => void): void {
     // the first install takes control quietly; a later one is a new version of the lab
     if (hadController) say('Shading Lab was updated on this computer: reload the page to use the new version (it works offline too).');
   });
-  navigator.serviceWorker.register('./sw.js').catch(() => {
-    /* refused (a sandboxed frame, private mode): the lab works, only not offline */
-  });
+  // a few seconds after the first frame: caching the whole site never delays what a student sees
+  setTimeout(() => {
+    navigator.serviceWorker.register('./sw.js').catch(() => {
+      /* refused (a sandboxed frame, private mode): the lab works, only not offline */
+    });
+  }, 3000);
 }
