@@ -41,6 +41,8 @@ function inlineIntoHtml(fileName: string): Plugin {
         });
         text = text.replace(/<link rel="stylesheet"[^>]*\shref="([^"]+)"[^>]*>/g, (_m, href: string) => `<style>${take(href).replace(/<\/(style)/gi, '<\\/$1')}</style>`);
         text = text.replace(/<link rel="modulepreload"[^>]*>/g, '');
+        // one file, no neighbours: no manifest, and the icon inline
+        text = text.replace(/<link rel="manifest"[^>]*>/g, '').replace(/<link rel="icon"[^>]*>/g, '<link rel="icon" href="data:," />');
         // the classic boot check (public/boot.js) goes in as well: the one file needs no other
         text = text.replace(/<script\s+src="\.\/boot\.js"\s*><\/script>/, () => `<script>${bootScript.replace(/<\/(script)/gi, '<\\/$1')}</script>`);
         const left = Object.keys(bundle).filter((k) => k !== html.fileName);
@@ -105,12 +107,13 @@ function serviceWorker(): Plugin {
 }
 
 // base './': the built site works from any sub-folder of any static host.
-export default defineConfig(({ mode }) => {
+export default defineConfig(({ mode, command }) => {
   if (mode === 'single') {
     return {
       base: './',
       publicDir: false, // public/boot.js is inlined: dist-single holds the one file only
       plugins: [stripShaderComments(), inlineIntoHtml('shading-lab.html')],
+      define: { __SERVICE_WORKER__: 'false' },
       build: {
         outDir: 'dist-single',
         target: 'es2022',
@@ -124,6 +127,8 @@ export default defineConfig(({ mode }) => {
   return {
     base: './',
     plugins: [stripShaderComments(), serviceWorker()],
+    // a built site has dist/sw.js; the dev server and the one-file build have none
+    define: { __SERVICE_WORKER__: JSON.stringify(command === 'build') },
     build: {
       outDir: 'dist',
       target: 'es2022',

@@ -6,8 +6,10 @@
  * Not on the dev server, the one-file build or file:// (none of them has a sw.js), and a
  * sandboxed frame that refuses it carries on without.
  */
+declare const __SERVICE_WORKER__: boolean | undefined;
+
 export function keepOffline(say: (message: string) => void): void {
-  if (import.meta.env.DEV || import.meta.env.MODE === 'single') return;
+  if (typeof __SERVICE_WORKER__ === 'undefined' || !__SERVICE_WORKER__) return;
   if (!('serviceWorker' in navigator) || !/^https?:$/.test(location.protocol)) return;
   const hadController = !!navigator.serviceWorker.controller;
   navigator.serviceWorker.addEventListener('controllerchange', () => {

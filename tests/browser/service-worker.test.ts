@@ -6,7 +6,7 @@ import type { Socket } from 'node:net';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { navigate, notices, readout, recordingPage, waitReady, type OpenPage } from './harness.ts';
 
-const TYPES: Record<string, string> = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8', '.json': 'application/json', '.bin': 'application/octet-stream', '.woff2': 'font/woff2' };
+const TYPES: Record<string, string> = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8', '.json': 'application/json', '.bin': 'application/octet-stream', '.woff2': 'font/woff2', '.svg': 'image/svg+xml', '.png': 'image/png', '.webmanifest': 'application/manifest+json' };
 
 /** A static host of a copy of the build whose network can be cut (every request refused). */
 async function host(dir: string): Promise<{ url: string; online: boolean; close(): Promise<void> }> {
@@ -101,7 +101,8 @@ describe('offline after the first visit (service worker)', () => {
     await waitReady(p.page);
     await p.page.waitForFunction(() => [...document.querySelectorAll('[role="alert"] .notice')].some((n) => /updated/i.test(n.textContent ?? '')), { polling: 200, timeout: 60_000 });
     expect((await notices(p.page)).some((n) => /Shading Lab was updated/.test(n))).toBe(true);
-    const keys = await p.page.evaluate(() => caches.keys());
-    expect(keys).toEqual(['shading-lab-0123456789abcdef']);
+    // the new worker takes over first, then deletes the old cache (its activate step)
+    await p.page.waitForFunction(async () => (await caches.keys()).join() === 'shading-lab-0123456789abcdef', { polling: 200, timeout: 30_000 });
+    expect(await p.page.evaluate(() => caches.keys())).toEqual(['shading-lab-0123456789abcdef']);
   });
 });
