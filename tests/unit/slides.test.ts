@@ -17,16 +17,25 @@ const LECTURE = join(ROOT, 'tests/fixtures/lecture.txt');
 
 /** The lecture's slides by number. A slide ends at a line that is only its number, or at a line
  * that ends with `<sub>N</sub>` or with a link followed by N; slides without a number (the
- * export lost a few) join the next numbered one. */
+ * export lost a few) join the next numbered one, unless the run between numbers N and M opens
+ * with a heading and holds exactly M − N headings: then each heading starts one of the slides
+ * N + 1 … M (the export lost 25–29: HSV, YIQ, Monitors, "Lighting I", "Goal", before 30). */
 export function splitSlides(text: string): Map<number, string> {
   const slides = new Map<number, string>();
+  const add = (n: number, lines: string[]) => slides.set(n, (slides.get(n) ?? '') + lines.join('\n'));
   let body: string[] = [];
+  let last: number | undefined;
   for (const line of text.split('\n')) {
     const m = /^\s*(\d{1,3})\s*$/.exec(line) ?? /<sub>(\d{1,3})<\/sub>\s*$/.exec(line) ?? /\S>\s+(\d{1,3})\s*$/.exec(line);
     if (m) {
       body.push(line.slice(0, m.index));
       const n = Number(m[1]);
-      slides.set(n, (slides.get(n) ?? '') + body.join('\n'));
+      const headings = body.flatMap((l, i) => (/^#{1,6}\s/.test(l) ? [i] : []));
+      const opensWithHeading = headings.length > 0 && body.slice(0, headings[0]).every((l) => l.trim() === '');
+      if (last !== undefined && n > last + 1 && opensWithHeading && headings.length === n - last) {
+        headings.forEach((at, k) => add(last! + 1 + k, body.slice(k === 0 ? 0 : at, headings[k + 1] ?? body.length)));
+      } else add(n, body);
+      last = n;
       body = [];
     } else body.push(line);
   }
@@ -163,7 +172,13 @@ describe('the lecture, split at its trailing slide numbers', () => {
     expect(slides.get(94)).toMatch(/hardly ever done/);
     expect(slides.get(105)).toMatch(/cool-to-warm/);
     expect(slides.get(30)).toMatch(/Photorealistic/);
-    for (let n = 30; n <= 111; n++) expect(slides.has(n), `slide ${n}`).toBe(true);
+    expect(slides.get(30)).not.toMatch(/HSV|YIQ|Monitors/);
+    expect(slides.get(25)).toMatch(/HSV Color Space/);
+    expect(slides.get(26)).toMatch(/YIQ Color Space/);
+    expect(slides.get(26)).not.toMatch(/HSV|Monitors/);
+    expect(slides.get(27)).toMatch(/Monitors[\s\S]*gamma/);
+    expect(slides.get(8)).toMatch(/Midpoint[\s\S]*Bresenham/);
+    for (let n = 8; n <= 111; n++) expect(slides.has(n), `slide ${n}`).toBe(true);
   });
 });
 
