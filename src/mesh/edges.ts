@@ -1,8 +1,8 @@
 import type { MeshData } from './mesh.ts';
 
 /**
- * The edges of a triangle mesh with the faces on either side, built once per mesh (slide 106's
- * tests need both faces of an edge). Vertices at the same position are welded first (a cube's
+ * The edges of a triangle mesh with the faces on either side, built once per mesh (the
+ * silhouette and crease tests of slide 106 need both faces of an edge). Vertices at the same position are welded first (a cube's
  * per-face corners, a sphere's seam), so an edge between two faces that do not share vertex
  * indices is still one edge. Triangles with no area have no normal and take no part.
  */
@@ -104,7 +104,7 @@ export interface EdgeCounts {
 }
 
 /**
- * Slide 106's tests on every edge, in double precision. `flags[k]` is a bit set:
+ * Slide 106's silhouette and crease tests on every edge, in double precision. `flags[k]` is a bit set:
  * - silhouette: (e·n₀)(e·n₁) ≤ 0, with e the vector from the edge to the eye. Taken at the
  *   edge's end a: e·n is the same at every point of a face's plane, and the edge lies in both.
  *   "≤" counts an edge next to an exactly edge-on face (e·n = 0) as a silhouette, on both of

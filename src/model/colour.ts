@@ -84,7 +84,7 @@ export function gammaCorrect(a: number, gamma: number): number {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Spectra and tristimulus values (slides 18–22)
+// Spectra and tristimulus values (slides 18, 21–22)
 
 /** Wavelengths the spectra are sampled at: 380..780 nm in steps of 1 nm. */
 export const LAMBDA_MIN = 380;

@@ -1,5 +1,6 @@
 /**
- * Rasterising a triangle and interpolating across it (slides 12–16, 93–94), in double precision.
+ * Rasterising a triangle and interpolating across it (slides 12–16; perspective-correct: slides 93–94), in
+ * double precision.
  *
  * Coordinates are pixels on the screen: x to the right, y DOWN (row 0 at the top), pixel (i, j)
  * covering [i, i+1] × [j, j+1] with its centre at (i + ½, j + ½), as OpenGL and Direct3D sample.

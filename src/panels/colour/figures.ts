@@ -165,7 +165,7 @@ export class HexconeDiagram {
 }
 
 /**
- * Slide 26: equal amounts of red, green and blue, and the grey of their luminance Y: green is
+ * Slide 26, YIQ: equal amounts of red, green and blue, and the grey of their luminance Y: green is
  * much lighter than red, and red than blue. Then the current colour and its Y.
  */
 export class LuminanceSwatches {

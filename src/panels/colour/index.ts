@@ -21,7 +21,7 @@ function mount(host: PanelHost): PanelInstance {
 
   // primary: the RGB cube. Every readout but the monitor's is computed from this one point
   // (CMY is the cube measured from white, HSV the cube seen down its grey diagonal, YIQ a
-  // linear map of it), and the lecture's colour section opens with it (slide 23).
+  // linear map of it): the lecture's RGB cube (slide 23).
   const cube = new CubeDiagram();
   host.figure(h('figure', { class: 'diagram' }, cube.element, h('figcaption', { text: 'The RGB cube (slide 23): your colour is reached by r along red, g along green, b along blue. CMY (slide 24) measures the same point from the white corner: c = 1 − r, m = 1 − g, y = 1 − b.' })), { primary: true });
 
@@ -45,14 +45,14 @@ function mount(host: PanelHost): PanelInstance {
   falloff.setScene(falloffScene);
   falloff.element.append(h('figcaption', { text: 'Back to lighting: a Lambert sphere’s falloff cos θ, sent raw (left: the monitor shows cos^γ θ, the terminator too sharp and dark) and gamma-corrected (right: the monitor shows cos θ, as Lambert’s law says).' }));
 
-  // metamers and gamuts (slides 18–22)
+  // metamers and gamuts (slides 18, 21–22)
   const spectra = new Plot({ name: 'spectra', title: 'Two reflectance spectra with the same X, Y, Z, and the CIE colour-matching functions', width: 460, height: 280, x: { domain: [380, 780], label: 'λ (nm)', ticks: [400, 500, 700] }, y: { domain: [0, 1.8], label: 'reflectance; x̄, ȳ, z̄', ticks: [0, 0.5, 1, 1.5] } });
   const cmfs = WAVELENGTHS.map((l) => [l, ...cmf(l)] as const);
   spectra.line('xbar', cmfs.map((c) => [c[0], c[1]] as const), { stroke: '#c0392b', 'stroke-width': 1.2, 'stroke-dasharray': '2 3' });
   spectra.line('ybar', cmfs.map((c) => [c[0], c[2]] as const), { stroke: '#1b7f3b', 'stroke-width': 1.2, 'stroke-dasharray': '2 3' });
   spectra.line('zbar', cmfs.map((c) => [c[0], c[3]] as const), { stroke: '#0b5cad', 'stroke-width': 1.2, 'stroke-dasharray': '2 3' });
   const pairLine = h('p', { class: 'note' });
-  host.figure(h('figure', { class: 'plot-figure' }, spectra.element, pairLine, h('figcaption', { text: 'Solid: a smooth reflectance; thick dashed: its metamer, the same spectrum plus a “metameric black” that x̄, ȳ, z̄ do not see. Dotted: the CIE 1931 colour-matching functions, by the analytic fit of Wyman, Sloan and Shirley (JCGT 2(2), 2013). Under an equal-energy light both give the same X, Y, Z (slides 18, 21).' })));
+  host.figure(h('figure', { class: 'plot-figure' }, spectra.element, pairLine, h('figcaption', { text: 'Solid: a smooth reflectance; thick dashed: its metamer, the same spectrum plus a “metameric black” that x̄, ȳ, z̄ do not see. Dotted: the CIE 1931 colour-matching functions, by the analytic fit of Wyman, Sloan and Shirley (JCGT 2(2), 2013). Under an equal-energy light both give the same X, Y, Z: they are metamers (slide 18), alike in the CIE basis (slide 21).' })));
 
   const xy = new Plot({ name: 'chromaticity', title: 'CIE xy chromaticity diagram with the sRGB gamut', width: 360, height: 380, x: { domain: [0, 0.8], label: 'x', ticks: [0, 0.2, 0.6, 0.8] }, y: { domain: [0, 0.9], label: 'y', ticks: [0, 0.2, 0.4, 0.6, 0.8] } });
   xy.line('locus', [...LOCUS.map(([, x, y]) => [x, y] as const), [LOCUS[0]![1], LOCUS[0]![2]] as const], { stroke: '#333', 'stroke-width': 2 });
@@ -61,7 +61,7 @@ function mount(host: PanelHost): PanelInstance {
     const q = LOCUS.find((p) => p[0] === l)!;
     xy.point(`nm${l}`, q[1], q[2], `${l}`, { r: 2.5, fill: '#333' });
   }
-  host.figure(h('figure', { class: 'plot-figure' }, xy.element, h('figcaption', { text: 'Horseshoe: monochromatic light, 400–700 nm (the fit), closed by the line of purples. Orange: the sRGB gamut, the colours a monitor can show (slide 22). Purple dot: the spectrum pair (one point: metamers); ringed dot: your colour.' })));
+  host.figure(h('figure', { class: 'plot-figure' }, xy.element, h('figcaption', { text: 'Horseshoe: monochromatic light, 400–700 nm (the fit), closed by the line of purples. Orange: the colours a monitor can show, the sRGB gamut (slide 22). Purple dot: the spectrum pair (one point: metamers); ringed dot: your colour.' })));
 
   // readouts
   const r = {
@@ -81,7 +81,7 @@ function mount(host: PanelHost): PanelInstance {
     readoutList([['c', r.c], ['m', r.m], ['y', r.y], ['h', r.h], ['s', r.s], ['v', r.v], ['Y', r.yy], ['I', r.yi], ['Q', r.yq]]),
     h('h2', { text: 'The monitor (slide 27)' }),
     readoutList([['displayed (max = 1)', r.displayed], ['a^(1/γ)', r.corrected]]),
-    h('h2', { text: 'The spectrum (slides 18–22)' }),
+    h('h2', { text: 'The spectrum (slides 18, 21–22)' }),
     readoutList([['X', r.X], ['Y', r.Y], ['Z', r.Z], ['x', r.cx], ['y', r.cy], ['pair: ΔXYZ', r.dxyz], ['pair: spectra differ by', r.diff], ['in sRGB gamut', r.gamut]]),
   );
 

@@ -12,7 +12,7 @@ function project(p: Vec3): [number, number] {
 }
 
 /**
- * The triangle of slides 108–110: its points (drag them: x and y change, z stays; or focus one
+ * The triangle whose three points form two vectors (slides 108–110): its points (drag them: x and y change, z stays; or focus one
  * and use the arrow keys), the two edge vectors from the first point sent, and their cross
  * product from the centroid. The fill says which side faces the eye (on +z).
  */

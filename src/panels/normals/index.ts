@@ -112,7 +112,7 @@ function mount(host: PanelHost): PanelInstance {
       averagedScene.s = { mesh: averaged!, key: ak, ...mc, shading: 'phong', gamma: s.gamma };
       facetView.draw();
       averagedView.draw();
-      avgCaption.textContent = `Averaged: each vertex takes the mean of the facet normals around it (slide 88)${s.crease < 180 ? `, except across edges sharper than ${num(s.crease)}°, which keep a hard edge` : ''}; lit per pixel. The silhouette stays polygonal.`;
+      avgCaption.textContent = `Averaged: each vertex takes the facet normals around it, averaged (slide 88)${s.crease < 180 ? `, except across edges sharper than ${num(s.crease)}°, which keep a hard edge` : ''}; lit per pixel. The silhouette stays polygonal.`;
     },
     dispose() {
       // the views (and their scenes) are disposed by the host

@@ -130,7 +130,7 @@ function mount(host: PanelHost): PanelInstance {
       const key = `${m.name}|${m.name === 'sphere' ? '' : s.creaseAngle}`;
       if (!shaded || shaded.key !== key) shaded = { key, mesh: shadingMesh(m.name, m.base, s.creaseAngle) };
 
-      // edges: slide 106's tests for the eye of this frame
+      // edges: slide 106's silhouette and crease tests for the eye of this frame
       const W = view.canvas.width || 360, H = view.canvas.height || 360;
       const cam = camera(s, W, H);
       const { flags, counts } = classifyEdges(m.adjacency, m.base.positions, cam.eye, s.creaseAngle);

@@ -17,7 +17,7 @@ function mount(host: PanelHost): PanelInstance {
   let result: RasterResult | null = null;
   let gamma = false;
 
-  // slide 12's loop, one pixel at a time: off by default, never started by itself
+  // slide 12's bounding-box loop, one pixel at a time: off by default, never started by itself
   let step = 0;
   const loop = new Animation('the bounding-box loop', (dt) => {
     if (!state || !result) return false;
@@ -76,7 +76,7 @@ function mount(host: PanelHost): PanelInstance {
     h('h2', { text: 'Barycentric coordinates (slides 14–16)' }),
     h('p', { class: 'note', text: 'p = α p1 + β p2 + γ p3 with α + β + γ = 1; α is the area of the triangle with p in place of p1, over the whole area. Inside exactly when all three are ≥ 0.' }),
     readoutList([['α', r.alpha], ['β', r.beta], ['γ', r.gamma], ['α + β + γ', r.sum], ['area A', r.area], ['inside', r.inside]]),
-    h('h2', { text: 'The colour at p, two ways (slides 13, 15)' }),
+    h('h2', { text: 'The colour at p, barycentric and bilinear (slides 13, 15)' }),
     readoutList([['r (barycentric)', r.red], ['g', r.green], ['b', r.blue], ['r (scanline)', r.scanR], ['g', r.scanG], ['b', r.scanB]]),
     scanNote,
     h('h2', { text: 'The bounding-box loop (slide 12)' }),

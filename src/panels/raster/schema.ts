@@ -11,7 +11,7 @@ export const schema: Schema = [
   { name: 'c1', label: 'Colour c1 at p1', type: 'colour', default: [1, 0, 0] },
   { name: 'c2', label: 'Colour c2 at p2', type: 'colour', default: [0, 1, 0] },
   { name: 'c3', label: 'Colour c3 at p3', type: 'colour', default: [0, 0, 1] },
-  { name: 'fill', label: 'Pixel colours interpolated', type: 'enum', options: ['affine', 'perspective'], default: 'affine', help: 'affine: linear in screen space (slide 13); perspective: correct for the depths w (slides 93–94)' },
+  { name: 'fill', label: 'Pixel colours interpolated', type: 'enum', options: ['affine', 'perspective'], default: 'affine', help: 'affine: linear in screen space, bilinear interpolation (slide 13); perspective: correct for the depths w (slides 93–94)' },
   { name: 'w1', label: 'Depth w1 of p1 (clip w)', type: 'number', min: 0.5, max: 10, default: 1, step: 0.05, help: 'distance in front of the eye; only perspective-correct interpolation uses it' },
   { name: 'w2', label: 'Depth w2 of p2 (clip w)', type: 'number', min: 0.5, max: 10, default: 4, step: 0.05 },
   { name: 'w3', label: 'Depth w3 of p3 (clip w)', type: 'number', min: 0.5, max: 10, default: 1, step: 0.05 },

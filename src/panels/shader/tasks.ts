@@ -152,7 +152,7 @@ const SPOT_PROBES = (u: TaskUniforms): Probe[] => {
   ];
 };
 
-const CLAMP = 'Light from behind the surface gives negative light: clamp n·l with max(dot(n, l), 0.0) (slides 56–57).';
+const CLAMP = 'Light from behind the surface gives negative light: clamp n·l with max(dot(n, l), 0.0) (slide 57).';
 const MASK = 'A highlight shows where the light is behind the surface: add the specular term only where n·l > 0.';
 
 export const TASKS: Record<TaskId, Task> = {
@@ -170,7 +170,7 @@ export const TASKS: Record<TaskId, Task> = {
   phong: {
     id: 'phong',
     title: 'Phong: diffuse and specular',
-    formula: 'I = I_light (k_d max(0, n·l) + k_s max(0, r·v)^n_shiny),  r = 2n(n·l) − l,  the highlight only where n·l > 0   (slides 68, 73)',
+    formula: 'I = I_light (k_d max(0, n·l) + k_s max(0, r·v)^n_shiny),  r = 2n(n·l) − l,  the highlight only where n·l > 0   (Phong’s r·v, slides 68, 73)',
     inputs: 'n, l, v: unit, view space. Uniforms: vec3 u_kd, vec3 u_ks, vec3 u_light, float u_shininess (n_shiny). GLSL’s reflect(−l, n) gives r.',
     starter: '// diffuse k_d max(0, n·l), specular k_s max(0, r·v)^n_shiny\nreturn vec3(0.0);',
     uniforms: { ...BASE },
@@ -186,7 +186,7 @@ export const TASKS: Record<TaskId, Task> = {
   blinn: {
     id: 'blinn',
     title: 'Blinn-Phong: the halfway vector',
-    formula: 'I = I_light (k_d max(0, n·l) + k_s max(0, n·h)^n_shiny),  h = (l + v) / |l + v|,  the highlight only where n·l > 0   (slide 75)',
+    formula: 'I = I_light (k_d max(0, n·l) + k_s max(0, n·h)^n_shiny),  h = (l + v) / |l + v|,  the highlight only where n·l > 0   (Blinn-Phong, slide 75)',
     inputs: 'n, l, v: unit, view space. Uniforms: vec3 u_kd, vec3 u_ks, vec3 u_light, float u_shininess (n_shiny). The slide writes h = (l + v)/2: that is not unit length.',
     starter: '// h = normalize(l + v); specular k_s max(0, n·h)^n_shiny\nreturn vec3(0.0);',
     uniforms: { ...BASE, shininess: 40 },
@@ -196,7 +196,7 @@ export const TASKS: Record<TaskId, Task> = {
       { flaws: { noClamp: true }, sentence: CLAMP },
       { flaws: { noMask: true }, sentence: MASK },
       { flaws: { rvInstead: true }, sentence: 'You used r·v, Phong’s mirror direction: Blinn-Phong uses n·h with the halfway vector h (slide 75).' },
-      { flaws: { hHalved: true }, sentence: 'h = (l + v)/2 is not a unit vector: normalise it, h = normalize(l + v) (slide 75: “h must also be explicitly normalized”).' },
+      { flaws: { hHalved: true }, sentence: 'h = (l + v)/2 is not a unit vector: normalise the halfway vector, h = normalize(l + v) (slide 75: “h must also be explicitly normalized”).' },
     ],
   },
   attenuation: {
@@ -232,7 +232,7 @@ export const TASKS: Record<TaskId, Task> = {
   reflect: {
     id: 'reflect',
     title: 'The reflection vector, by hand',
-    formula: 'r = 2n(n·l) − l, then I = I_light (k_d max(0, n·l) + k_s max(0, r·v)^n_shiny), the highlight only where n·l > 0   (slides 68–72)',
+    formula: 'r = 2n(n·l) − l   (slides 68–72), then I = I_light (k_d max(0, n·l) + k_s max(0, r·v)^n_shiny), the highlight only where n·l > 0',
     inputs: 'n, l, v: unit, view space. Uniforms: vec3 u_kd, vec3 u_ks, vec3 u_light, float u_shininess. Write r yourself: the built-in reflect() is not allowed here.',
     starter: '// r = 2n(n·l) − l, without reflect()\nreturn vec3(0.0);',
     uniforms: { ...BASE },
