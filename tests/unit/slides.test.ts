@@ -52,6 +52,41 @@ interface Topic {
 
 /** Topics, by the words the lab uses and the words the slides use. */
 const TOPICS: readonly Topic[] = [
+  // the review of rasterisation (slides 8–16)
+  { name: 'the midpoint algorithm', cite: /midpoint algorithm|Bresenham/i, slide: /Midpoint Algorithm[\s\S]*Bresenham/ },
+  { name: 'flood fill', cite: /flood[- ]fill/i, slide: /Flood Fill/ },
+  { name: 'scanline algorithms', cite: /scanline algorithm|scanline fill|set pixels inside polygon/i, slide: /Scanline Algorithms/ },
+  { name: 'the parity test', cite: /parity|edgeCnt|crosses an edge|odd number of edges/i, slide: /parity test/ },
+  { name: 'rasterising a triangle', cite: /rasteri[sz]ing a triangle|pixel grid/i, slide: /Bounding Box|Bilinear Interpolation|Barycentric/ },
+  { name: 'the bounding box', cite: /bounding[- ]box/i, slide: /Bounding Box/ },
+  { name: 'bilinear interpolation', cite: /bilinear|along the left and right edges|along two edges/i, slide: /[Bb]ilinear [Ii]nterpolation/ },
+  { name: 'barycentric coordinates', cite: /barycentric|convex combination|area ratio|sub-triangle|A_P[123]|negative coordinate|coordinate is negative|α = 1, β = γ = 0/i, slide: /Barycentric|convex combination|triangle area/ },
+  // the review of colour (slides 17–27)
+  { name: 'the colour review', cite: /colou?r models of the lecture(?:'|’)s review/i, slide: /Review:[^\n]*(?:Colou?r|Metamers|Stroop|Monitors)/ },
+  { name: 'the simple model of colour', cite: /component-wise|RGB triples|simple model of colou?r/i, slide: /component-wise multiplication/ },
+  { name: 'spectra, metamers and gamuts', cite: /[Ss]pectra and tristimulus|metamers and gamuts|The spectrum/, slide: /[Mm]etamer|CIE/ },
+  { name: 'trichromacy and metamers', cite: /metamer|trichromacy|types of cones/i, slide: /[Mm]etamer/ },
+  { name: 'colour constancy', cite: /colou?r constancy/i, slide: /Color Constancy/ },
+  { name: 'CIE colour spaces', cite: /CIE|tristimulus|colou?r-matching/, slide: /CIE Color Spaces/ },
+  { name: 'gamuts', cite: /gamut/i, slide: /[Gg]amut/ },
+  { name: 'the RGB cube', cite: /RGB cube|RGB colou?r space|colou?r cube|three amounts/i, slide: /RGB Color Space|RGB color cube/ },
+  { name: 'additive and subtractive colour', cite: /CMY|additive|subtractive/i, slide: /Additive vs\. Subtractive|CMY model/ },
+  { name: 'HSV', cite: /HSV|hexcone/, slide: /HSV Color Space/ },
+  { name: 'YIQ', cite: /YIQ|black-and-white (?:set|television)|NTSC/, slide: /YIQ Color Space/ },
+  { name: 'monitors and gamma', cite: /monitor|gamma correct/i, slide: /Monitors|gamma/ },
+  // non-photorealistic shading (slides 105–106)
+  { name: 'non-photorealistic shading', cite: /non-photorealistic/i, slide: /Non-Photorealistic Shading/ },
+  { name: 'cool-to-warm shading', cite: /cool-to-warm|Gooch|k_w|c_c|c_w|warm toward/i, slide: /cool-to-warm/ },
+  { name: 'silhouettes and creases', cite: /silhouette and crease|crease|edge-on faces/i, slide: /draw silhouettes[\s\S]*draw creases/ },
+  // computing and specifying normals (slides 107–111)
+  { name: 'computing and specifying normals', cite: /computing and specifying normals/i, slide: /Computing Normals|Specifying Normals/ },
+  { name: 'per-vertex normals from the facets', cite: /per-vertex normals from the facets|facet against averaged|interpolating per-facet/i, slide: /per-vertex normals by interpolating per-facet normals/ },
+  { name: 'the normal from three points', cite: /three points|two vectors|their cross product|triangle(?:'|’)s normal/i, slide: /three points form two vectors/ },
+  { name: 'which side is up', cite: /which side is up|clockwise order/i, slide: /which side of plane is up/ },
+  { name: 'specifying normals', cite: /glNormal3f|glVertex3f|glBegin|last normal specified|state machine for normals|specifying normals|per-(?:vertex|face) normals/i, slide: /Specifying Normals/ },
+  // the derivation of R (slide 72)
+  { name: 'R = 2P − L', cite: /2P = R \+ L|2P − L = R/, slide: /2\\mathbf\{P\} = \\mathbf\{R\} \+ \\mathbf\{L\}/ },
+  // the lecture's slides on lighting and shading
   { name: 'Mach bands', cite: /Mach/, slide: /Mach bands/ },
   { name: 'perspective interpolation', cite: /perspective|affine|grazing|swim/i, slide: /perspective/ },
   { name: 'the lost highlight', cite: /highlight/i, slide: /specular component|highlights/ },
@@ -70,7 +105,7 @@ const TOPICS: readonly Topic[] = [
   { name: 'directional light', cite: /directional/i, slide: /[Dd]irectional/ },
   { name: 'point light', cite: /point \+|point and|point light/i, slide: /[Pp]oint [Ll]ight/ },
   { name: 'spot light', cite: /spot/i, slide: /spot lights/ },
-  { name: 'distance falloff', cite: /attenuation|distance falloff|falloff with distance|1 \/ \(|k_c/i, slide: /ar\^2 \+ br \+ c|power per unit area/ },
+  { name: 'distance falloff', cite: /attenuation|distance falloff|falloff with distance|1 \/ \(|k_c|a d² \+ b d \+ c/i, slide: /ar\^2 \+ br \+ c|power per unit area/ },
   { name: 'colours multiply', cite: /percentage reflected|multiply|red light|green surface/i, slide: /multiply components/ },
   { name: 'OpenGL calls', cite: /OpenGL 1\.x|glLight|glMaterial|materials:/i, slide: /glMaterialfv/ },
   { name: 'the full model', cite: /full (?:Phong )?(?:model|equation)|lighting model|k_s·I_ambient|k_s I_ambient/i, slide: /Phong Lighting Model/ },
@@ -97,8 +132,9 @@ function topicNear(text: string, at: number): Topic | undefined {
       // "Mach bands (slide 92)": words before a citation name its topic; words after it count
       // only when nothing before comes near ("Slide 74: reflected intensity …")
       // ("… k_s·I_ambient. Slide 97 says …": a word before the sentence the citation is in does not count)
+      // (a sentence may end inside a quote: "… clamped in the frame.`\n : `Slide 105: …")
       const end = m.index! + m[0].length;
-      if (m.index! < at && /[.!?;]\s/.test(text.slice(end, at))) continue;
+      if (m.index! < at && /[.!?;][`'"’”)]*\s/.test(text.slice(end, at))) continue;
       const d = m.index! >= at ? 40 + m.index! - at : Math.max(0, at - end);
       if (d < bestDistance) {
         bestDistance = d;
@@ -194,7 +230,7 @@ describe('slide numbers cited by the lab', () => {
     const problems = LECTURE_STATES.flatMap((s) => checkCitation(slides, { where: `lecture state "${s.name}"`, slides: [s.slide], context: s.name, at: 0 }));
     expect(problems).toEqual([]);
   });
-  it('fails a wrong number: perspective interpolation is not slide 92, Mach bands not 90, the lost highlight not 89', () => {
+  it('fails a wrong number: perspective interpolation is not slide 92, Mach bands not 90, the lost highlight not 89, YIQ not 24', () => {
     const at = (context: string, n: number) => checkCitation(slides, { where: 'x', slides: [n], context, at: context.indexOf('(slide') });
     expect(at('affine interpolation bends (slide 92)', 92)).toHaveLength(1);
     expect(at('affine interpolation bends (slide 93)', 93)).toEqual([]);
@@ -203,5 +239,13 @@ describe('slide numbers cited by the lab', () => {
     expect(at('what Gouraud does to the highlight (slide 89)', 89)).toHaveLength(1);
     expect(at('what Gouraud does to the highlight (slide 90)', 90)).toEqual([]);
     expect(at('no topic word here (slide 90)', 90)[0]).toMatch(/no topic word/);
+    // the review slides: YIQ is 26, not the CMY slide 24 nor slide 30, where the export put it
+    expect(at('YIQ (slide 24)', 24)).toHaveLength(1);
+    expect(at('YIQ (slide 30)', 30)).toHaveLength(1);
+    expect(at('YIQ (slide 26)', 26)).toEqual([]);
+    // the normals the facets average to are slide 88's, the cross product is 109's
+    expect(at('facet normals around it, averaged (slide 107)', 107)).toHaveLength(1);
+    expect(at('their cross product is the normal (slide 88)', 88)).toHaveLength(1);
+    expect(at('their cross product is the normal (slide 109)', 109)).toEqual([]);
   });
 });
