@@ -1,9 +1,16 @@
 import { splitQuery } from '../params/url.ts';
 import type { Step } from './lecture.ts';
-import type { LectureState } from './lecture-states.ts';
+import type { LectureQuestion, LectureState } from './lecture-states.ts';
 import { storage } from './storage.ts';
 
-/** The address of lecture mode (`#/lecture?s=…&step=…&theme=…`), the built-in sequence and the lecturer's own. */
+/**
+ * The address of lecture mode (`#/lecture?s=…&q=…&step=…&theme=…`), the built-in sequence and the
+ * lecturer's own. A `q=` right after an `s=` is that step's question, as JSON
+ * `{"text","choices","correct","answer","reveal"}`; links without `q=` read as before.
+ */
+
+/** Caps on what a link or the stored list may hold; longer text is cut, with a notice. */
+export const LIMITS = { steps: 200, question: 8000, text: 400, choice: 160, answer: 1000, reveal: 2000, minChoices: 2, maxChoices: 5 } as const;
 
 export interface LectureRoute {
   /** the custom sequence of the link; empty: the lecture's own sequence */
@@ -19,7 +26,60 @@ export function builtInSteps(states: readonly LectureState[], hasPanel: (id: str
     .map((s, i) => ({ s, i }))
     .sort((a, b) => a.s.slide - b.s.slide || a.i - b.i)
     .filter(({ s }) => hasPanel(s.panel))
-    .map(({ s }) => ({ name: s.name, panel: s.panel, query: s.query }));
+    .map(({ s }) => (s.question ? { name: s.name, panel: s.panel, query: s.query, question: s.question } : { name: s.name, panel: s.panel, query: s.query }));
+}
+
+/** The `q=` value of a question (before URI encoding). */
+export function formatQuestion(q: LectureQuestion): string {
+  return JSON.stringify({ text: q.text, choices: q.choices, correct: q.correct, answer: q.answer, reveal: q.reveal });
+}
+
+/**
+ * Check a question from a link or from storage: anything may arrive. Returns the question
+ * (strings cut to the caps) and the problems found; `question` is null when it cannot be used.
+ * Never throws.
+ */
+export function checkQuestion(v: unknown): { question: LectureQuestion | null; problems: string[] } {
+  const problems: string[] = [];
+  const fail = (m: string): { question: null; problems: string[] } => ({ question: null, problems: [...problems, m] });
+  if (!v || typeof v !== 'object' || Array.isArray(v)) return fail('is not of the form {"text", "choices", "correct", "answer", "reveal"}');
+  const o = v as Record<string, unknown>;
+  const cut = (x: unknown, max: number, what: string): string | null => {
+    if (typeof x !== 'string') return null;
+    if (x.length <= max) return x;
+    problems.push(`its ${what} is longer than ${max} characters and was cut`);
+    return x.slice(0, max);
+  };
+  const text = cut(o.text, LIMITS.text, 'text');
+  if (!text || !text.trim()) return fail('has no text');
+  if (!Array.isArray(o.choices) || o.choices.length < LIMITS.minChoices || o.choices.length > LIMITS.maxChoices) return fail(`needs ${LIMITS.minChoices} to ${LIMITS.maxChoices} choices`);
+  const choices: string[] = [];
+  for (const c of o.choices) {
+    const t = cut(c, LIMITS.choice, 'choice');
+    if (!t || !t.trim()) return fail('has an empty choice');
+    choices.push(t);
+  }
+  const correct = o.correct;
+  if (typeof correct !== 'number' || !Number.isInteger(correct) || correct < 0 || correct >= choices.length) return fail('does not say which choice is right');
+  const answer = o.answer === undefined ? '' : cut(o.answer, LIMITS.answer, 'explanation');
+  if (answer === null) return fail('has an explanation that is not text');
+  const reveal = cut(o.reveal, LIMITS.reveal, 'answer state');
+  if (reveal === null) return fail('has no answer state');
+  return { question: { text, choices, correct, answer, reveal }, problems };
+}
+
+/** Read a `q=` value; problems name the step. */
+export function parseQuestion(text: string, stepName: string): { question: LectureQuestion | null; problems: string[] } {
+  const where = `The question of step “${stepName.slice(0, 40)}”`;
+  if (text.length > LIMITS.question) return { question: null, problems: [`${where} is longer than ${LIMITS.question} characters; it was left out.`] };
+  let v: unknown;
+  try {
+    v = JSON.parse(text);
+  } catch {
+    return { question: null, problems: [`${where} is not readable (JSON); it was left out.`] };
+  }
+  const r = checkQuestion(v);
+  return { question: r.question, problems: r.problems.map((m) => `${where} ${m}${r.question ? '.' : '; it was left out.'}`) };
 }
 
 /** One step as the value of an `s=` parameter (before URI encoding): `panel?query#name`. */
@@ -43,11 +103,28 @@ export function parseLectureQuery(query: string): LectureRoute & { problems: str
   const problems: string[] = [];
   let stepText: string | undefined;
   let theme = 'default';
+  // the step a `q=` belongs to: the `s=` just before it (null after a refused one)
+  let last: Step | null = null;
+  let tooMany = false;
   for (const [k, v] of splitQuery(query)) {
     if (k === 's' && v !== undefined) {
+      last = null;
+      if (steps.length >= LIMITS.steps) {
+        if (!tooMany) problems.push(`A lecture holds at most ${LIMITS.steps} steps; the rest were left out.`);
+        tooMany = true;
+        continue;
+      }
       const s = parseStep(v);
-      if (s) steps.push(s);
+      if (s) steps.push((last = s));
       else problems.push(`Lecture step “${v.slice(0, 40)}” is not of the form panel?parameters#name; it was left out.`);
+    } else if (k === 'q' && v !== undefined) {
+      if (!last) problems.push('A question (q=) follows no lecture step (s=); it was left out.');
+      else if (last.question) problems.push(`Step “${last.name.slice(0, 40)}” has a second question; it was left out.`);
+      else {
+        const r = parseQuestion(v, last.name);
+        problems.push(...r.problems);
+        if (r.question) last.question = r.question;
+      }
     } else if (k === 'step' && v !== undefined) stepText = v;
     else if (k === 'theme' && (v === 'default' || v === 'projector')) theme = v;
     else problems.push(`Unknown lecture parameter “${k.slice(0, 40)}=${(v ?? '').slice(0, 40)}”; it was ignored.`);
@@ -64,7 +141,11 @@ export function parseLectureQuery(query: string): LectureRoute & { problems: str
 /** The query of `#/lecture?…`; the built-in sequence writes no `s=`. */
 export function formatLectureQuery(r: { steps: readonly Step[]; step: number; theme: string; custom: boolean }): string {
   const parts: string[] = [];
-  if (r.custom) for (const s of r.steps) parts.push(`s=${encodeURIComponent(formatStep(s))}`);
+  if (r.custom)
+    for (const s of r.steps) {
+      parts.push(`s=${encodeURIComponent(formatStep(s))}`);
+      if (s.question) parts.push(`q=${encodeURIComponent(formatQuestion(s.question))}`);
+    }
   parts.push(`step=${r.step + 1}`);
   if (r.theme !== 'default') parts.push(`theme=${r.theme}`);
   return parts.join('&');
@@ -79,7 +160,15 @@ export const myLecture = {
       const raw = storage.get(STORE);
       const v: unknown = raw ? JSON.parse(raw) : [];
       if (!Array.isArray(v)) return [];
-      return v.filter((s): s is Step => !!s && typeof s.name === 'string' && typeof s.panel === 'string' && typeof s.query === 'string');
+      const steps: Step[] = [];
+      for (const s of v.slice(0, LIMITS.steps) as unknown[]) {
+        if (!s || typeof s !== 'object') continue;
+        const { name, panel, query, question } = s as Record<string, unknown>;
+        if (typeof name !== 'string' || typeof panel !== 'string' || typeof query !== 'string') continue;
+        const q = question === undefined ? null : checkQuestion(question).question; // a damaged question is dropped, the state kept
+        steps.push(q ? { name, panel, query, question: q } : { name, panel, query });
+      }
+      return steps;
     } catch {
       return [];
     }

@@ -7,7 +7,13 @@ import type { LectureState } from './lecture-states.ts';
  */
 
 /** A state of a sequence: what lecture mode needs (the slide only orders the built-in list). */
-export type Step = Pick<LectureState, 'name' | 'panel' | 'query'>;
+export type Step = Pick<LectureState, 'name' | 'panel' | 'query' | 'question'>;
+
+/** Keys 1 to 5 pick a question's choice: 0-based index, or -1 (not a choice key). */
+export function choiceOfKey(e: Pick<KeyboardEvent, 'key' | 'altKey' | 'ctrlKey' | 'metaKey'>): number {
+  if (e.altKey || e.ctrlKey || e.metaKey) return -1;
+  return /^[1-5]$/.test(e.key) ? Number(e.key) - 1 : -1;
+}
 
 /** Keys a presentation clicker or a keyboard sends to step: +1, −1, or 0 (not a step key). */
 export function stepOfKey(e: Pick<KeyboardEvent, 'key' | 'altKey' | 'ctrlKey' | 'metaKey' | 'shiftKey'>): number {
