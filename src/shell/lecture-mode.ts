@@ -7,10 +7,11 @@ import { findPanel } from '../panels/registry.ts';
 import { formatRoute } from '../params/url.ts';
 import { h } from '../ui/dom.ts';
 import type { NoticeArea } from '../ui/notices.ts';
-import type { Step } from './lecture.ts';
+import { choiceOfKey, keyBelongsToControl, stepOfKey, type Step } from './lecture.ts';
 import { builtInSteps, formatLectureQuery, parseLectureQuery } from './lecture-query.ts';
-import { LECTURE_STATES } from './lecture-states.ts';
+import { LECTURE_STATES, type LectureQuestion } from './lecture-states.ts';
 import type { PanelMeta } from './panel.ts';
+import { QuestionStrip } from './questions.ts';
 
 export interface LectureHost {
   /** the page's lecture-bar region (hidden outside lecture mode) */
@@ -36,11 +37,31 @@ export class LectureMode {
   private readonly title = h('h1', { class: 'lecture-title', 'data-lecture-title': '', 'aria-live': 'polite' });
   private readonly count = h('span', { class: 'lecture-count', 'data-lecture-count': '' });
   private readonly leave = h('a', { text: 'Leave lecture mode' });
+  /** the step's question, under the bar; its reveal shows the answer state */
+  private readonly question = new QuestionStrip((q) => void this.showAnswer(q));
 
   constructor(private readonly host: LectureHost) {
     this.prev.addEventListener('click', () => void this.go(-1));
     this.next.addEventListener('click', () => void this.go(1));
-    host.bar.replaceChildren(this.prev, this.title, this.count, this.next, this.leave, h('p', { class: 'lecture-help', text: '→, ↓, Page Down or Space: next · ←, ↑, Page Up: previous · F: full screen' }));
+    host.bar.replaceChildren(this.prev, this.title, this.count, this.next, this.leave, h('p', { class: 'lecture-help', text: '→, ↓, Page Down or Space: next · ←, ↑, Page Up: previous · 1–5: pick an answer, Enter: reveal · F: full screen' }));
+    host.bar.after(this.question.element);
+    // capture phase: before the page's stepping keys (main.ts), which skip a handled key
+    document.addEventListener('keydown', (e) => this.questionKey(e), true);
+  }
+
+  /**
+   * While a question waits: 1–5 pick a choice, Enter reveals, and a forward key (→, Page Down,
+   * Space: a clicker) reveals before it steps on. Back keys and keys of a focused control
+   * pass on untouched.
+   */
+  private questionKey(e: KeyboardEvent): void {
+    if (this.host.bar.hidden || !this.question.pending || e.defaultPrevented || keyBelongsToControl(e.target, e.key)) return;
+    const choice = choiceOfKey(e);
+    const reveal = (e.key === 'Enter' && !e.altKey && !e.ctrlKey && !e.metaKey && !e.shiftKey) || stepOfKey(e) === 1;
+    if (choice < 0 && !reveal) return;
+    e.preventDefault();
+    if (choice >= 0) this.question.pick(choice);
+    else this.question.reveal();
   }
 
   /** Open the lecture the query names (or the lecture's own sequence), at its step. */
@@ -68,9 +89,10 @@ export class LectureMode {
     await this.showStep(token);
   }
 
-  /** Step forward (+1) or back (−1), within the sequence. */
+  /** Step forward (+1) or back (−1), within the sequence; forward first reveals a waiting question's answer. */
   async go(delta: number): Promise<void> {
     if (!this.steps.length) return;
+    if (delta > 0 && this.question.pending) return this.question.reveal();
     const next = Math.max(0, Math.min(this.steps.length - 1, this.step + delta));
     if (next === this.step) return;
     this.step = next;
@@ -85,22 +107,43 @@ export class LectureMode {
 
   hide(): void {
     this.host.bar.hidden = true;
+    this.question.show(undefined);
   }
 
   private writeAddress(): void {
     history.replaceState(null, '', `#/lecture?${formatLectureQuery(this)}`);
   }
 
+  /** The step's panel in a state of its own (a theme chosen for the lecture is kept). */
+  private withTheme(query: string): string {
+    return `${query}${this.theme !== 'default' ? `${query ? '&' : ''}theme=${this.theme}` : ''}`;
+  }
+
+  /** The Next button reveals while a question waits, and says so. */
+  private syncNext(): void {
+    this.next.disabled = this.step === this.steps.length - 1 && !this.question.pending;
+    this.next.textContent = this.question.pending ? 'Reveal →' : 'Next →';
+    this.next.setAttribute('aria-label', this.question.pending ? 'Reveal the answer' : 'Next state');
+  }
+
+  /** After the reveal: the same panel moves to the answer state (showPanel → setQuery). */
+  private async showAnswer(q: LectureQuestion): Promise<void> {
+    this.syncNext();
+    const s = this.steps[this.step]!;
+    await this.host.showPanel(findPanel(s.panel)!, this.withTheme(q.reveal), this.host.newToken());
+  }
+
   private async showStep(token: number): Promise<void> {
     const s = this.steps[this.step]!;
     this.prev.disabled = this.step === 0;
-    this.next.disabled = this.step === this.steps.length - 1;
+    this.question.show(s.question); // moving to another step clears the last question
+    this.syncNext();
     this.title.textContent = s.name;
     this.count.textContent = `${this.step + 1} / ${this.steps.length}`;
     this.leave.href = formatRoute(s.panel, s.query);
     this.host.bar.hidden = false;
     document.title = `${s.name} · Shading Lab`;
     if (!this.host.isCurrent(token)) return;
-    await this.host.showPanel(findPanel(s.panel)!, `${s.query}${this.theme !== 'default' ? `${s.query ? '&' : ''}theme=${this.theme}` : ''}`, token);
+    await this.host.showPanel(findPanel(s.panel)!, this.withTheme(s.query), token);
   }
 }

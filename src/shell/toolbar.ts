@@ -48,6 +48,7 @@ export async function toggleFullscreen(target: Element, report: (m: string) => v
  */
 export function buildToolbar(o: ToolbarOptions): Toolbar {
   const element = h('div', { class: 'toolbar', role: 'toolbar', 'aria-label': 'Lab tools' });
+  let openedWith: string | null = null; // the panel's state when it was opened: a question's default "before"
   const statusEl = h('p', { class: 'status', role: 'status' });
   const status = (t: string): void => {
     statusEl.textContent = t;
@@ -110,7 +111,29 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
     const nameId = uid('lecture-name');
     const nameBox = h('input', { id: nameId, type: 'text', size: 40 });
     const confirm = h('button', { type: 'submit', text: 'Add this state' });
-    const form = h('form', { class: 'snippet', id: formId, hidden: true }, h('label', { for: nameId, text: 'Name shown in lecture mode' }), nameBox, ' ', confirm);
+    // an optional question: asked on the state the panel was opened in (editable), answered by this state
+    const field = (label: string, box: HTMLInputElement | HTMLTextAreaElement): HTMLElement => {
+      box.id = uid('lecture-q');
+      return h('p', { class: 'lecture-q-field' }, h('label', { for: box.id, text: label }), ' ', box);
+    };
+    const qText = h('input', { type: 'text', size: 40, 'data-q': 'text' });
+    const qChoices = h('textarea', { rows: 3, cols: 40, 'data-q': 'choices' });
+    const qCorrect = h('input', { type: 'number', min: 1, max: 5, value: 1, 'data-q': 'correct' });
+    const qAnswer = h('textarea', { rows: 2, cols: 40, 'data-q': 'answer' });
+    const qBefore = h('input', { type: 'text', size: 40, 'data-q': 'before' });
+    const question = h(
+      'details',
+      { class: 'lecture-q' },
+      h('summary', { text: 'Ask a question first (optional)' }),
+      h('p', { class: 'note', text: 'Lecture mode shows the state before the answer with the question; the reveal shows this state, the answer.' }),
+      field('Question', qText),
+      field('Choices, one per line (2 to 5)', qChoices),
+      field('Which is right (1–5)', qCorrect),
+      field('Explanation', qAnswer),
+      field('State before the answer (default: as the panel was opened)', qBefore),
+    );
+    const form = h('form', { class: 'snippet', id: formId, hidden: true }, h('label', { for: nameId, text: 'Name shown in lecture mode' }), nameBox, ' ', confirm, question);
+
     add.addEventListener('click', () => {
       const open = form.hidden;
       form.hidden = !open;
@@ -118,6 +141,7 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
       if (open) {
         const m = o.mounted();
         nameBox.value = `${o.meta.title}${m && m.query() ? ': ' + m.query().replace(/&/g, ', ') : ''}`;
+        if (!qBefore.value) qBefore.value = openedWith ?? withoutShell(m?.query() ?? '');
         nameBox.focus();
         nameBox.select();
       }
@@ -128,8 +152,16 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
       e.preventDefault();
       const m = o.mounted();
       if (!m) return;
-      const { myLecture } = await import('./lecture-query.ts'); // loaded when first used
-      const step: Step = { name: nameBox.value.trim() || o.meta.title, panel: o.meta.id, query: withoutShell(m.query()) };
+      const { myLecture, checkQuestion } = await import('./lecture-query.ts'); // loaded when first used
+      const now = withoutShell(m.query());
+      const step: Step = { name: nameBox.value.trim() || o.meta.title, panel: o.meta.id, query: now };
+      if (qText.value.trim()) {
+        const choices = qChoices.value.split('\n').map((c) => c.trim()).filter((c) => c);
+        const r = checkQuestion({ text: qText.value.trim(), choices, correct: Number(qCorrect.value) - 1, answer: qAnswer.value.trim(), reveal: now });
+        if (!r.question) return status(`The question was not added: it ${r.problems.at(-1)}.`);
+        step.query = withoutShell(qBefore.value.trim());
+        step.question = r.question;
+      }
       const steps = myLecture.add(step);
       form.hidden = true;
       add.setAttribute('aria-expanded', 'false');
@@ -144,6 +176,8 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
   return {
     element: wrap,
     sync(values) {
+      const m = o.mounted();
+      if (openedWith === null && m) openedWith = withoutShell(m.query());
       theme.setAttribute('aria-pressed', String(values.theme === 'projector'));
     },
     status,
