@@ -1,0 +1,160 @@
+import { beforeEach, describe, expect, it } from 'vitest';
+import { withCommon } from '../../src/params/schema.ts';
+import { parseQuery } from '../../src/params/url.ts';
+import { choiceOfKey } from '../../src/shell/lecture.ts';
+import { builtInSteps, checkQuestion, formatLectureQuery, LIMITS, myLecture, parseLectureQuery } from '../../src/shell/lecture-query.ts';
+import { LECTURE_STATES, type LectureQuestion } from '../../src/shell/lecture-states.ts';
+import { storage } from '../../src/shell/storage.ts';
+import { PANEL_INFO } from './panels.ts';
+
+const question: LectureQuestion = {
+  text: 'At 60°, how bright? “quotes”, & # ? = and a % sign',
+  choices: ['33 %', '50 %', '87 %'],
+  correct: 1,
+  answer: 'cos 60° = 0.5 {not JSON}',
+  reveal: 'theta=60&kd=1',
+};
+
+/** A lecture link whose one step carries the raw `q=` text given. */
+function linkWith(q: string): string {
+  return `s=${encodeURIComponent('lambert?theta=30#Step')}&q=${encodeURIComponent(q)}&step=1`;
+}
+
+describe('lecture questions in a link', () => {
+  it('round-trip with the step they belong to; steps without one stay without', () => {
+    const steps = [
+      { name: 'Before', panel: 'lambert', query: 'theta=30&kd=1', question },
+      { name: 'Plain', panel: 'phong', query: 'n=10' },
+    ];
+    const r = parseLectureQuery(formatLectureQuery({ steps, step: 1, theme: 'default', custom: true }));
+    expect(r.problems).toEqual([]);
+    expect(r.steps).toEqual(steps);
+    expect(r.step).toBe(1);
+  });
+
+  it('leave old links (no q=) as they were', () => {
+    const r = parseLectureQuery(`s=${encodeURIComponent('lambert?theta=45#Forty-five')}&step=1`);
+    expect(r.problems).toEqual([]);
+    expect(r.steps).toEqual([{ name: 'Forty-five', panel: 'lambert', query: 'theta=45' }]);
+  });
+
+  const hostile: Array<[string, string]> = [
+    ['not JSON', '{text:'],
+    ['JSON, not an object', '[1,2,3]'],
+    ['null', 'null'],
+    ['one choice', JSON.stringify({ ...question, choices: ['only'] })],
+    ['six choices', JSON.stringify({ ...question, choices: ['a', 'b', 'c', 'd', 'e', 'f'] })],
+    ['correct out of range', JSON.stringify({ ...question, correct: 3 })],
+    ['correct not an integer', JSON.stringify({ ...question, correct: 0.5 })],
+    ['correct a string', JSON.stringify({ ...question, correct: '1' })],
+    ['a choice not text', JSON.stringify({ ...question, choices: ['a', { b: 1 }] })],
+    ['no text', JSON.stringify({ ...question, text: '  ' })],
+    ['no reveal', JSON.stringify({ ...question, reveal: undefined })],
+    ['huge', JSON.stringify({ ...question, answer: 'x'.repeat(LIMITS.question) })],
+    ['a prototype trick', '{"__proto__":{"text":"x"},"choices":["a","b"],"correct":0}'],
+  ];
+  for (const [what, q] of hostile) {
+    it(`refuse a question that is ${what}: a notice, the step kept without it`, () => {
+      const r = parseLectureQuery(linkWith(q));
+      expect(r.problems.length, what).toBe(1);
+      expect(r.problems[0]).toContain('“Step”');
+      expect(r.steps).toEqual([{ name: 'Step', panel: 'lambert', query: 'theta=30' }]);
+    });
+  }
+
+  it('cut over-long text to the caps, with a notice', () => {
+    const r = parseLectureQuery(linkWith(JSON.stringify({ ...question, text: 'y'.repeat(LIMITS.text + 50) })));
+    expect(r.problems).toHaveLength(1);
+    expect(r.steps[0]!.question!.text).toHaveLength(LIMITS.text);
+  });
+
+  it('refuse a q= before any step, a second q= and a q= after a refused step', () => {
+    const q = encodeURIComponent(JSON.stringify(question));
+    const r = parseLectureQuery(`q=${q}&s=${encodeURIComponent('lambert?#A')}&q=${q}&q=${q}&s=${encodeURIComponent('0bad?#B')}&q=${q}`);
+    expect(r.steps).toHaveLength(1);
+    expect(r.steps[0]!.question).toEqual(question);
+    expect(r.problems).toHaveLength(4);
+  });
+
+  it('caps the number of steps', () => {
+    const many = Array.from({ length: LIMITS.steps + 30 }, (_, i) => `s=${encodeURIComponent(`lambert?theta=${i % 90}#S${i}`)}`).join('&');
+    const r = parseLectureQuery(many);
+    expect(r.steps).toHaveLength(LIMITS.steps);
+    expect(r.problems).toHaveLength(1);
+  });
+
+  it('checkQuestion never throws, whatever it is given', () => {
+    for (const v of [undefined, 0, 'text', [], () => 1, { choices: 'ab' }, { text: 'x', choices: [1, 2], correct: 0, reveal: '' }, Object.create(null)]) {
+      expect(() => checkQuestion(v)).not.toThrow();
+      expect(checkQuestion(v).question).toBeNull();
+    }
+  });
+});
+
+describe('my lecture keeps questions', () => {
+  beforeEach(() => {
+    myLecture.save([]);
+  });
+
+  it('stores and loads a step with its question', () => {
+    myLecture.add({ name: 'Q', panel: 'lambert', query: 'theta=30', question });
+    expect(myLecture.load()).toEqual([{ name: 'Q', panel: 'lambert', query: 'theta=30', question }]);
+  });
+
+  it('drops a damaged stored question and keeps the state', () => {
+    storage.set('shading-lab:my-lecture', JSON.stringify([{ name: 'Q', panel: 'lambert', query: '', question: { text: 'x', choices: ['a'], correct: 0, reveal: '' } }]));
+    expect(myLecture.load()).toEqual([{ name: 'Q', panel: 'lambert', query: '' }]);
+  });
+});
+
+describe('the built-in questions', () => {
+  const present = (id: string): boolean => PANEL_INFO.some((p) => p.meta.id === id);
+  const asked = LECTURE_STATES.filter((s) => s.question);
+
+  it('are at least twelve, on panels this lab has, and builtInSteps carries them', () => {
+    expect(asked.filter((s) => present(s.panel)).length).toBeGreaterThanOrEqual(12);
+    const steps = builtInSteps(LECTURE_STATES, present);
+    expect(steps.filter((s) => s.question).length).toBe(asked.filter((s) => present(s.panel)).length);
+  });
+
+  it('each has 2–5 choices, a valid right answer, an explanation, and passes its own check', () => {
+    for (const s of asked) {
+      const q = s.question!;
+      expect(q.choices.length, s.name).toBeGreaterThanOrEqual(2);
+      expect(q.choices.length, s.name).toBeLessThanOrEqual(5);
+      expect(Number.isInteger(q.correct) && q.correct >= 0 && q.correct < q.choices.length, s.name).toBe(true);
+      expect(q.answer.length, s.name).toBeGreaterThan(20);
+      expect(checkQuestion(q), s.name).toEqual({ question: q, problems: [] });
+    }
+  });
+
+  it('each reveal is a state of its panel that parses without notices, and differs from the state before', () => {
+    for (const s of asked) {
+      const info = PANEL_INFO.find((p) => p.meta.id === s.panel);
+      if (!info) continue; // a later panel's question waits for its folder
+      const schema = withCommon(info.schema);
+      const before = parseQuery(s.query, schema);
+      const after = parseQuery(s.question!.reveal, schema);
+      expect(after.notices.map((n) => n.message), s.name).toEqual([]);
+      expect(after.values, `${s.name}: the reveal must show something new`).not.toEqual(before.values);
+    }
+  });
+
+  it('are in slide order among the lecture’s states', () => {
+    const slides = LECTURE_STATES.map((s) => s.slide);
+    expect(slides).toEqual([...slides].sort((a, b) => a - b));
+  });
+
+  it('are not on the first three steps (a clicker’s → there steps, as tests/browser/lecture.test.ts expects)', () => {
+    const steps = builtInSteps(LECTURE_STATES, present);
+    expect(steps.slice(0, 3).filter((s) => s.question)).toEqual([]);
+  });
+});
+
+describe('clicker keys for a question', () => {
+  it('1–5 pick choices 0–4; other keys and modified keys do not', () => {
+    const key = (k: string, mod = false) => choiceOfKey({ key: k, altKey: false, ctrlKey: mod, metaKey: false });
+    expect(['1', '2', '3', '4', '5'].map((k) => key(k))).toEqual([0, 1, 2, 3, 4]);
+    expect([key('0'), key('6'), key('a'), key('Enter'), key('2', true)]).toEqual([-1, -1, -1, -1, -1]);
+  });
+});
