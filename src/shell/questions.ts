@@ -1,5 +1,6 @@
 /**
- * A lecture step's question, shown in a slim strip under the lecture bar: the question, its
+ * A lecture step's question, shown under the lecture bar (on the stage, a box over the top of the
+ * side column, so that the primary figure keeps its size): the question, its
  * choices as buttons (keys 1–5), and "Reveal" (Enter, or → on a clicker). The strip does not
  * change the panel itself: lecture mode moves the panel to the answer state when `onReveal` is
  * called, and the explanation appears here.
@@ -22,7 +23,7 @@ export class QuestionStrip {
 
   constructor(private readonly onReveal: (q: LectureQuestion) => void) {
     this.revealButton.addEventListener('click', () => this.reveal());
-    this.element.append(this.text, this.choices, this.revealButton, this.answer);
+    this.element.append(h('div', { class: 'question-box' }, this.text, this.choices, this.revealButton, this.answer));
   }
 
   /** whether a question is asked and not yet answered */
