@@ -16,6 +16,8 @@ export class QuestionStrip {
   private readonly revealButton = h('button', { type: 'button', 'data-reveal': '', text: 'Reveal (Enter)' });
   // aria-live: the verdict is read out when the answer appears
   private readonly answer = h('p', { class: 'question-answer', 'data-answer': '', 'aria-live': 'polite', hidden: true });
+  // after the reveal the box may go, to uncover the controls beneath it on the stage
+  private readonly close = h('button', { type: 'button', 'data-question-close': '', hidden: true, text: 'Hide the question' });
   private question: LectureQuestion | null = null;
   private picked = -1;
   /** whether the current question's answer is shown */
@@ -23,7 +25,10 @@ export class QuestionStrip {
 
   constructor(private readonly onReveal: (q: LectureQuestion) => void) {
     this.revealButton.addEventListener('click', () => this.reveal());
-    this.element.append(h('div', { class: 'question-box' }, this.text, this.choices, this.revealButton, this.answer));
+    this.close.addEventListener('click', () => {
+      this.element.hidden = true;
+    });
+    this.element.append(h('div', { class: 'question-box' }, this.text, this.choices, this.revealButton, this.answer, this.close));
   }
 
   /** whether a question is asked and not yet answered */
@@ -39,6 +44,7 @@ export class QuestionStrip {
     this.element.hidden = !q;
     this.answer.hidden = true;
     this.answer.textContent = '';
+    this.close.hidden = true;
     this.revealButton.disabled = false;
     this.choices.replaceChildren();
     if (!q) return;
@@ -71,6 +77,7 @@ export class QuestionStrip {
     const verdict = this.picked < 0 ? `The answer: ${right}.` : this.picked === q.correct ? `Right: ${right}.` : `Not quite: you picked ${this.picked + 1}; the answer is ${right}.`;
     this.answer.textContent = q.answer ? `${verdict} ${q.answer}` : verdict;
     this.answer.hidden = false;
+    this.close.hidden = false;
     this.onReveal(q);
   }
 }

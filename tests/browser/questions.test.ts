@@ -19,8 +19,9 @@ async function count(page: Page): Promise<string> {
   return page.$eval('[data-lecture-count]', (e) => e.textContent ?? '');
 }
 
+/** rendered, and not inside a hidden element (the question's section itself has no height on the stage: its box lies over the side column) */
 async function visible(page: Page, selector: string): Promise<boolean> {
-  return page.$eval(selector, (e) => !e.closest('[hidden]') && (e as HTMLElement).getBoundingClientRect().height > 0);
+  return page.$eval(selector, (e) => !e.closest('[hidden]') && e.checkVisibility({ visibilityProperty: true }) && [e, ...e.children].some((c) => c.getBoundingClientRect().height > 0));
 }
 
 async function pressed(page: Page): Promise<string[]> {
@@ -121,6 +122,9 @@ describe('a lecture step with a question', () => {
     await p.page.waitForFunction((b) => document.querySelector('[data-readout=attenuation]')?.getAttribute('data-value') !== String(b), { polling: 'mutation', timeout: 10_000 }, before);
     // the question's claim, checked on screen: twice the distance, a quarter of the light
     expect((await readout(p.page, 'attenuation')) / before).toBeCloseTo(0.25, 2);
+    // the box may go once answered, uncovering the controls under it
+    await p.page.click('[data-question-close]');
+    expect(await visible(p.page, '[data-question]')).toBe(false);
   });
 
   it('has no console errors', () => {
