@@ -35,6 +35,9 @@ export interface LectureState {
   question?: LectureQuestion;
 }
 
+/** A Blinn-Phong shade() that passes the shader panel's check (tests/browser/shader.test.ts has the same). */
+const BLINN_CODE = 'float NoL = dot(n, l);\nvec3 h = normalize(l + v);\nfloat s = NoL > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;\nreturn u_light * (u_kd * max(NoL, 0.0) + u_ks * s);';
+
 export const LECTURE_STATES: readonly LectureState[] = [
   // in slide order: light sources (43–47), Lambert (54–57), specular and Phong (59–75),
   // the reflection vector (68–72), OpenGL's model (79–80), shading (85–101),
@@ -121,6 +124,19 @@ export const LECTURE_STATES: readonly LectureState[] = [
     },
   },
   { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
+  {
+    slide: 75,
+    name: 'The slide’s h = (l + v)/2, written into a shader',
+    panel: 'shader',
+    query: `task=blinn&code=${encodeURIComponent(BLINN_CODE)}`,
+    question: {
+      text: 'This Blinn-Phong shader passes the check. Write the slide’s h = (l + v)/2 instead of normalize(l + v): the check says…',
+      choices: ['pass: halving keeps h’s direction, and that is all that matters', 'fail: |h| < 1, so n·h and the highlight come out too small', 'a compile error'],
+      correct: 1,
+      answer: '|l + v|/2 = cos(½∠(l, v)) is less than 1 unless l = v, so (n·h)^n shrinks and the highlight dims: h must be normalised, h/|h| (slide 75). The check names the mistake.',
+      reveal: `task=blinn&code=${encodeURIComponent(BLINN_CODE.replace('normalize(l + v)', '(l + v) / 2.0'))}`,
+    },
+  },
   {
     slide: 77,
     name: 'A point light twice as far away',

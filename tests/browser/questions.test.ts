@@ -127,6 +127,18 @@ describe('a lecture step with a question', () => {
     expect(await visible(p.page, '[data-question]')).toBe(false);
   });
 
+  it('the shader question: the state before passes the check, the answer state fails it', async () => {
+    const k = steps.findIndex((s) => s.panel === 'shader' && s.question) + 1;
+    if (k === 0) return;
+    const status = (want: string) => p.page.waitForFunction((w) => document.querySelector('[data-task-status]')?.textContent?.trim() === w, { polling: 'mutation', timeout: 30_000 }, want);
+    await p.page.evaluate((k) => {
+      location.hash = `#/lecture?step=${k}`;
+    }, k);
+    await status('pass');
+    await p.page.keyboard.press('Enter');
+    await status('fail');
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
   });
