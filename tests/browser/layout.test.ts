@@ -129,6 +129,14 @@ describe('layout=stage: one projected screen, the picture largest', () => {
           await waitReady(p.page);
           const m = await measure(p.page);
           expectStage(m, `step ${i + 1} “${STEPS[i]!.name}”`, size);
+          if (STEPS[i]!.question) {
+            // a question step: → first reveals the answer state, which must fit as well
+            await p.page.keyboard.press('ArrowRight');
+            await p.page.waitForFunction(() => !document.querySelector('[data-answer]')?.closest('[hidden]'), { polling: 'mutation' });
+            await new Promise((r) => setTimeout(r, 100));
+            await waitReady(p.page);
+            expectStage(await measure(p.page), `step ${i + 1} “${STEPS[i]!.name}”, answered`, size);
+          }
           await p.page.keyboard.press('ArrowRight');
         }
       }, 300_000);
