@@ -81,7 +81,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 59, name: 'Specular: a highlight on a shiny sphere', panel: 'phong', query: 'n=10&theta=30&phi=0' },
   {
     slide: 65,
-    name: 'The viewer moves, the light stays: what does the highlight do?',
+    name: '(cos φ)^n: the viewer moves, the light stays. What does the highlight do?',
     panel: 'phong',
     query: 'n=10&theta=45&phi=0',
     question: {
@@ -143,7 +143,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 75, name: 'Blinn-Phong: the halfway vector h', panel: 'phong', query: 'model=blinn&n=40' },
   {
     slide: 75,
-    name: 'The slide’s h = (l + v)/2, written into a shader',
+    name: 'Blinn-Phong in a shader: the slide’s h = (l + v)/2',
     panel: 'shader',
     query: `task=blinn&code=${encodeURIComponent(BLINN_CODE)}`,
     question: {
@@ -158,7 +158,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 77, name: 'OpenGL’s attenuation 1 / (a r² + b r + c): a = k_q, b = k_l, c = k_c', panel: 'lights', query: 'lights=1&type=point&pos=2,2,3&kc=0.5&kl=0.2&kq=0.05' },
   {
     slide: 77,
-    name: 'A point light twice as far away',
+    name: 'Attenuation: a point light twice as far away',
     panel: 'lights',
     query: 'lights=1&type=point&pos=0,0,3&kc=0&kq=1&specular=0&probe=0.5,0.5',
     question: {
@@ -245,7 +245,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   },
   {
     slide: 98,
-    name: 'A coarse sphere, Phong-shaded: is its outline round?',
+    name: 'Silhouette of a coarse sphere, Phong-shaded: is it round?',
     panel: 'mach',
     query: 'shading=flat&slices=8&stacks=4',
     question: {
@@ -262,7 +262,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
   { slide: 105, name: 'Cool-to-warm: k_w = (1 + n·l)/2 blends cool into warm', panel: 'npr', query: 'theta=45&silhouette=0&crease=0&boundary=0' },
   {
     slide: 105,
-    name: 'Light from behind: Lambert goes black. And cool-to-warm?',
+    name: 'Cool-to-warm, light from behind: Lambert goes black, and Gooch?',
     panel: 'npr',
     query: 'theta=120&style=lambert&silhouette=0',
     question: {
