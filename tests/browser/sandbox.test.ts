@@ -47,6 +47,8 @@ describe('the normal build in <iframe sandbox="allow-scripts">, host without COR
   });
 
   it('shows "Loading…" as plain HTML, then one sentence saying why and what to do', async () => {
+    // the browser itself logs each blocked module request (the CORS errors are the point here)
+    o.expectErrors();
     const frame = await labFrame(o.page);
     expect(await frame.evaluate(() => self.origin)).toBe('null'); // the sandbox took effect
     await frame.waitForSelector('[data-boot-failed]', { timeout: 20_000 });
