@@ -89,6 +89,14 @@ function measure(page: Page): Promise<Measure> {
   });
 }
 
+/** Open lecture mode at a step (navigate() proves panel routes only) and wait for its frame. */
+async function openLecture(page: Page, step: number): Promise<void> {
+  await page.evaluate((k) => {
+    location.hash = `#/lecture?step=${k}`;
+  }, step);
+  await page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`) && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation', timeout: 60_000 }, step);
+}
+
 /** What a stage must hold, with a message naming the panel or step. */
 function expectStage(m: Measure, what: string, [w, h]: readonly [number, number]): void {
   expect(m.primaries, `${what}: exactly one data-primary`).toBe(1);
@@ -123,7 +131,7 @@ describe('layout=stage: one projected screen, the picture largest', () => {
       }
 
       it('every lecture step (stage is the default in lecture mode)', async () => {
-        await navigate(p.page, '#/lecture?step=1');
+        await openLecture(p.page, 1);
         for (let i = 0; i < STEPS.length; i++) {
           await p.page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`), { polling: 'mutation' }, i + 1);
           await waitReady(p.page);
@@ -288,7 +296,7 @@ describe('one theme and layout for the whole lab', () => {
     expect(await theme()).toBe('projector');
     expect(await p.page.evaluate(() => document.documentElement.dataset.layout)).toBe('stage'); // the projector theme's default
     expect(await p.page.evaluate(() => location.hash)).toContain('theme=projector');
-    await navigate(p.page, '#/lecture?step=2');
+    await openLecture(p.page, 2);
     expect(await theme()).toBe('projector');
     await p.page.keyboard.press('ArrowRight');
     await p.page.waitForFunction(() => document.querySelector('[data-lecture-count]')?.textContent?.startsWith('3 /'), { polling: 'mutation' });
