@@ -252,7 +252,6 @@ export function bestRowGrid(n: number, fit: (aspect: number, rows: number) => Bo
   let best = { columns: n, rows: 1, side: 0 };
   for (let c = n; c >= 1; c--) {
     const r = Math.ceil(n / c);
-    if (c < n && Math.ceil(n / (c + 1)) === r) continue; // the same rows with fewer columns: no gain
     const b = fit((c + (c - 1) * (ROW_GAP / 400)) / r, r);
     const side = Math.floor(Math.min((b.width - ROW_GAP * (c - 1)) / c, (b.height - ROW_GAP * (r - 1)) / r));
     if (side > best.side) best = { columns: c, rows: r, side };
