@@ -216,7 +216,9 @@ describe('#/mach?focus=bands', () => {
 });
 
 describe('compared rows on a projected screen (layout=stage)', () => {
-  const bandsStep = LECTURE_STATES.find((s) => s.panel === 'mach' && /Mach bands/.test(s.name))!;
+  // the Mach-band step (slide 91) asks first; its answer state shows the stimulus and its profile
+  const bands = LECTURE_STATES.find((s) => s.panel === 'mach' && s.slide === 91)!;
+  const bandsStep = { query: bands.question?.reveal ?? bands.query };
   const routes = ['#/mach?compare=shading&layout=stage', '#/phong?compare=n&layout=stage', `#/mach?${bandsStep.query}&layout=stage`];
   for (const [width, height] of [[1920, 1080], [1280, 720]] as const) {
     for (const route of routes) {

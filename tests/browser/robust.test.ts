@@ -354,7 +354,8 @@ describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
         await navigate(page, `#/${id}`);
         expect(await page.$$eval('[data-plot]', (e) => e.length), id).toBeGreaterThan(0);
         const messages = await page.$$eval('.view-message', (els) => els.map((e) => e.textContent ?? ''));
-        expect(messages.length, id).toBeGreaterThan(0);
+        // one sentence per WebGL view (#/raster has none: its pixel grid is SVG)
+        expect(messages.length, id).toBe(await page.$$eval('[data-panel] figure.view', (e) => e.length));
         for (const m of messages) expect(m, id).toMatch(/cannot draw/);
         expect(await badReadouts(page), id).toEqual([]);
       }

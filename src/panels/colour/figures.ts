@@ -1,6 +1,12 @@
 import { rgbOfHsv, type Hsv, type Rgb } from '../../model/colour.ts';
 import { svg } from '../../ui/dom.ts';
 
+/** Set one style property through the CSSOM (a style attribute is refused by a strict CSP). */
+function styled<E extends SVGElement>(e: E, property: 'mixBlendMode' | 'isolation', value: string): E {
+  e.style[property] = value;
+  return e;
+}
+
 const f2 = (x: number): string => x.toFixed(2);
 const css = (c: readonly number[]): string => `rgb(${c.map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255)).join(', ')})`;
 const label = (x: number, y: number, text: string, extra: Record<string, string | number> = {}): SVGTextElement =>
@@ -85,14 +91,14 @@ export class MixingDiagram {
 
   constructor() {
     this.element = svg('svg', { 'data-plot': 'mixing', class: 'plot colour-mixing', viewBox: '0 0 460 250', role: 'img', 'aria-label': 'Additive mixing of light beside subtractive mixing of ink' });
-    const discs = (cx: number, blend: string): SVGCircleElement[] => [[-30, -18], [30, -18], [0, 34]].map(([dx, dy]) => svg('circle', { cx: cx + dx!, cy: 112 + dy!, r: 52, style: `mix-blend-mode: ${blend}` }));
+    const discs = (cx: number, blend: string): SVGCircleElement[] => [[-30, -18], [30, -18], [0, 34]].map(([dx, dy]) => styled(svg('circle', { cx: cx + dx!, cy: 112 + dy!, r: 52 }), 'mixBlendMode', blend));
     this.add = discs(115, 'screen');
     this.sub = discs(345, 'multiply');
     this.captions = [label(115, 236, '', { 'text-anchor': 'middle' }), label(345, 236, '', { 'text-anchor': 'middle' })];
     this.element.append(
       svg('title', {}, 'Additive (light) and subtractive (ink) mixing'),
-      svg('g', { style: 'isolation: isolate' }, svg('rect', { x: 10, y: 10, width: 210, height: 205, fill: '#000' }), ...this.add),
-      svg('g', { style: 'isolation: isolate' }, svg('rect', { x: 240, y: 10, width: 210, height: 205, fill: '#fff', stroke: '#c9ccd2' }), ...this.sub),
+      styled(svg('g', {}, svg('rect', { x: 10, y: 10, width: 210, height: 205, fill: '#000' }), ...this.add), 'isolation', 'isolate'),
+      styled(svg('g', {}, svg('rect', { x: 240, y: 10, width: 210, height: 205, fill: '#fff', stroke: '#c9ccd2' }), ...this.sub), 'isolation', 'isolate'),
       ...this.captions,
     );
   }

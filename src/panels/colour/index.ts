@@ -16,6 +16,13 @@ import { COLOUR_SHADERS } from './shaders.ts';
 const f3 = (x: number): string => formatNumber(x, 3);
 const css = (c: readonly number[]): string => `rgb(${c.map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255)).join(', ')})`;
 
+/** A colour swatch, coloured through the CSSOM (a style attribute is refused by a strict CSP). */
+function swatchOf(background: string): HTMLElement {
+  const e = h('span', { class: 'swatch' });
+  e.style.background = background;
+  return e;
+}
+
 function mount(host: PanelHost): PanelInstance {
   provideChunks(COLOUR_SHADERS);
 
@@ -120,7 +127,7 @@ function mount(host: PanelHost): PanelInstance {
 
       spectra.line('s1', WAVELENGTHS.map((l, i) => [l, c.spectrum[i]!] as const), { stroke: '#111', 'stroke-width': 2.5 });
       spectra.line('s2', WAVELENGTHS.map((l, i) => [l, c.metamer[i]!] as const), { stroke: '#7b3fa0', 'stroke-width': 3, 'stroke-dasharray': '7 4' });
-      pairLine.replaceChildren('Both spectra look like this: ', h('span', { class: 'swatch', style: `background: ${css(c.srgb.rgb)}` }), ` sRGB (${c.srgb.rgb.map((v) => v.toFixed(3)).join(', ')})${c.srgb.inGamut ? '' : ', clamped: the colour lies outside the sRGB gamut'}.`);
+      pairLine.replaceChildren('Both spectra look like this: ', swatchOf(css(c.srgb.rgb)), ` sRGB (${c.srgb.rgb.map((v) => v.toFixed(3)).join(', ')})${c.srgb.inGamut ? '' : ', clamped: the colour lies outside the sRGB gamut'}.`);
       xy.point('pair', c.xy[0], c.xy[1], '', { fill: '#7b3fa0', r: 6 });
       xy.point('yours', c.xyColour[0], c.xyColour[1], '', { fill: css(s.rgb), stroke: '#111', 'stroke-width': 2, r: 6 });
       spoken = `c ${c.cmy[0].toFixed(2)}, m ${c.cmy[1].toFixed(2)}, y ${c.cmy[2].toFixed(2)}; hue ${c.hsv.h.toFixed(0)} degrees; luminance ${c.yiq[0].toFixed(2)}; displayed ${c.displayed.toFixed(3)}`;

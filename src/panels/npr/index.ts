@@ -88,7 +88,11 @@ function mount(host: PanelHost): PanelInstance {
   const rr = host.readout('r', 'red at the probe (before the clamp)', (x) => formatNumber(x, 4));
   const gg = host.readout('g', 'green at the probe', (x) => formatNumber(x, 4));
   const bb = host.readout('b', 'blue at the probe', (x) => formatNumber(x, 4));
-  const swatch = (c: readonly number[]): HTMLElement => h('span', { class: 'npr-swatch', style: `background:${css(c)}` });
+  const swatch = (c: readonly number[]): HTMLElement => {
+    const e = h('span', { class: 'npr-swatch' });
+    e.style.background = css(c); // CSSOM, not a style attribute: allowed under a strict CSP
+    return e;
+  };
   host.side.append(
     h('div', { class: 'npr-key' }, h('span', {}, swatch(EDGE_COLOURS.silhouette), 'silhouette'), h('span', {}, swatch(EDGE_COLOURS.crease), 'crease'), h('span', {}, swatch(EDGE_COLOURS.boundary), 'boundary')),
     readoutList([['silhouette edges', sil], ['crease edges', cre], ['boundary edges', bnd], ['edges', edges], ['triangles', tris]]),

@@ -10,10 +10,22 @@ export class CodeEditor {
   private silent = false;
 
   constructor(parent: HTMLElement, label: string, onChange: (text: string) => void) {
+    // In a shadow root of its own: CodeMirror's styles then go in as constructed stylesheets,
+    // which a strict Content-Security-Policy (style-src 'self') allows; in the page's document
+    // they would be <style> elements, which it refuses.
+    const host = document.createElement('div');
+    host.className = 'task-editor-host';
+    parent.append(host);
+    const root = host.attachShadow({ mode: 'open' });
+    const mount = document.createElement('div');
+    mount.className = 'task-editor-mount';
+    root.append(mount);
     this.view = new EditorView({
-      parent,
+      parent: mount,
+      root,
       doc: '',
       extensions: [
+        EditorView.theme({ '&': { height: '100%' }, '.cm-scroller': { fontFamily: 'ui-monospace, monospace' } }),
         basicSetup,
         cpp(),
         EditorView.contentAttributes.of({ 'aria-label': label, 'data-editor': 'code' }),
