@@ -89,8 +89,10 @@ export function scanlineInterpolate(p: Point, verts: readonly [Point, Point, Poi
   };
   const e1 = along(top, bottom), e2 = along(short[0], short[1]);
   const [left, right] = e1.x <= e2.x ? [e1, e2] : [e2, e1];
-  // the two edge points are distinct: the triangle has area, so its edges meet only at vertices
-  const s = (p[0] - left.x) / (right.x - left.x);
+  // the two edge points are distinct except on the scanline through the top or bottom vertex,
+  // where both edges meet it: there the span is one point and both ends carry that vertex's value
+  const span = right.x - left.x;
+  const s = Math.abs(span) > 1e-12 ? (p[0] - left.x) / span : 0;
   const value = [0, 1, 2].map((c) => left.value[c]! + s * (right.value[c]! - left.value[c]!)) as [number, number, number];
   const extrapolated = y < verts[top]![1] || y > verts[bottom]![1] || s < 0 || s > 1;
   return { value, left, right, extrapolated };

@@ -107,6 +107,16 @@ describe('bilinear interpolation along the scanline (slide 13)', () => {
     expect(worst).toBeLessThan(1e-9);
     expect(outside).toBeGreaterThan(100);
   });
+
+  it('at each vertex gives that vertex’s value, also where the scanline meets the triangle in one point', () => {
+    // the lecture step "p at a vertex": on the top or bottom vertex both edges meet the scanline there
+    const v: [Point, Point, Point] = [[3.25, 2.5], [20, 6], [9, 14]];
+    const values: [Triple, Triple, Triple] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+    v.forEach((p, k) => {
+      const s = scanlineInterpolate(p, v, values)!;
+      for (let c = 0; c < 3; c++) expect(s.value[c], `vertex ${k + 1}, channel ${c}`).toBeCloseTo(values[k]![c]!, 12);
+    });
+  });
 });
 
 describe('perspective-correct interpolation (slides 93–94)', () => {

@@ -1,5 +1,6 @@
 import { encodeColour } from '../../model/encode.ts';
 import type { Point, Triple } from '../../model/raster.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { svg } from '../../ui/dom.ts';
 import type { RasterResult, RasterState } from './model.ts';
 import { GRID } from './schema.ts';
@@ -23,6 +24,8 @@ export type HandleName = 'p' | 'p1' | 'p2' | 'p3';
  */
 export class RasterDiagram {
   readonly element: SVGSVGElement;
+  /** the one text scale, and no label on another (p on a vertex: their names would coincide) */
+  private text: FigureText;
   private cells: SVGRectElement[] = [];
   private box: SVGRectElement;
   private current: SVGRectElement;
@@ -40,6 +43,7 @@ export class RasterDiagram {
   constructor(private readonly onMove: (name: HandleName, at: Point) => void) {
     const W = GRID.width * U, H = GRID.height * U;
     this.element = svg('svg', { 'data-plot': 'pixels', class: 'plot raster-diagram', viewBox: `${-MARGIN} ${-MARGIN} ${W + 2 * MARGIN} ${H + 2 * MARGIN}`, role: 'group', 'aria-roledescription': 'diagram', 'aria-label': `A ${GRID.width} by ${GRID.height} pixel grid with the triangle p1 p2 p3 and the point p. Tab to a handle and use the arrow keys to move it.` });
+    this.text = new FigureText(this.element);
     const grid = svg('g', { class: 'cells' });
     for (let y = 0; y < GRID.height; y++) {
       for (let x = 0; x < GRID.width; x++) {
@@ -60,7 +64,7 @@ export class RasterDiagram {
     this.edgeDots = [0, 1].map(() => svg('circle', { r: 6, fill: '#fff', stroke: '#0b5cad', 'stroke-width': 3 }));
     const handle = (name: HandleName, label: string): SVGGElement => {
       const g = svg('g', { class: 'handle', tabindex: 0, role: 'slider', 'aria-label': `${label}: arrow keys move it by a quarter pixel, with Shift by one pixel`, 'data-handle': name });
-      g.append(svg('circle', { r: 16, fill: 'transparent' }), svg('circle', { class: 'dot', r: name === 'p' ? 7 : 9, stroke: '#111', 'stroke-width': 2.5, fill: name === 'p' ? '#fff' : '#888' }), svg('text', { x: 14, y: -12, 'font-size': 17, 'font-weight': 700, fill: '#111', stroke: '#fff', 'stroke-width': 3.5, 'paint-order': 'stroke' }, label));
+      g.append(svg('circle', { r: 16, fill: 'transparent' }), svg('circle', { class: 'dot', r: name === 'p' ? 7 : 9, stroke: '#111', 'stroke-width': 2.5, fill: name === 'p' ? '#fff' : '#888' }), svg('text', { x: 14, y: -12, 'font-size': 17, 'font-weight': 700, fill: '#111', stroke: '#fff', 'stroke-width': 3.5, 'paint-order': 'stroke', 'data-priority': name === 'p' ? 20 : 30 }, label));
       this.drag(g, name);
       return g;
     };
@@ -160,6 +164,7 @@ export class RasterDiagram {
     place('p2', b, s.colours[1]);
     place('p3', c, s.colours[2]);
     place('p', s.p, r.colour.map((v) => Math.min(1, Math.max(0, v))) as unknown as Triple);
+    this.text.refresh();
   }
 
   /** Fill the covered pixels of the loop's first `upTo` steps (all of them when null); mark the current one. */
