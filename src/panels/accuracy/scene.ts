@@ -60,6 +60,8 @@ export class AccuracyScene implements ViewScene {
   private gl: WebGL2RenderingContext | null = null;
   private programs: ProgramCache | null = null;
   private meshes = new Map<string, GpuMesh>();
+  /** disposed (the panel closed, or the context went): a sweep still in flight draws nothing */
+  private closed = true;
   private target: Target | null = null;
   private emptyVao: WebGLVertexArrayObject | null = null;
   state: SceneState = { model: 'phong', n: 32, light: 30 };
@@ -69,6 +71,7 @@ export class AccuracyScene implements ViewScene {
   renderer = '';
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
+    this.closed = false;
     this.gl = gl;
     this.programs = programs;
     // Chromium now gives the real name as RENDERER; others mask it and need the debug extension
@@ -115,6 +118,7 @@ export class AccuracyScene implements ViewScene {
 
   /** One frame of a method and mesh into the bound framebuffer. */
   drawMethod(method: Method, meshId: string, width: number, height: number): void {
+    if (this.closed) return; // a timing batch that outlived the panel: nothing to create or draw
     const gl = this.gl!;
     const p = this.programs!.get({ name: 'surface', vertex: 'programs/surface.vert', fragment: 'programs/surface.frag', defines: defines(this.state.model, method) });
     this.begin(gl);
@@ -225,6 +229,7 @@ export class AccuracyScene implements ViewScene {
   }
 
   dispose(): void {
+    this.closed = true;
     for (const m of this.meshes.values()) m.dispose();
     this.meshes.clear();
     this.target?.dispose();
