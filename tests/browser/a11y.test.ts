@@ -2,7 +2,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
-import { SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
+import { defaults, SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { openPage, recordingPage, waitReady } from './harness.ts';
 
@@ -82,8 +82,14 @@ describe('axe-core finds no violations', () => {
 });
 
 /** The panel's main control: its first parameter with a control of its own. */
+/**
+ * The panel's first control that a key changes (a slider, checkbox or select) and that its
+ * default state shows: a vector's text box or a colour well takes typing or a picker instead.
+ */
 function mainControl(schema: readonly ParamSpec[]): ParamSpec {
-  return withCommon(schema).find((p) => !SHELL_PARAMS.has(p.name))!;
+  const all = withCommon(schema);
+  const values = defaults(all);
+  return all.find((p) => !SHELL_PARAMS.has(p.name) && ['number', 'integer', 'boolean', 'enum'].includes(p.type) && (!p.when || p.when(values)))!;
 }
 
 /** The key that changes a control of this type from the keyboard. */
