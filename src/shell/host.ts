@@ -70,7 +70,8 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     menuButton.setAttribute('aria-expanded', String(open));
   });
   const primarySlot = h('div', { class: 'primary-slot' });
-  const figures = h('div', { class: 'figures' });
+  // on a stage the other figures scroll in their own column: a region the keyboard can reach
+  const figures = h('div', { class: 'figures', tabindex: 0, role: 'region', 'aria-label': `Other figures of ${meta.title}` });
   const side = h('div', { class: 'side' });
   const gammaNote = h('p', { class: 'gamma-note', text: 'Display gamma correction is on: each channel is shown as value^(1/2.2), not as computed.' });
   const controlsBox = h('div', { class: 'panel-controls' });

@@ -34,6 +34,13 @@ export class CodeEditor {
         }),
       ],
     });
+    CodeEditor.labelScroller(this.view, label);
+  }
+
+  /** the scroller is a scrollable region: reachable by keyboard, and named (axe: scrollable-region-focusable) */
+  private static labelScroller(view: EditorView, label: string): void {
+    view.scrollDOM.tabIndex = 0;
+    view.scrollDOM.setAttribute('aria-label', `${label} (scroll)`);
   }
 
   get value(): string {

@@ -33,7 +33,7 @@ function mount(host: PanelHost): PanelInstance {
   referenceView.setScene(reference);
   diffView.setScene(diff);
 
-  const title = h('h3', { class: 'task-title' });
+  const title = h('h2', { class: 'task-title' });
   const formula = h('p', { class: 'task-formula' });
   const inputs = h('p', { class: 'task-inputs' });
   const signature = h('code', { class: 'task-signature', text: 'vec3 shade(vec3 n, vec3 l, vec3 v) {' });
