@@ -50,6 +50,8 @@ describe('axe-core finds no violations', () => {
     await p.page.click('[data-action=theme]');
     await p.page.waitForFunction(() => location.hash.includes('theme=projector') && document.documentElement.dataset.theme === 'projector', { polling: 'mutation' });
     await waitReady(p.page);
+    // the projector theme puts the panel on a stage: its tools are in the Menu's drawer
+    await p.page.click('[data-action=menu]');
     await p.page.click('[data-action=embed]');
     await p.page.waitForSelector('textarea[data-snippet]', { visible: true }); // its code loads when first asked for
     await p.page.click('[data-action=add-to-lecture]');
