@@ -268,7 +268,8 @@ describe('no leaks', () => {
     const switches = async (n: number): Promise<void> => {
       for (let i = 0; i < n; i++, k++) await navigate(p.page, k % (ids.length + 1) === ids.length ? '#/' : `#/${ids[k % (ids.length + 1)]}`);
     };
-    await switches(2 * (ids.length + 1)); // warm up: caches, JIT
+    // warm up: caches, JIT (eleven panels now: each needs a few visits before V8 settles)
+    await switches(4 * (ids.length + 1));
     await navigate(p.page, '#/');
     const heap0 = await heap();
     const live0 = await stats(p.page);
@@ -352,10 +353,12 @@ describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
       expect(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'))).toBe(false);
       for (const id of await panelIds(page)) {
         await navigate(page, `#/${id}`);
-        expect(await page.$$eval('[data-plot]', (e) => e.length), id).toBeGreaterThan(0);
+        const plots = await page.$$eval('[data-plot]', (e) => e.length);
         const messages = await page.$$eval('.view-message', (els) => els.map((e) => e.textContent ?? ''));
-        // one sentence per WebGL view (#/raster has none: its pixel grid is SVG)
+        // one sentence per WebGL view (#/raster has none: its pixel grid is SVG), and something
+        // on screen: its plots and diagrams, or (#/npr, views only) the sentences themselves
         expect(messages.length, id).toBe(await page.$$eval('[data-panel] figure.view', (e) => e.length));
+        expect(plots + messages.length, id).toBeGreaterThan(0);
         for (const m of messages) expect(m, id).toMatch(/cannot draw/);
         expect(await badReadouts(page), id).toEqual([]);
       }

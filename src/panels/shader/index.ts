@@ -42,7 +42,10 @@ function mount(host: PanelHost): PanelInstance {
   const sentence = h('p', { class: 'task-sentence', 'data-task-sentence': '' });
   const maxerr = host.readout('maxerr', 'Largest error (levels of 255)', (x) => formatNumber(x, 3));
   const scale = host.readout('diffscale', 'Difference image scale', (x) => `× ${formatNumber(x)}`);
-  host.side.append(h('section', { class: 'shader-task', 'aria-label': 'The task' }, title, formula, inputs, signature, editorBox, h('code', { class: 'task-signature', text: '}' }), status, sentence, readoutList([['max error', maxerr], ['difference ×', scale]])));
+  // the check's numbers: hidden until a check has measured them (never without WebGL2)
+  const checked = readoutList([['max error', maxerr], ['difference ×', scale]]);
+  checked.hidden = true;
+  host.side.append(h('section', { class: 'shader-task', 'aria-label': 'The task' }, title, formula, inputs, signature, editorBox, h('code', { class: 'task-signature', text: '}' }), status, sentence, checked));
 
   let task: Task | null = null;
   let timer: ReturnType<typeof setTimeout> | undefined;
@@ -111,6 +114,7 @@ function mount(host: PanelHost): PanelInstance {
         if (ok) {
           const r = check(t, mine);
           maxerr.set(r.maxErr);
+          checked.hidden = false;
           setStatus(r.status, r.sentence);
         }
       } else if (ok) setStatus('error', 'The lab could not draw your sphere (no WebGL2, or the context is lost).');
