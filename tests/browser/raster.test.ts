@@ -88,8 +88,10 @@ describe('#/raster', () => {
   });
 
   it('the pixel diagram at its defaults matches its markup golden', async () => {
-    await navigate(p.page, '#/raster');
-    const r = compareMarkupGolden('raster-default', await p.page.$eval('svg[data-plot="pixels"]', (e) => e.outerHTML));
+    // a page of its own: the loop played and paused above leaves its pixels part-way (by design)
+    const q = await openPage('#/raster');
+    const r = compareMarkupGolden('raster-default', await q.page.$eval('svg[data-plot="pixels"]', (e) => e.outerHTML));
+    await q.close();
     expect(r.equal, r.message).toBe(true);
   });
 });
