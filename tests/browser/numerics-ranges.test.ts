@@ -22,7 +22,9 @@ function ends(p: ParamSpec): string[] {
     case 'names':
       return [''];
     case 'text':
-      return ['', 'x'.repeat(p.maxLength)];
+      // the empty text (the task's starter) and a valid one at the length cap; junk text is code
+      // that does not compile, which says so in a notice (tests/browser/shader.test.ts)
+      return ['', `return vec3(0.0);${' '.repeat(Math.max(0, p.maxLength - 17))}`];
   }
 }
 
