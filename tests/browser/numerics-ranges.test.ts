@@ -60,7 +60,8 @@ describe('every parameter at the ends of its range', () => {
         // "k_c, k_l, k_q not all zero") is fixed with a notice that says "… with …": allowed
         const alerts = (await notices(p.page)).filter((m) => !/ with /.test(m));
         if (alerts.length) problems.push(`${route}: notice ${JSON.stringify(alerts)}`);
-        const bad = await p.page.$$eval('[data-readout]', (els) => els.map((e) => [e.getAttribute('data-readout'), (e as HTMLElement).dataset.value ?? ''] as const).filter(([, v]) => v.trim() === '' || !Number.isFinite(Number(v)))); // '' is no value, not 0
+        // '' is no value, not 0; a hidden readout shows no number (a directional light's distance), as in badReadouts
+        const bad = await p.page.$$eval('[data-readout]', (els) => els.filter((e) => !e.closest('[hidden]')).map((e) => [e.getAttribute('data-readout'), (e as HTMLElement).dataset.value ?? ''] as const).filter(([, v]) => v.trim() === '' || !Number.isFinite(Number(v))));
         if (bad.length) problems.push(`${route}: readouts ${JSON.stringify(bad)}`);
         if (index >= single) continue;
         const views = await p.page.$$eval('canvas[data-view]', (els) => els.map((e) => (e as HTMLElement).dataset.view!));
