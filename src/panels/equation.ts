@@ -82,6 +82,19 @@ export function equationTex(e: EquationNumbers, on: TermName | null, lobe: 'v·r
 }
 
 /**
+ * \htmlClass is trusted (it only adds a class, for the term highlight), and KaTeX's strict mode
+ * is told so: by default it warns on the console that \htmlClass is not LaTeX, on every
+ * typesetting (six warnings per slider move in #/lights).
+ */
+const KATEX_OPTIONS = {
+  output: 'htmlAndMathml' as const,
+  throwOnError: false,
+  displayMode: true,
+  trust: (c: { command: string }) => c.command === '\\htmlClass',
+  strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'warn'),
+};
+
+/**
  * The equation's figure. update() re-typesets only when the LaTeX changes (the numbers or the
  * highlighted term), not on every frame.
  */
@@ -89,7 +102,8 @@ export class LiveEquation {
   readonly element: HTMLElement;
   private symbolic = h('div', { class: 'eq-line', 'data-equation': 'symbolic' });
   private numbers = h('div', { class: 'eq-line', 'data-equation': 'numbers' });
-  private key = '';
+  private symbolicTex = '';
+  private numbersTex = '';
 
   constructor(caption: string) {
     this.element = h('figure', { class: 'equation-figure', 'data-equation-figure': '' }, this.symbolic, this.numbers, h('figcaption', { text: caption }));
@@ -98,12 +112,16 @@ export class LiveEquation {
   /** e = null: nothing to substitute (the probe is off the sphere): the symbolic form only */
   update(e: EquationNumbers | null, on: TermName | null, lobe: 'v·r' | 'n·h'): void {
     const tex = e ? equationTex(e, on, lobe) : { symbolic: equationTex({ ambientLight: 0, ka: 0, ambient: 0, emission: 0, lights: [], total: 0 }, on, lobe).symbolic, numbers: '\\text{the probe is off the sphere: no numbers to put in}' };
-    const key = `${tex.symbolic}\n${tex.numbers}`;
-    if (key === this.key) return;
-    this.key = key;
-    const options = { output: 'htmlAndMathml' as const, throwOnError: false, displayMode: true, trust: (c: { command: string }) => c.command === '\\htmlClass' };
-    katex.render(tex.symbolic, this.symbolic, options);
-    katex.render(tex.numbers, this.numbers, options);
+    // each line is typeset only when its own LaTeX changed: a slider moves the numbers, and the
+    // symbolic line changes only with the highlighted term or the lobe's form
+    if (tex.symbolic !== this.symbolicTex) {
+      this.symbolicTex = tex.symbolic;
+      katex.render(tex.symbolic, this.symbolic, KATEX_OPTIONS);
+    }
+    if (tex.numbers !== this.numbersTex) {
+      this.numbersTex = tex.numbers;
+      katex.render(tex.numbers, this.numbers, KATEX_OPTIONS);
+    }
     this.element.dataset.highlight = on ?? 'none';
   }
 }

@@ -1,10 +1,10 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'puppeteer';
-import { describe, expect, inject, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { defaults, SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { openPage, recordingPage, waitReady } from './harness.ts';
+import { navigate, openPage, recordingPage, waitReady, type OpenPage } from './harness.ts';
 
 const AXE = resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js');
 
@@ -16,7 +16,7 @@ interface AxeViolation {
 
 /** Run axe-core (WCAG 2.x A and AA, best practices) on the page, shadow roots included. */
 async function axe(page: Page): Promise<string[]> {
-  await page.addScriptTag({ path: AXE });
+  if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
   const v = await page.evaluate(async () => {
     const w = window as unknown as { axe: { run(ctx: unknown, o: unknown): Promise<{ violations: AxeViolation[] }> } };
     const r = await w.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'] }, resultTypes: ['violations'] });
@@ -29,14 +29,24 @@ const THEMES = ['default', 'projector'] as const;
 
 describe('axe-core finds no violations', () => {
   for (const { meta } of PANEL_INFO) {
-    for (const theme of THEMES) {
-      it(`#/${meta.id} in the ${theme} theme`, async () => {
-        const p = await openPage(`#/${meta.id}?theme=${theme}`);
-        expect(await p.page.evaluate(() => document.documentElement.dataset.theme ?? 'default')).toBe(theme);
-        expect(await axe(p.page)).toEqual([]);
+    // one page per panel: opened in the default theme, then switched by its address, as a
+    // lecturer switches it (a page of its own per theme cost about 1.3 s more per panel)
+    describe(`#/${meta.id}`, () => {
+      let p: OpenPage;
+      beforeAll(async () => {
+        p = await openPage(`#/${meta.id}`);
+      });
+      afterAll(async () => {
         await p.close();
       });
-    }
+      for (const theme of THEMES) {
+        it(`#/${meta.id} in the ${theme} theme`, async () => {
+          await navigate(p.page, `#/${meta.id}?theme=${theme}`);
+          expect(await p.page.evaluate(() => document.documentElement.dataset.theme ?? 'default')).toBe(theme);
+          expect(await axe(p.page)).toEqual([]);
+        });
+      }
+    });
   }
   it('(axe is live: it does report a low-contrast paragraph)', async () => {
     const p = await openPage('#/');

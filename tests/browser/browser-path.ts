@@ -27,9 +27,16 @@ export async function findBrowser(): Promise<string | undefined> {
 export const NO_BROWSER =
   'No Chromium found: set PUPPETEER_EXECUTABLE_PATH, or run `npx puppeteer browsers install chrome`, or install one (Debian: `apt-get install chromium`).';
 
-/** Chromium flags: WebGL2 from SwiftShader, nothing from the network. */
+/**
+ * Chromium flags for the tests: WebGL2 from SwiftShader, nothing from the network, and the page
+ * composited in software. WebGL still draws in SwiftShader, and every pixel a test checks is read
+ * from the WebGL drawing buffer (no test takes a screenshot), so compositing decides no result;
+ * composited by SwiftShader too, it cost the software GPU a quarter of its time: six fresh pages
+ * with ten changes each took 23.6 s, against 17.0–18.6 s with software compositing (/tmp
+ * experiment, alternating runs). The bench (bench/run.mjs) keeps Chromium's default, as users have it.
+ */
 export function chromiumArgs(extra: string[] = []): string[] {
-  const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-features=Translate,MediaRouter', '--hide-scrollbars', '--force-color-profile=srgb', ...extra];
+  const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-features=Translate,MediaRouter', '--hide-scrollbars', '--force-color-profile=srgb', ...extra];
   if (process.getuid?.() === 0) args.push('--no-sandbox');
   return args;
 }

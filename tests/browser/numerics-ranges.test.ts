@@ -3,8 +3,8 @@ import type { ParamSpec } from '../../src/params/schema.ts';
 import { formatValue } from '../../src/params/url.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { toByte } from '../../src/model/encode.ts';
-import { navigate, notices, openPage, readout, type OpenPage } from './harness.ts';
-import { badReadouts } from './robust-util.ts';
+import { visitRoutes } from './in-page.ts';
+import { navigate, openPage, readout, type OpenPage } from './harness.ts';
 
 /** The ends of a parameter's declared range (every option of an enum), as URL values. */
 function ends(p: ParamSpec): string[] {
@@ -54,32 +54,21 @@ describe('every parameter at the ends of its range', () => {
       for (const k of [0, 1]) routes.push(`#/${meta.id}?${own.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
       const problems: string[] = [];
       await p.page.$$eval('[role="alert"] .notice', (els) => els.forEach((e) => e.remove()));
-      for (const [index, route] of routes.entries()) {
-        await navigate(p.page, route);
+      // each address checked inside the page (tests/browser/in-page.ts), its notices removed so
+      // that they are not the next address's; a view's pixels stay in the page (a megabyte each)
+      const reports = [
+        ...(await visitRoutes(p.page, routes.slice(0, single), { clearNotices: true, blackViews: true })),
+        ...(await visitRoutes(p.page, routes.slice(single), { clearNotices: true })),
+      ];
+      expect(reports.length, 'every address was visited').toBe(routes.length);
+      for (const r of reports) {
+        if (r.hung) problems.push(`${r.route}: data-ready never came`);
         // a value that is valid alone but not with the others at their defaults (the issue's
         // "k_c, k_l, k_q not all zero") is fixed with a notice that says "… with …": allowed
-        const alerts = (await notices(p.page)).filter((m) => !/ with /.test(m));
-        if (alerts.length) problems.push(`${route}: notice ${JSON.stringify(alerts)}`);
-        // notices of this route are not the next route's
-        await p.page.$$eval('[role="alert"] .notice', (els) => els.forEach((e) => e.remove()));
-        const bad = await badReadouts(p.page);
-        if (bad.length) problems.push(`${route}: readouts ${bad.join(', ')}`);
-        if (index >= single) continue;
-        // whether each view has a lit pixel, read inside the page: a view's pixels (a megabyte
-        // of base64 each) stay there, only the names of black views cross to the test
-        const black = await p.page.evaluate(() => {
-          const lab = (window as unknown as { __shadingLab: { readView(n: string): { base64: string } | null } }).__shadingLab;
-          const names: string[] = [];
-          for (const c of document.querySelectorAll<HTMLCanvasElement>('canvas[data-view]')) {
-            const px = lab.readView(c.dataset.view!);
-            const bytes = px ? atob(px.base64) : '';
-            let lit = false;
-            for (let i = 0; i < bytes.length && !lit; i += 4) lit = bytes.charCodeAt(i) + bytes.charCodeAt(i + 1) + bytes.charCodeAt(i + 2) > 0;
-            if (!lit) names.push(c.dataset.view!);
-          }
-          return names;
-        });
-        for (const name of black) problems.push(`${route}: view ${name} is entirely black`);
+        const alerts = r.notices.filter((m) => !/ with /.test(m));
+        if (alerts.length) problems.push(`${r.route}: notice ${JSON.stringify(alerts)}`);
+        if (r.badReadouts.length) problems.push(`${r.route}: readouts ${r.badReadouts.join(', ')}`);
+        for (const name of r.blackViews) problems.push(`${r.route}: view ${name} is entirely black`);
       }
       expect(problems).toEqual([]);
       expect(routes.length).toBeGreaterThanOrEqual(2);

@@ -4,6 +4,7 @@ import puppeteer from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
 import { chromiumArgs } from './browser-path.ts';
 import { navigate, notices, openPage, readView, recordingPage, url, waitReady } from './harness.ts';
+import { visitRoutes } from './in-page.ts';
 import { afterNextFrame, badReadouts, fuzzSettings, JUNK, panelIds, pick, rng } from './robust-util.ts';
 import { serveStatic } from './server.ts';
 
@@ -39,14 +40,17 @@ describe('hostile addresses', () => {
       routes.push(`#/${id}?${parts.join('&')}`);
     }
     expect(routes.length).toBeGreaterThanOrEqual(500);
-    for (const route of routes) {
-      await navigate(p.page, route);
-      const pwned = await p.page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned);
-      expect(pwned, route).toBeUndefined();
-      expect(await p.page.$('img[src="x"], main script, [role="alert"] script'), route).toBeNull();
-      expect(await badReadouts(p.page), route).toEqual([]);
+    // each address checked inside the page (tests/browser/in-page.ts): the same waits as
+    // navigate(), without four round trips per address (54 s → see the closing note of issue 19)
+    const reports = await visitRoutes(p.page, routes);
+    expect(reports.length, 'every address was visited').toBe(routes.length);
+    for (const r of reports) {
+      expect(r.hung, `${r.route}: data-ready came on #/${r.panel}`).toBe(false);
+      expect(r.pwned, `${r.route}: nothing in the address ran`).toBe(false);
+      expect(r.injected, `${r.route}: no markup from the address became elements`).toBe(false);
+      expect(r.badReadouts, r.route).toEqual([]);
     }
-    console.log(`hostile addresses tried: ${routes.length}`);
+    console.log(`hostile addresses tried: ${reports.length}`);
     await p.close();
   }, 15 * 60_000);
 });

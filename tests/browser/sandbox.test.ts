@@ -63,12 +63,28 @@ describe('the normal build in <iframe sandbox="allow-scripts">, host without COR
 });
 
 describe('the normal build, not sandboxed', () => {
-  it('replaces the boot text and writes no failure sentence, even after the wait', async () => {
+  it('replaces the boot text and writes no failure sentence, even when its check after load runs', async () => {
     const o = await recordingPage();
+    // boot.js checks 8 s after load. Rather than sleep through them, keep the callback it hands
+    // to setTimeout for 8,000 ms (it still runs then as well) and run that very check now
+    await o.page.evaluateOnNewDocument(() => {
+      const w = window as unknown as { __bootChecks: Array<() => void> };
+      w.__bootChecks = [];
+      const real = window.setTimeout.bind(window);
+      window.setTimeout = ((fn: TimerHandler, ms?: number, ...rest: unknown[]) => {
+        if (ms === 8000 && typeof fn === 'function') w.__bootChecks.push(fn as () => void);
+        return real(fn, ms, ...rest);
+      }) as typeof window.setTimeout;
+    });
     await o.page.goto(`${inject('baseUrl')}/index.html#/lambert`, { waitUntil: 'load' });
     await o.page.waitForSelector('[data-panel][data-ready]');
     expect(await o.page.$('[data-boot]')).toBeNull();
-    await new Promise((r) => setTimeout(r, 9_000)); // boot.js waits 8 s after load
+    const checks = await o.page.evaluate(() => {
+      const w = window as unknown as { __bootChecks: Array<() => void> };
+      w.__bootChecks.forEach((f) => f());
+      return w.__bootChecks.length;
+    });
+    expect(checks, "boot.js's check after load (its WAIT_MS = 8000)").toBe(1);
     expect(await o.page.$('[data-boot-failed]')).toBeNull();
     expect(o.errors).toEqual([]);
     await o.page.close();
