@@ -8,13 +8,14 @@
 
 uniform vec2 u_viewport;     // drawing-buffer size in pixels
 uniform vec2 u_ndcToView;    // view-space units per NDC unit: the inverse of the projection's scale
+uniform vec2 u_viewCentre;   // the view-space point at the view's centre (a magnified view); 0 unset
 
 out vec4 o_colour;
 
 void main() {
   // the pixel centre in view space; the orthographic ray starts in front of the sphere and runs along −z
   vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
-  vec3 origin = vec3(ndc * u_ndcToView, 2.0);
+  vec3 origin = vec3(ndc * u_ndcToView + u_viewCentre, 2.0);
   vec3 dir = vec3(0.0, 0.0, -1.0);
   // |o + t d|² = 1, a quadratic in t: t² + 2 b t + c = 0 with b = o·d, c = o·o − 1 (|d| = 1)
   float b = dot(origin, dir);

@@ -5,7 +5,7 @@ import { SURFACE_SHADERS } from '../surface-shaders.ts';
  * The accuracy scene's programs beyond the lit surface: the exact sphere (the reference) and the
  * benchmark's fill, with the panel's code (see surface-shaders.ts).
  */
-export const ACCURACY_SHADERS = import.meta.glob(['../../../shaders/programs/exact-sphere.vert', '../../../shaders/programs/exact-sphere.frag', '../../../shaders/programs/fill.vert', '../../../shaders/programs/fill.frag'], {
+export const ACCURACY_SHADERS = import.meta.glob(['../../../shaders/programs/fill.vert', '../../../shaders/programs/fill.frag'], {
   eager: true,
   query: '?raw',
   import: 'default',

@@ -4,6 +4,7 @@ import { encodeColour } from '../../model/encode.ts';
 import { cosDeg } from '../../model/lambert.ts';
 import { normalize, type Vec3 } from '../../model/vec.ts';
 import type { ParamValues } from '../../params/schema.ts';
+import { SPHERE_FILL } from '../lit-sphere.ts';
 
 /**
  * The measured scene, shared by the panel and `npm run bench`: a unit sphere at the origin seen
@@ -21,8 +22,8 @@ export const MESH_IDS: readonly string[] = [...UV_SEGMENTS.map((s) => `uv${s}`),
 /** k_d and k_s of the grey material; the white light has intensity 1 (peak value k_d + k_s = 1). */
 export const KD = 0.7;
 export const KS = 0.3;
-/** Fraction of the view's half-size the sphere's radius fills. */
-export const SPHERE_FILL = 0.9;
+/** Fraction of the view's half-size the sphere's radius fills: the lit sphere's (src/panels/lit-sphere.ts). */
+export { SPHERE_FILL };
 /** Elevation of the light above the view's horizontal plane, so the highlight is off the equator. */
 export const LIGHT_ELEVATION = 30;
 

@@ -3,13 +3,13 @@ import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
 import { Target } from '../../gl/target.ts';
 import { DrawTimer, summarize, type TimeSource } from '../../gl/timer.ts';
-import { VertexArray } from '../../gl/vertex-array.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
 import type { Defines } from '../../shaderlib/assemble.ts';
 import { faceted } from './faceted.ts';
 import { compareImages, type ErrorStats } from './metrics.ts';
-import { KD, KS, lightDirView, meshData, meshSpec, orthoScale, projection, referenceImage, triangles, type LightingModel, type Method } from './model.ts';
+import { ExactSphere } from '../lit-sphere.ts';
+import { KD, KS, lightDirView, meshData, meshSpec, projection, referenceImage, triangles, type LightingModel, type Method } from './model.ts';
 
 export interface SceneState {
   model: LightingModel;
@@ -64,7 +64,7 @@ export class AccuracyScene implements ViewScene {
   private closed = true;
   private target: Target | null = null;
   /** no attributes: the exact sphere's vertex shader makes its triangle from gl_VertexID */
-  private fullscreen: VertexArray | null = null;
+  private sphere: ExactSphere | null = null;
   state: SceneState = { model: 'phong', n: 32, light: 30 };
   selected: { method: Method; mesh: string } = { method: 'phong', mesh: 'uv64' };
 
@@ -79,7 +79,7 @@ export class AccuracyScene implements ViewScene {
     const plain = String(gl.getParameter(gl.RENDERER) ?? '');
     const info = /^(WebKit WebGL|Mozilla)?$/.test(plain) ? gl.getExtension('WEBGL_debug_renderer_info') : null;
     this.renderer = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? plain) : plain;
-    this.fullscreen = new VertexArray(gl, gl.TRIANGLES, [], 3);
+    this.sphere = new ExactSphere(gl);
   }
 
   private mesh(id: string, flat: boolean): GpuMesh {
@@ -134,10 +134,7 @@ export class AccuracyScene implements ViewScene {
     this.begin(gl);
     p.use();
     this.lit(p, width, height);
-    const [sx, sy] = orthoScale(width, height);
-    p.set('u_viewport', [width, height]);
-    p.set('u_ndcToView', [1 / sx, 1 / sy]);
-    this.fullscreen?.draw();
+    this.sphere?.draw(p, width, height);
   }
 
   render(gl: WebGL2RenderingContext, width: number, height: number): void {
@@ -232,7 +229,7 @@ export class AccuracyScene implements ViewScene {
     this.meshes.clear();
     this.target?.dispose();
     this.target = null;
-    this.fullscreen?.dispose();
-    this.fullscreen = null;
+    this.sphere?.dispose();
+    this.sphere = null;
   }
 }

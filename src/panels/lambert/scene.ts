@@ -1,40 +1,35 @@
 import { lightProduct } from '../../gl/light-products.ts';
-import type { GpuMesh } from '../../gl/mesh.ts';
-import { GpuMesh as Mesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
-import { icosphere } from '../../mesh/mesh.ts';
 import { mul, scale } from '../../model/vec.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
+import { ExactSphere, SPHERE_CLEAR, SPHERE_FILL } from '../lit-sphere.ts';
 import { lightDirView, type LambertState } from './model.ts';
 
-/** Fraction of the view's half-size the sphere's radius fills. */
-export const SPHERE_FILL = 0.9;
-/** Icosphere subdivision level of the view: 20·4⁵ = 20 480 triangles. */
-export const SPHERE_LEVEL = 5;
+export { SPHERE_FILL };
 
 /**
  * A Lambertian sphere seen along −z with an orthographic camera, so that the centre pixel's
- * normal points at the eye and the light makes exactly θ with it. Per-pixel lighting of the
- * renormalised interpolated normal: diffuse only, one directional light, nothing else compiled.
+ * normal points at the eye and the light makes exactly θ with it. Per-pixel lighting of the exact
+ * normal (src/panels/lit-sphere.ts): diffuse only, one directional light, nothing else compiled.
  */
 export class LambertScene implements ViewScene {
-  private mesh: GpuMesh | null = null;
+  private sphere: ExactSphere | null = null;
   private programs: ProgramCache | null = null;
   state: LambertState | null = null;
   gamma = false;
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.programs = programs;
-    this.mesh = new Mesh(gl, icosphere(SPHERE_LEVEL));
+    this.sphere = new ExactSphere(gl);
   }
 
   program(): Program {
     const s = this.state!;
     return this.programs!.get({
-      name: 'surface',
-      vertex: 'programs/surface.vert',
-      fragment: 'programs/surface.frag',
+      name: 'exact-sphere',
+      vertex: 'programs/exact-sphere.vert',
+      fragment: 'programs/exact-sphere.frag',
       defines: surfaceDefines({
         diffuse: true,
         specular: 'none',
@@ -52,28 +47,18 @@ export class LambertScene implements ViewScene {
 
   render(gl: WebGL2RenderingContext, width: number, height: number): void {
     const s = this.state;
-    if (!s || !this.mesh) return;
+    if (!s || !this.sphere) return;
     const p = this.program();
-    gl.clearColor(0.08, 0.08, 0.1, 1);
-    gl.clearDepth(1);
-    gl.enable(gl.DEPTH_TEST);
-    gl.enable(gl.CULL_FACE);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.clearColor(SPHERE_CLEAR[0], SPHERE_CLEAR[1], SPHERE_CLEAR[2], 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
     p.use();
-    const aspect = width / height;
-    const sx = aspect >= 1 ? SPHERE_FILL / aspect : SPHERE_FILL;
-    const sy = aspect >= 1 ? SPHERE_FILL : SPHERE_FILL * aspect;
-    // orthographic: x, y scaled to fill the view, z flipped into depth (nearer = smaller)
-    p.set('u_projection', [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, -0.5, 0, 0, 0, 0, 1]);
-    p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-    p.set('u_normalMatrix', [1, 0, 0, 0, 1, 0, 0, 0, 1]);
     p.set('u_dirLightDirView[0]', lightDirView(s.theta));
     p.set('u_dirLightProduct[0].diffuse', lightProduct(scale(mul(s.light, [1, 1, 1]), s.intensity), scale(s.surface, s.kd)));
-    this.mesh.draw();
+    this.sphere.draw(p, width, height);
   }
 
   dispose(): void {
-    this.mesh?.dispose();
-    this.mesh = null;
+    this.sphere?.dispose();
+    this.sphere = null;
   }
 }
