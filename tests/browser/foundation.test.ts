@@ -119,8 +119,9 @@ describe('the shell', () => {
   it('closing a panel leaves no live buffers, vertex arrays, textures or programs', async () => {
     const p = await openPage('#/lambert');
     const open = await stats(p.page);
+    // the exact sphere: one program and a vertex array with no buffers (gl_VertexID makes the triangle)
     expect(open.live.program).toBeGreaterThan(0);
-    expect(open.live.buffer).toBeGreaterThan(0);
+    expect(open.live.vertexArray).toBeGreaterThan(0);
     await navigate(p.page, '#/');
     const closed = await stats(p.page);
     expect(closed.live).toEqual({ buffer: 0, vertexArray: 0, program: 0, shader: 0, texture: 0, framebuffer: 0, renderbuffer: 0, query: 0 });

@@ -21,12 +21,25 @@ async function phone(route: string): Promise<OpenPage> {
  * tap at coordinates measured before that can miss it).
  */
 async function centreOf(o: OpenPage, selector: string): Promise<{ x: number; y: number }> {
-  return o.page.$eval(selector, async (e) => {
-    e.scrollIntoView({ block: 'center' });
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const r = e.getBoundingClientRect();
-    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  // a tap at the centre must land on the element: the point is checked with elementFromPoint,
+  // and measured again after two more frames while something else lies there (a full run once
+  // tapped the PNG button's old place and waited 30 s for a menu that was never asked for)
+  const at = await o.page.$eval(selector, async (e) => {
+    const frames = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+    let what = '';
+    for (let i = 0; i < 20; i++) {
+      e.scrollIntoView({ block: 'center' });
+      await frames();
+      const r = e.getBoundingClientRect();
+      const x = r.left + r.width / 2, y = r.top + r.height / 2;
+      const hit = document.elementFromPoint(x, y);
+      if (hit && (hit === e || e.contains(hit))) return { x, y, what: '' };
+      what = `${Math.round(x)},${Math.round(y)} is ${hit ? `<${hit.tagName.toLowerCase()} class="${hit.getAttribute('class') ?? ''}">` : 'outside the page'}`;
+    }
+    return { x: NaN, y: NaN, what };
   });
+  if (at.what) throw new Error(`${selector} cannot be tapped at its centre after 20 tries: ${at.what}`);
+  return { x: at.x, y: at.y };
 }
 
 async function paramValue(o: OpenPage, name: string): Promise<number> {
@@ -37,6 +50,12 @@ async function paramValue(o: OpenPage, name: string): Promise<number> {
 async function drag(o: OpenPage, from: { x: number; y: number }, dx: number, dy: number): Promise<void> {
   await o.page.touchscreen.touchStart(from.x, from.y);
   for (let i = 1; i <= 8; i++) await o.page.touchscreen.touchMove(from.x + (dx * i) / 8, from.y + (dy * i) / 8);
+  // the finger rests on the new place before it lifts, as on a handle put down on purpose. Lifted
+  // while still moving, the drag is a flick: Chromium starts a fling, and the next tap within a
+  // few hundred ms only stops it and is no click (the PNG menu's tap after this drag then never
+  // opened the menu once frames got faster: measured, a tap 1 s later or a second tap works)
+  await new Promise((r) => setTimeout(r, 150));
+  await o.page.touchscreen.touchMove(from.x + dx, from.y + dy);
   await o.page.touchscreen.touchEnd();
   await new Promise((r) => setTimeout(r, 50));
   await waitReady(o.page);

@@ -4,7 +4,7 @@ import { encodeColour } from '../../model/encode.ts';
 import { cosDeg } from '../../model/lambert.ts';
 import { normalize, type Vec3 } from '../../model/vec.ts';
 import type { ParamValues } from '../../params/schema.ts';
-import { SPHERE_FILL } from '../lit-sphere.ts';
+import { SPHERE_FILL, sphereScale } from '../surface-shaders.ts';
 
 /**
  * The measured scene, shared by the panel and `npm run bench`: a unit sphere at the origin seen
@@ -22,7 +22,7 @@ export const MESH_IDS: readonly string[] = [...UV_SEGMENTS.map((s) => `uv${s}`),
 /** k_d and k_s of the grey material; the white light has intensity 1 (peak value k_d + k_s = 1). */
 export const KD = 0.7;
 export const KS = 0.3;
-/** Fraction of the view's half-size the sphere's radius fills: the lit sphere's (src/panels/lit-sphere.ts). */
+/** Fraction of the view's half-size the sphere's radius fills: the lit sphere's (src/panels/surface-shaders.ts). */
 export { SPHERE_FILL };
 /** Elevation of the light above the view's horizontal plane, so the highlight is off the equator. */
 export const LIGHT_ELEVATION = 30;
@@ -55,11 +55,8 @@ export function lightDirView(thetaDeg: number): Vec3 {
   return normalize([cosDeg(90 - thetaDeg) * ce, se, cosDeg(thetaDeg) * ce]);
 }
 
-/** Orthographic scale of x and y (NDC per view unit) for a drawing buffer of this aspect. */
-export function orthoScale(width: number, height: number): [number, number] {
-  const aspect = width / height;
-  return aspect >= 1 ? [SPHERE_FILL / aspect, SPHERE_FILL] : [SPHERE_FILL, SPHERE_FILL * aspect];
-}
+/** Orthographic scale of x and y (NDC per view unit) for a drawing buffer of this aspect: the lit sphere's. */
+export const orthoScale = (width: number, height: number): [number, number] => sphereScale(width, height);
 
 /** Column-major orthographic projection: x, y scaled, z flipped into depth (nearer = smaller). */
 export function projection(width: number, height: number): number[] {

@@ -8,7 +8,7 @@ import { surfaceDefines } from '../../shaderlib/features.ts';
 import type { Defines } from '../../shaderlib/assemble.ts';
 import { faceted } from './faceted.ts';
 import { compareImages, type ErrorStats } from './metrics.ts';
-import { ExactSphere } from '../lit-sphere.ts';
+import { ExactSphere } from '../surface-shaders.ts';
 import { KD, KS, lightDirView, meshData, meshSpec, projection, referenceImage, triangles, type LightingModel, type Method } from './model.ts';
 
 export interface SceneState {

@@ -3,7 +3,7 @@ import type { Program, ProgramCache } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { mul, scale } from '../../model/vec.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
-import { ExactSphere, SPHERE_CLEAR, SPHERE_FILL } from '../lit-sphere.ts';
+import { ExactSphere, SPHERE_CLEAR, SPHERE_FILL } from '../surface-shaders.ts';
 import { lightDirView, type LambertState } from './model.ts';
 
 export { SPHERE_FILL };
@@ -11,7 +11,7 @@ export { SPHERE_FILL };
 /**
  * A Lambertian sphere seen along −z with an orthographic camera, so that the centre pixel's
  * normal points at the eye and the light makes exactly θ with it. Per-pixel lighting of the exact
- * normal (src/panels/lit-sphere.ts): diffuse only, one directional light, nothing else compiled.
+ * normal (src/panels/surface-shaders.ts): diffuse only, one directional light, nothing else compiled.
  */
 export class LambertScene implements ViewScene {
   private sphere: ExactSphere | null = null;

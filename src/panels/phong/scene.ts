@@ -1,7 +1,7 @@
 import { lightProduct } from '../../gl/light-products.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
-import { ExactSphere, SPHERE_CLEAR, SPHERE_FILL } from '../lit-sphere.ts';
+import { ExactSphere, SPHERE_CLEAR, SPHERE_FILL } from '../surface-shaders.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
 import { lightDirView, normalizationOf, useRobust, viewCentre, type PhongState } from './model.ts';
 
@@ -11,7 +11,7 @@ export { SPHERE_FILL };
  * A shiny sphere seen along −z by an orthographic camera (v = +z everywhere), lit by one white
  * directional light 2θ + φ from the view axis on the left (model.ts: the diagram's θ and φ at
  * the point whose normal is θ + φ from the view axis), lit per pixel with the exact normal
- * (src/panels/lit-sphere.ts). The model, the precision and the
+ * (src/panels/surface-shaders.ts). The model, the precision and the
  * lobe's form select the program's defines: nothing is branched on at run time.
  */
 export class PhongScene implements ViewScene {
