@@ -51,6 +51,26 @@ describe('#/shader', () => {
     }
   });
 
+  it('shows where a wrong solution differs: the difference view lights up there, and only there', async () => {
+    // Lambert lowered by 0.25: on the lit side the two differ by up to 0.25, × 16 saturated; on the
+    // unlit side both are 0 (the output clamps), and beside the sphere both show the background.
+    // A difference view that is never uploaded or drawn reads black everywhere and fails this
+    await navigate(p.page, route('lambert', 'return u_kd * u_light * dot(n, l) - 0.25 * u_light;'));
+    expect(await status(p)).toBe('fail');
+    const lit = await p.page.evaluate(() => {
+      const w = window as unknown as { __shadingLab: { readView(n: string): { width: number; height: number; base64: string } | null } };
+      const r = w.__shadingLab.readView('difference')!;
+      const b = atob(r.base64);
+      let bright = 0;
+      for (let i = 0; i < b.length; i += 4) if (Math.max(b.charCodeAt(i), b.charCodeAt(i + 1), b.charCodeAt(i + 2)) >= 128) bright++;
+      return { bright, total: r.width * r.height };
+    });
+    expect(lit.bright, 'bright difference pixels').toBeGreaterThan(lit.total * 0.2);
+    expect(lit.bright, 'bright difference pixels').toBeLessThan(lit.total);
+    await navigate(p.page, route('phong', PHONG));
+    expect(await diffMax(p)).toBeLessThanOrEqual(32);
+  });
+
   it('fails each usual mistake with a sentence that points at it', async () => {
     for (const [task, code, words] of [
       ['phong', PHONG.replace('u_shininess)', '0.5 * u_shininess)'), /exponent/],

@@ -59,8 +59,9 @@ describe('import boundaries (DESIGN.md)', () => {
   it('only src/gl creates, deletes or reads back GL objects (every GL object has a wrapper there)', () => {
     // WebGL2's create*/delete* names; readPixels with arguments (GlView.readPixels() takes none)
     const glCall = /\.(?:create|delete)(?:Buffer|Framebuffer|Renderbuffer|Texture|VertexArray|Query|Sampler|Shader|Program|TransformFeedback)\s*\(|\.(?:fenceSync|deleteSync)\s*\(|\.readPixels\s*\(\s*[^)\s]/g;
-    // the shader panel's difference texture: its owner's branch is in flight; move it to src/gl when that lands
-    const pending = new Set(['panels/shader/scene.ts']);
+    // files allowed to hold raw GL calls until they move to src/gl (none now: the shader panel's
+    // difference texture became src/gl/texture.ts); a clean file on the list fails
+    const pending = new Set<string>();
     const offenders: string[] = [];
     for (const f of files) {
       const rel = relative(SRC, f);

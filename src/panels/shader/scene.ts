@@ -1,6 +1,7 @@
 import type { Program, ProgramCache, ProgramSpec } from '../../gl/program.ts';
 import { overrideChunk } from '../../gl/sources.ts';
 import { Target } from '../../gl/target.ts';
+import { ImageTexture } from '../../gl/texture.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import type { Vec3 } from '../../model/vec.ts';
 import { spotCosCutoff } from '../../model/lights.ts';
@@ -154,15 +155,13 @@ export class TaskScene implements ViewScene {
 
 /** The difference image: an RGBA texture drawn to fill the view. */
 export class DiffScene implements ViewScene {
-  private gl: WebGL2RenderingContext | null = null;
   private programs: ProgramCache | null = null;
-  private tex: WebGLTexture | null = null;
+  private tex: ImageTexture | null = null;
   image: { size: number; data: Uint8Array } | null = null;
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
-    this.gl = gl;
     this.programs = programs;
-    this.tex = gl.createTexture();
+    this.tex = new ImageTexture(gl);
   }
 
   render(gl: WebGL2RenderingContext, width: number, height: number): void {
@@ -170,11 +169,7 @@ export class DiffScene implements ViewScene {
     gl.clear(gl.COLOR_BUFFER_BIT);
     if (!this.image || !this.programs) return;
     const p = this.programs.get({ name: 'shader-diff', vertex: 'programs/shader-task.vert', fragment: 'programs/shader-diff.frag', defines: {} });
-    gl.bindTexture(gl.TEXTURE_2D, this.tex);
-    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, this.image.size, this.image.size, 0, gl.RGBA, gl.UNSIGNED_BYTE, this.image.data);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    this.tex?.upload(this.image.size, this.image.size, this.image.data, 0);
     p.use();
     p.set('u_size', [width, height]);
     p.set('u_image', 0);
@@ -182,7 +177,7 @@ export class DiffScene implements ViewScene {
   }
 
   dispose(): void {
-    if (this.tex) this.gl?.deleteTexture(this.tex);
+    this.tex?.dispose();
     this.tex = null;
   }
 }
