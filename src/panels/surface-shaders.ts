@@ -31,10 +31,10 @@ export const SURFACE_SHADERS = import.meta.glob(
  * one triangle covers the view and each pixel casts its ray at the true unit sphere
  * (programs/exact-sphere.frag), so every pixel is lit with the exact normal at its centre.
  *
- * The tessellated sphere it replaces (20,480 triangles) cost SwiftShader most of each frame:
- * #/phong's k_d slider took a median 82 ms per change at 1280×900 with it, 47 ms with 320
- * triangles (/tmp experiment with Chromium's software compositing), and its interpolated
- * normals were one more approximation between the pixels and the formula.
+ * The tessellated sphere it replaces (20,480 triangles) cost SwiftShader most of each frame,
+ * and its interpolated normals were one more approximation between the pixels and the formula.
+ * Input to frame on #/phong's first slider went from a median 79 to 62 ms at 1280×720
+ * (`npm run build && node tests/tools/input-latency.mjs --changes 30 --only phong`).
  *
  * A scene asks its ProgramCache for programs/exact-sphere.{vert,frag} with the surface
  * program's defines (the lighting is the same shadeSurface()); they ship in SURFACE_SHADERS

@@ -32,8 +32,9 @@ export const NO_BROWSER =
  * composited in software. WebGL still draws in SwiftShader, and every pixel a test checks is read
  * from the WebGL drawing buffer (no test takes a screenshot), so compositing decides no result;
  * composited by SwiftShader too, it cost the software GPU a quarter of its time: six fresh pages
- * with ten changes each took 23.6 s, against 17.0–18.6 s with software compositing (/tmp
- * experiment, alternating runs). The bench (bench/run.mjs) keeps Chromium's default, as users have it.
+ * with ten changes each took 23.6 s, against 17.0–18.6 s with software compositing (a throwaway
+ * script, alternating runs; the browser files as a whole: 216 → 180 s for five of them). The
+ * bench (bench/run.mjs) keeps Chromium's default, as users have it.
  */
 export function chromiumArgs(extra: string[] = []): string[] {
   const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-features=Translate,MediaRouter', '--hide-scrollbars', '--force-color-profile=srgb', ...extra];

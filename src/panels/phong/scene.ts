@@ -64,7 +64,7 @@ export class PhongScene implements ViewScene {
     p.set('u_dirLightProduct[0].ambient', lightProduct(white, [s.ka, s.ka, s.ka]));
     p.set('u_dirLightProduct[0].diffuse', lightProduct(white, [s.kd, s.kd, s.kd]));
     p.set('u_dirLightProduct[0].specular', lightProduct(white, [s.ks, s.ks, s.ks]));
-    // magnified m times about (cx, cy): v stays +z for every pixel
+    // magnified m times about the diagram's point (viewCentre): v stays +z for every pixel
     this.sphere.draw(p, width, height, { magnify: s.magnify, centre: viewCentre(s.theta, s.phi, Math.max(1, s.magnify)) });
   }
 
