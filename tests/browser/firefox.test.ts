@@ -7,8 +7,9 @@ import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { navigate, readView, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
+import { visitLectureSteps, visitRoutes } from './in-page.ts';
 import { comparePixels, expectedPixel } from './lambert-pixels.ts';
-import { badReadouts, panelIds } from './robust-util.ts';
+import { panelIds } from './robust-util.ts';
 
 /**
  * A second engine: students open the lab in Firefox too, whose WebGL2 here is Mesa's llvmpipe
@@ -92,22 +93,24 @@ describe('Firefox (Mesa llvmpipe) smoke run', () => {
   it('opens every panel: ready, every view drawn, every readout a number', async () => {
     const ids = await panelIds(page);
     expect(ids.length).toBe(PANEL_INFO.length);
-    for (const id of ids) {
-      await navigate(page, `#/${id}`);
-      const messages = await page.$$eval('.view-message', (els) => els.map((e) => e.textContent ?? '').filter((t) => t.trim()));
-      expect(messages, `#/${id}: a view could not draw`).toEqual([]);
-      expect(await badReadouts(page), `#/${id}`).toEqual([]);
+    const reports = await visitRoutes(page, ids.map((id) => `#/${id}`));
+    expect(reports.map((r) => r.panel)).toEqual(ids);
+    for (const r of reports) {
+      expect(r.hung, `${r.route}: data-ready`).toBe(false);
+      expect(r.viewMessages, `${r.route}: a view could not draw`).toEqual([]);
+      expect(r.badReadouts, r.route).toEqual([]);
     }
   });
 
   it('shows every lecture step', async () => {
     expect(steps.length).toBeGreaterThan(10);
-    for (let n = 1; n <= steps.length; n++) {
-      await page.evaluate((n) => void (location.hash = `#/lecture?step=${n}`), n);
-      await page.waitForFunction((n) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${n} /`), { polling: 'mutation', timeout: 60_000 }, n);
-      await waitReady(page);
-      expect(await page.$eval('[data-panel]', (e) => e.getAttribute('data-panel')), `step ${n}`).toBe(steps[n - 1]!.panel);
-      expect(await badReadouts(page), `step ${n}`).toEqual([]);
+    // each step checked inside the page (tests/browser/in-page.ts): a BiDi round trip costs tens of ms
+    const reports = await visitLectureSteps(page, steps.map((_, i) => i + 1));
+    expect(reports.length, 'every step was reached').toBe(steps.length);
+    for (const r of reports) {
+      expect(r.hung, `step ${r.step}: shown and ready`).toBe(false);
+      expect(r.panel, `step ${r.step}`).toBe(steps[r.step - 1]!.panel);
+      expect(r.badReadouts, `step ${r.step}`).toEqual([]);
     }
   });
 

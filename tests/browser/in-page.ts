@@ -13,6 +13,8 @@ export interface RouteReport {
   badReadouts: string[];
   /** views with no lit pixel (only when asked: it draws and reads every view back) */
   blackViews: string[];
+  /** the text of every view that says it cannot draw (a .view-message with words in it) */
+  viewMessages: string[];
   /** something in the address ran: window.__pwned was set */
   pwned: boolean;
   /** markup from the address became elements: an img src=x, or a script in the panel or a notice */
@@ -99,9 +101,10 @@ export async function visitRoutes(page: Page, routes: readonly string[], o: Visi
                 if (!lit) blackViews.push(name);
               }
             }
+            const viewMessages = [...document.querySelectorAll('.view-message')].map((e) => e.textContent ?? '').filter((t) => t.trim());
             const pwned = (window as unknown as { __pwned?: unknown }).__pwned !== undefined;
             const injected = !!document.querySelector('img[src="x"], main script, [role="alert"] script');
-            reports.push({ route, panel, hung, notices, badReadouts, blackViews, pwned, injected });
+            reports.push({ route, panel, hung, notices, badReadouts, blackViews, viewMessages, pwned, injected });
             if (hung) break; // the rest would wait on a panel that does not answer
           }
           return reports;
@@ -111,6 +114,65 @@ export async function visitRoutes(page: Page, routes: readonly string[], o: Visi
       )),
     );
     if (out.at(-1)?.hung) break;
+  }
+  return out;
+}
+
+/** What one lecture step showed, read inside the page once it was ready. */
+export interface StepReport {
+  step: number;
+  /** the panel on screen ('' = none) */
+  panel: string;
+  /** the lecture bar never counted this step with a panel ready under it */
+  hung: boolean;
+  /** visible readouts whose data-value is missing, empty, NaN or infinite, as name=value */
+  badReadouts: string[];
+}
+
+/**
+ * Open lecture steps one after another, each checked inside the page: the hash is set to the
+ * step, then the page is waited on until the lecture bar counts that step and a panel says
+ * data-ready. That cannot be the last step's data-ready: lecture mode writes the count and, in
+ * the same task, removes the last panel (another panel) or invalidates it (a new state of the
+ * same one; src/shell/lecture-mode.ts showStep → main.ts showPanel). The same waits the walks
+ * made through the protocol, without their five round trips per step (a WebDriver BiDi round
+ * trip to Firefox costs tens of ms: Firefox's 79 steps took 35 s that way, 8 s this way).
+ */
+export async function visitLectureSteps(page: Page, steps: readonly number[], timeoutMs = 60_000): Promise<StepReport[]> {
+  const out: StepReport[] = [];
+  for (let i = 0; i < steps.length; i += 10) {
+    const batch = await page.evaluate(
+      async (batch: number[], timeoutMs: number) => {
+        const shown = (step: number): boolean => !!document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${step} /`) && !!document.querySelector('[data-panel][data-ready]');
+        const reports = [];
+        for (const step of batch) {
+          location.hash = `#/lecture?step=${step}`;
+          const ok = await new Promise<boolean>((resolve) => {
+            if (shown(step)) return resolve(true);
+            const mo = new MutationObserver(() => {
+              if (!shown(step)) return;
+              clearTimeout(t);
+              mo.disconnect();
+              resolve(true);
+            });
+            const t = setTimeout(() => (mo.disconnect(), resolve(false)), timeoutMs);
+            mo.observe(document.body, { attributes: true, subtree: true, childList: true, characterData: true });
+          });
+          const badReadouts = [...document.querySelectorAll('[data-readout]')]
+            .filter((e) => !e.closest('[hidden]')) // a hidden readout shows no number
+            .map((e) => [e.getAttribute('data-readout') ?? '?', e.getAttribute('data-value')] as const)
+            .filter(([, v]) => v === null || v.trim() === '' || !Number.isFinite(Number(v)))
+            .map(([n, v]) => `${n}=${v}`);
+          reports.push({ step, panel: document.querySelector('[data-panel][data-ready]')?.getAttribute('data-panel') ?? '', hung: !ok, badReadouts });
+          if (!ok) break; // the rest would wait on a page that does not answer
+        }
+        return reports;
+      },
+      steps.slice(i, i + 10) as number[],
+      timeoutMs,
+    );
+    out.push(...batch);
+    if (batch.at(-1)?.hung) break;
   }
   return out;
 }
