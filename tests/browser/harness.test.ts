@@ -54,3 +54,28 @@ describe('the browser test harness', () => {
     expect(() => assertNoPageErrors()).not.toThrow();
   });
 });
+
+describe('fresh pages', () => {
+  const write = (p: OpenPage, key: string): Promise<void> => p.page.evaluate((k) => localStorage.setItem(k, 'x'), key);
+  const keys = (p: OpenPage): Promise<string[]> => p.page.evaluate(() => Object.keys(localStorage));
+
+  it('start with empty storage after a page that wrote to it has closed', async () => {
+    const a = await openPage('#/');
+    await write(a, 'from-a');
+    await a.close();
+    const b = await openPage('#/');
+    expect(await keys(b)).toEqual([]);
+    await b.close();
+  });
+
+  it('never share storage while both are open', async () => {
+    const a = await openPage('#/');
+    const b = await openPage('#/');
+    await write(a, 'from-a');
+    await write(b, 'from-b');
+    expect(await keys(a)).toEqual(['from-a']);
+    expect(await keys(b)).toEqual(['from-b']);
+    await a.close();
+    await b.close();
+  });
+});
