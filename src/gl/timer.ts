@@ -79,40 +79,59 @@ export class DrawTimer {
     return { samples, source: 'cpu-readpixels', discarded: 0 };
   }
 
+  /**
+   * The queries of one batch (one per sample still wanted) are issued back to back and polled
+   * together: a query's result arrives only after the page returns to its event loop, so polling
+   * each before the next draw cost one wait per sample. On SwiftShader here the accuracy sweep
+   * took 9.2 s that way and 8.0 s this way, its first point 1.47 → 1.29 s (medians of 3,
+   * `npm run build && node tests/tools/sweep-time.mjs`). A disjoint frame during the batch
+   * discards all its samples, since any of them may span it.
+   */
   private async gpu(draw: () => void, o: TimingOptions, ext: TimerQueryExt): Promise<Timing> {
     const gl = this.gl;
     const samples: number[] = [];
-    let discarded = 0;
+    const ready = (q: WebGLQuery): boolean => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) as boolean;
+    let tries = 0;
     // at most 4× the wanted samples: a GPU that is always disjoint must not loop for ever
-    for (let attempt = 0; samples.length < o.repeats && attempt < 4 * o.repeats; attempt++) {
+    while (samples.length < o.repeats && tries < 4 * o.repeats) {
       gl.getParameter(ext.GPU_DISJOINT_EXT); // reading clears the flag
-      const q = gl.createQuery()!;
-      track('query', 1);
-      gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
-      draw();
-      gl.endQuery(ext.TIME_ELAPSED_EXT);
+      const queries: WebGLQuery[] = [];
+      while (queries.length + samples.length < o.repeats) {
+        const q = gl.createQuery()!;
+        track('query', 1);
+        queries.push(q);
+        gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
+        draw();
+        gl.endQuery(ext.TIME_ELAPSED_EXT);
+      }
+      tries += queries.length;
       gl.flush();
-      let polls = 0;
-      while (!gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) && !gl.isContextLost() && polls++ < 2000) await wait();
+      for (let polls = 0; !queries.every(ready) && !gl.isContextLost() && polls++ < 2000; ) await wait();
       const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT) as boolean;
-      const available = gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) as boolean;
-      if (available && !disjoint) samples.push((gl.getQueryParameter(q, gl.QUERY_RESULT) as number) / 1e6);
-      else discarded++;
-      gl.deleteQuery(q);
-      track('query', -1);
+      for (const q of queries) {
+        if (ready(q) && !disjoint) samples.push((gl.getQueryParameter(q, gl.QUERY_RESULT) as number) / 1e6);
+        gl.deleteQuery(q);
+        track('query', -1);
+      }
     }
-    return { samples, source: 'gpu-timer', discarded };
+    return { samples, source: 'gpu-timer', discarded: tries - samples.length };
   }
+}
+
+/**
+ * The p-quantile of ascending values by linear interpolation between order statistics (R's
+ * type 7): the one rule for every draw-time spread in the lab (summarize here, quartiles in the
+ * accuracy panel's metrics).
+ */
+export function quantile(sorted: ArrayLike<number>, p: number): number {
+  const i = p * (sorted.length - 1);
+  const lo = Math.floor(i), hi = Math.ceil(i);
+  return sorted[lo]! + (sorted[hi]! - sorted[lo]!) * (i - lo);
 }
 
 /** Median and interquartile range (linear interpolation between order statistics). */
 export function summarize(samples: readonly number[]): { median: number; iqr: number; min: number; max: number } {
   if (!samples.length) return { median: 0, iqr: 0, min: 0, max: 0 };
   const s = [...samples].sort((a, b) => a - b);
-  const q = (p: number): number => {
-    const i = p * (s.length - 1);
-    const lo = Math.floor(i), hi = Math.ceil(i);
-    return s[lo]! + (s[hi]! - s[lo]!) * (i - lo);
-  };
-  return { median: q(0.5), iqr: q(0.75) - q(0.25), min: s[0]!, max: s[s.length - 1]! };
+  return { median: quantile(s, 0.5), iqr: quantile(s, 0.75) - quantile(s, 0.25), min: s[0]!, max: s[s.length - 1]! };
 }

@@ -1,3 +1,4 @@
+import { quantile } from '../../gl/timer.ts';
 /**
  * Error of a rendered image against the reference. Both are RGBA, rows bottom to top; a pixel
  * is covered where its alpha is above 1/2. The interior is what both cover: errors there say
@@ -110,7 +111,7 @@ export function maxErrorByEdgeDistance(image: Float32Array, width: number, heigh
 
 /**
  * A point's draw time: lower quartile, median and upper quartile of its samples (ms), by linear
- * interpolation between order statistics (R's type 7, as summarize() in gl/timer.ts), so that
+ * interpolation between order statistics (R's type 7: quantile() in gl/timer.ts), so that
  * q3 − q1 is the IQR the table has always shown. `n` is the number of samples used: non-finite
  * and negative samples (a timer that failed) are dropped.
  */
@@ -127,12 +128,7 @@ export interface Quartiles {
 export function quartiles(samples: readonly number[] | null | undefined): Quartiles | null {
   const s = Float64Array.from((Array.isArray(samples) ? samples : []).filter((x) => typeof x === 'number' && Number.isFinite(x) && x >= 0)).sort();
   if (!s.length) return null;
-  const q = (p: number): number => {
-    const i = p * (s.length - 1);
-    const lo = Math.floor(i), hi = Math.ceil(i);
-    return s[lo]! + (s[hi]! - s[lo]!) * (i - lo);
-  };
-  return { q1: q(0.25), median: q(0.5), q3: q(0.75), n: s.length, min: s[0]!, max: s[s.length - 1]! };
+  return { q1: quantile(s, 0.25), median: quantile(s, 0.5), q3: quantile(s, 0.75), n: s.length, min: s[0]!, max: s[s.length - 1]! };
 }
 
 /** 0.15: a spread is narrow when its IQR is at most 15 % of its median. */
