@@ -172,6 +172,7 @@ function buildPngMenu(o: ToolbarOptions, status: (t: string) => void): { opener:
     opener.setAttribute('aria-expanded', String(open));
   };
   opener.addEventListener('click', () => {
+    if (menu.hidden) void menuStyles(menu);
     show(!!menu.hidden);
     if (!menu.hidden) figures.focus();
   });
@@ -231,7 +232,19 @@ function buildPngMenu(o: ToolbarOptions, status: (t: string) => void): { opener:
   return { opener, menu };
 }
 
-/** The export menu's and the touch rules' stylesheet, once per document or shadow root. */
+/** Add a constructed stylesheet to a document or shadow root (false: this browser has none). */
+function adopt(root: Document | ShadowRoot, css: string): boolean {
+  try {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(css);
+    root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
+    return true;
+  } catch {
+    return false; // a browser without constructed stylesheets: the menu works unstyled
+  }
+}
+
+/** The touch rules' stylesheet, once per document or shadow root. */
 const adopted = new WeakSet<Document | ShadowRoot>();
 function adoptStyles(el: HTMLElement, tries = 10): void {
   requestAnimationFrame(() => {
@@ -242,12 +255,16 @@ function adoptStyles(el: HTMLElement, tries = 10): void {
     }
     if (adopted.has(root)) return;
     adopted.add(root);
-    try {
-      const sheet = new CSSStyleSheet();
-      sheet.replaceSync(exportCss);
-      root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
-    } catch {
-      // a browser without constructed stylesheets: the menu works unstyled
-    }
+    adopt(root, exportCss);
   });
+}
+
+/** The PNG menu's stylesheet, loaded when a menu first opens, once per document or shadow root. */
+const menuStyled = new WeakSet<Document | ShadowRoot>();
+async function menuStyles(menu: HTMLElement): Promise<void> {
+  const root = menu.getRootNode();
+  if (!(root instanceof Document || root instanceof ShadowRoot) || menuStyled.has(root)) return;
+  menuStyled.add(root);
+  const css = await import('./png-menu.css?inline').then((m) => m.default as string, () => null);
+  if (css === null || !adopt(root, css)) menuStyled.delete(root); // try again on the next opening
 }
