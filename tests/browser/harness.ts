@@ -80,18 +80,62 @@ export function assertNoPageErrors(): void {
   if (found.length) throw new Error(`the page recorded ${found.length} console error(s) or uncaught exception(s):\n${found.join('\n')}`);
 }
 
+/** Pages freshPage() opened in a browser's default context and that are not closed yet. */
+const inDefault = new WeakMap<Browser, Set<Page>>();
+
 /**
- * A page in a browser context of its own: its storage starts empty (the lab remembers the theme
- * and layout on this browser, and one test's choice must not leak into the next). Closing the
- * page closes its context.
+ * A page whose storage starts empty (the lab remembers the theme and layout on this browser,
+ * and one test's choice must not leak into the next).
+ *
+ * When no other page is open in the browser's default context, the page opens there, and its
+ * origins' storage (localStorage, service workers, caches, IndexedDB) is cleared when it opens
+ * and again when it closes. A context of its own would also start empty, but each one starts
+ * with empty GPU program and font caches and a new renderer: on this machine a page cost about
+ * 1.29 s from creation to close that way against 0.68 s in the default context (`#/lambert`,
+ * median of 8, newPage 480 → 183 ms, first frame 370 → 228 ms; a throwaway script). Alternating
+ * runs of `npx vitest run --project browser` on six page-heavy files (a11y, figure-text,
+ * questions, lecture, foundation, reflect): 159 and 146 s with a context per page, 117 and 101 s
+ * this way; a11y + robust: 260 s against 201 s (the robust file's long-lived pages no slower). While
+ * another page is open there (a test that keeps two pages), the new page gets a context of its
+ * own, as before, so that two open pages never share storage; so does every Firefox page.
  */
 export async function freshPage(b: Browser): Promise<Page> {
-  const context = await b.createBrowserContext();
-  const page = await context.newPage();
+  const mine = inDefault.get(b) ?? new Set<Page>();
+  inDefault.set(b, mine);
+  for (const p of mine) if (p.isClosed()) mine.delete(p);
+  // puppeteer's first tab stays on about:blank; any other page there is a test's
+  const others = (await b.defaultBrowserContext().pages()).filter((p) => !p.isClosed() && (mine.has(p) || p.url() !== 'about:blank'));
+  // clearing storage takes Chromium's protocol (Firefox speaks WebDriver BiDi here)
+  if (others.length > 0 || /firefox/i.test(await b.version())) {
+    const context = await b.createBrowserContext();
+    const page = await context.newPage();
+    const close = page.close.bind(page);
+    page.close = async (options?: { runBeforeUnload?: boolean }) => {
+      await close(options);
+      await context.close();
+    };
+    return page;
+  }
+  const page = await b.newPage();
+  mine.add(page);
+  const origins = new Set<string>([new URL(inject('baseUrl')).origin]);
+  // (the lab writes nothing while a page closes: no unload or pagehide handler)
+  const clear = async (): Promise<void> => {
+    const cdp = await page.createCDPSession();
+    for (const origin of origins) await cdp.send('Storage.clearDataForOrigin', { origin, storageTypes: 'all' });
+    await cdp.detach();
+  };
+  await clear();
+  page.on('framenavigated', (f) => {
+    const u = f.url();
+    if (/^https?:/.test(u)) origins.add(new URL(u).origin);
+  });
   const close = page.close.bind(page);
   page.close = async (options?: { runBeforeUnload?: boolean }) => {
+    if (page.isClosed()) return;
+    await clear();
     await close(options);
-    await context.close();
+    mine.delete(page);
   };
   return page;
 }
