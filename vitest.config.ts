@@ -2,10 +2,6 @@ import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
   test: {
-    // two workers on this 2-core machine (vitest's default is one fewer than the cores): the unit
-    // files run beside the browser files instead of after them; the browser files still run one
-    // at a time (below)
-    maxWorkers: 2,
     projects: [
       {
         extends: true,
