@@ -7,6 +7,9 @@ export default defineConfig({
         extends: true,
         test: {
           name: 'unit',
+          // pure Node modules with no shared state between files: one module graph for all of them
+          // (a fresh one per file cost 0.35 s each: 18.8 s → 5.6 s; green with the files shuffled)
+          isolate: false,
           include: ['tests/unit/**/*.test.ts'],
           environment: 'node',
         },
