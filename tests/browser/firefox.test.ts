@@ -7,7 +7,7 @@ import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { navigate, readView, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
-import { visitLectureSteps, visitRoutes } from './in-page.ts';
+import { visitRoutes } from './in-page.ts';
 import { comparePixels, expectedPixel } from './lambert-pixels.ts';
 import { panelIds } from './robust-util.ts';
 
@@ -105,13 +105,13 @@ describe('Firefox (Mesa llvmpipe) smoke run', () => {
   it('shows every lecture step', async () => {
     expect(steps.length).toBeGreaterThan(10);
     // each step checked inside the page (tests/browser/in-page.ts): a BiDi round trip costs tens of ms
-    const reports = await visitLectureSteps(page, steps.map((_, i) => i + 1));
+    const reports = await visitRoutes(page, steps.map((_, i) => `#/lecture?step=${i + 1}`));
     expect(reports.length, 'every step was reached').toBe(steps.length);
-    for (const r of reports) {
-      expect(r.hung, `step ${r.step}: shown and ready`).toBe(false);
-      expect(r.panel, `step ${r.step}`).toBe(steps[r.step - 1]!.panel);
-      expect(r.badReadouts, `step ${r.step}`).toEqual([]);
-    }
+    reports.forEach((r, i) => {
+      expect(r.hung, `step ${i + 1}: shown and ready`).toBe(false);
+      expect(r.panel, `step ${i + 1}`).toBe(steps[i]!.panel);
+      expect(r.badReadouts, `step ${i + 1}`).toEqual([]);
+    });
   });
 
   it('draws Lambert sphere pixels within 2/255 of the formula', async () => {

@@ -3,7 +3,8 @@ import type { Page } from 'puppeteer';
 /** What one address showed, read inside the page once its panel said it was ready. */
 export interface RouteReport {
   route: string;
-  /** the panel the address opened ('' = the home page, where an unknown panel goes) */
+  /** the panel the address opened ('' = the home page, where an unknown panel goes); for a
+   * lecture step, the panel the step shows */
   panel: string;
   /** data-ready never came on that panel within the timeout */
   hung: boolean;
@@ -35,8 +36,15 @@ export interface VisitOptions {
  * is set, the router's hashchange is awaited (its listener was added first, so it has removed or
  * replaced the panel whose data-ready was set), then data-ready on the panel the address names.
  * The same waits as the harness's navigate(), without the test's round trips to the page for
- * each step (five per address, which cost as much as the address itself here). Batches of 25
- * keep one evaluate short.
+ * each step (five per address, which cost as much as the address itself here; over WebDriver
+ * BiDi to Firefox, tens of ms each: its 79 lecture steps took 35 s that way, 8 s this way).
+ * Batches of 25 keep one evaluate short.
+ *
+ * A lecture step (`#/lecture?step=k`) opens its state after a module load, so there the wait is
+ * for the lecture bar to count step k with a panel ready under it. That cannot be the last
+ * step's data-ready: lecture mode writes the count and, in the same task, removes the last panel
+ * (another panel) or invalidates it (a new state of the same one; src/shell/lecture-mode.ts
+ * showStep → main.ts showPanel).
  */
 export async function visitRoutes(page: Page, routes: readonly string[], o: VisitOptions = {}): Promise<RouteReport[]> {
   const out: RouteReport[] = [];
@@ -59,17 +67,18 @@ export async function visitRoutes(page: Page, routes: readonly string[], o: Visi
             return p.replace(/\/+$/, '');
           };
           const readyOn = (id: string): boolean => [...document.querySelectorAll('[data-panel][data-ready]')].some((e) => e.getAttribute('data-panel') === id);
-          const ready = (id: string): Promise<boolean> =>
+          const stepShown = (step: string): boolean => !!document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${step} /`) && !!document.querySelector('[data-panel][data-ready]');
+          const until = (shown: () => boolean): Promise<boolean> =>
             new Promise((resolve) => {
-              if (readyOn(id)) return resolve(true);
+              if (shown()) return resolve(true);
               const mo = new MutationObserver(() => {
-                if (!readyOn(id)) return;
+                if (!shown()) return;
                 clearTimeout(t);
                 mo.disconnect();
                 resolve(true);
               });
               const t = setTimeout(() => (mo.disconnect(), resolve(false)), o.timeoutMs ?? 60_000);
-              mo.observe(document.body, { attributes: true, subtree: true, childList: true });
+              mo.observe(document.body, { attributes: true, subtree: true, childList: true, characterData: true });
             });
           type Lab = { panel(): { views: Map<string, { readPixels(): { data: Uint8Array } | null }> } | null };
           const lab = (window as unknown as { __shadingLab: Lab }).__shadingLab;
@@ -83,8 +92,9 @@ export async function visitRoutes(page: Page, routes: readonly string[], o: Visi
             // setting the hash it already has changes nothing: the panel on screen is the one
             if (location.hash !== before) await handled;
             else window.removeEventListener('hashchange', onChange);
-            const panel = panelOf(location.hash);
-            const hung = !(await ready(panel));
+            const step = panelOf(location.hash) === 'lecture' ? /[?&]step=(\d+)/.exec(location.hash)?.[1] : undefined;
+            const hung = !(await (step ? until(() => stepShown(step)) : until(() => readyOn(panelOf(location.hash)))));
+            const panel = step ? (document.querySelector('[data-panel][data-ready]')?.getAttribute('data-panel') ?? '') : panelOf(location.hash);
             const notices = [...document.querySelectorAll('[role="alert"] .notice')].map((e) => e.textContent ?? '');
             if (o.clearNotices) document.querySelectorAll('[role="alert"] .notice').forEach((e) => e.remove());
             const badReadouts = [...document.querySelectorAll('[data-readout]')]
@@ -118,61 +128,3 @@ export async function visitRoutes(page: Page, routes: readonly string[], o: Visi
   return out;
 }
 
-/** What one lecture step showed, read inside the page once it was ready. */
-export interface StepReport {
-  step: number;
-  /** the panel on screen ('' = none) */
-  panel: string;
-  /** the lecture bar never counted this step with a panel ready under it */
-  hung: boolean;
-  /** visible readouts whose data-value is missing, empty, NaN or infinite, as name=value */
-  badReadouts: string[];
-}
-
-/**
- * Open lecture steps one after another, each checked inside the page: the hash is set to the
- * step, then the page is waited on until the lecture bar counts that step and a panel says
- * data-ready. That cannot be the last step's data-ready: lecture mode writes the count and, in
- * the same task, removes the last panel (another panel) or invalidates it (a new state of the
- * same one; src/shell/lecture-mode.ts showStep → main.ts showPanel). The same waits the walks
- * made through the protocol, without their five round trips per step (a WebDriver BiDi round
- * trip to Firefox costs tens of ms: Firefox's 79 steps took 35 s that way, 8 s this way).
- */
-export async function visitLectureSteps(page: Page, steps: readonly number[], timeoutMs = 60_000): Promise<StepReport[]> {
-  const out: StepReport[] = [];
-  for (let i = 0; i < steps.length; i += 10) {
-    const batch = await page.evaluate(
-      async (batch: number[], timeoutMs: number) => {
-        const shown = (step: number): boolean => !!document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${step} /`) && !!document.querySelector('[data-panel][data-ready]');
-        const reports = [];
-        for (const step of batch) {
-          location.hash = `#/lecture?step=${step}`;
-          const ok = await new Promise<boolean>((resolve) => {
-            if (shown(step)) return resolve(true);
-            const mo = new MutationObserver(() => {
-              if (!shown(step)) return;
-              clearTimeout(t);
-              mo.disconnect();
-              resolve(true);
-            });
-            const t = setTimeout(() => (mo.disconnect(), resolve(false)), timeoutMs);
-            mo.observe(document.body, { attributes: true, subtree: true, childList: true, characterData: true });
-          });
-          const badReadouts = [...document.querySelectorAll('[data-readout]')]
-            .filter((e) => !e.closest('[hidden]')) // a hidden readout shows no number
-            .map((e) => [e.getAttribute('data-readout') ?? '?', e.getAttribute('data-value')] as const)
-            .filter(([, v]) => v === null || v.trim() === '' || !Number.isFinite(Number(v)))
-            .map(([n, v]) => `${n}=${v}`);
-          reports.push({ step, panel: document.querySelector('[data-panel][data-ready]')?.getAttribute('data-panel') ?? '', hung: !ok, badReadouts });
-          if (!ok) break; // the rest would wait on a page that does not answer
-        }
-        return reports;
-      },
-      steps.slice(i, i + 10) as number[],
-      timeoutMs,
-    );
-    out.push(...batch);
-    if (batch.at(-1)?.hung) break;
-  }
-  return out;
-}

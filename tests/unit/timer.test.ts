@@ -113,11 +113,10 @@ describe('DrawTimer with a GPU timer', () => {
 
   it('gives up after four times the wanted samples when every batch is disjoint', async () => {
     const f = fakeGl({ ns: () => 1e6, lag: 1 });
-    const always = f.draw;
     const gl = f.gl as unknown as { getParameter(p: number): unknown };
     const get = gl.getParameter.bind(gl);
     gl.getParameter = (p: number) => (p === GPU_DISJOINT_EXT ? true : get(p));
-    const t = await timeWith({ ...f, draw: always }, 3);
+    const t = await timeWith(f, 3);
     expect(t.samples).toEqual([]);
     expect(t.discarded).toBe(12);
     expect(f.draws()).toBe(1 + 12);
