@@ -3,12 +3,12 @@
  *
  *   I = I_a·k_a + Σ_lights I_l · (k_d (n·l) + k_s (v·r)^n)
  *
- * typeset with KaTeX (imported only by the panels that show it, so only their chunks carry it).
+ * typeset with KaTeX, which is fetched when a panel that shows it opens (src/panels/katex-render.ts):
+ * the panel draws its views meanwhile, and awaits typeset() after them, so that data-ready still
+ * means the equation is typeset.
  * The slide writes k_s·I_ambient for the first term; the ambient reflectance k_a is meant, and
  * the caption says so. One colour channel (a scalar), as the slide writes it.
  */
-import katex from 'katex';
-import 'katex/dist/katex.min.css';
 import './equation.css';
 import { h } from '../ui/dom.ts';
 
@@ -94,9 +94,15 @@ const KATEX_OPTIONS = {
   strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'warn'),
 };
 
+type Render = typeof import('./katex-render.ts').render;
+let katexModule: Promise<Render> | null = null;
+/** KaTeX's chunk, requested once for the whole page. */
+const loadKatex = (): Promise<Render> => (katexModule ??= import('./katex-render.ts').then((m) => m.render));
+
 /**
  * The equation's figure. update() re-typesets only when the LaTeX changes (the numbers or the
- * highlighted term), not on every frame.
+ * highlighted term), not on every frame. Until KaTeX has arrived the lines are empty and the
+ * figure is aria-busy; typeset() resolves once the latest LaTeX is on the page.
  */
 export class LiveEquation {
   readonly element: HTMLElement;
@@ -104,24 +110,52 @@ export class LiveEquation {
   private numbers = h('div', { class: 'eq-line', 'data-equation': 'numbers' });
   private symbolicTex = '';
   private numbersTex = '';
+  /** the LaTeX on the page now, per line ('' before KaTeX has typeset it) */
+  private shown = { symbolic: '', numbers: '' };
+  private render: Render | null = null;
+  private readonly loaded: Promise<void>;
 
   constructor(caption: string) {
-    this.element = h('figure', { class: 'equation-figure', 'data-equation-figure': '' }, this.symbolic, this.numbers, h('figcaption', { text: caption }));
+    this.element = h('figure', { class: 'equation-figure', 'data-equation-figure': '', 'aria-busy': 'true' }, this.symbolic, this.numbers, h('figcaption', { text: caption }));
+    this.loaded = loadKatex().then(
+      (render) => {
+        this.render = render;
+        this.element.removeAttribute('aria-busy');
+        this.flush();
+      },
+      (e: unknown) => {
+        // offline before the chunk was cached: say so in the figure, the rest of the panel works
+        this.element.removeAttribute('aria-busy');
+        this.symbolic.textContent = `The equation could not be typeset: KaTeX did not load (${e instanceof Error ? e.message : String(e)}).`;
+      },
+    );
   }
 
   /** e = null: nothing to substitute (the probe is off the sphere): the symbolic form only */
   update(e: EquationNumbers | null, on: TermName | null, lobe: 'v·r' | 'n·h'): void {
     const tex = e ? equationTex(e, on, lobe) : { symbolic: equationTex({ ambientLight: 0, ka: 0, ambient: 0, emission: 0, lights: [], total: 0 }, on, lobe).symbolic, numbers: '\\text{the probe is off the sphere: no numbers to put in}' };
-    // each line is typeset only when its own LaTeX changed: a slider moves the numbers, and the
-    // symbolic line changes only with the highlighted term or the lobe's form
-    if (tex.symbolic !== this.symbolicTex) {
-      this.symbolicTex = tex.symbolic;
-      katex.render(tex.symbolic, this.symbolic, KATEX_OPTIONS);
-    }
-    if (tex.numbers !== this.numbersTex) {
-      this.numbersTex = tex.numbers;
-      katex.render(tex.numbers, this.numbers, KATEX_OPTIONS);
-    }
+    this.symbolicTex = tex.symbolic;
+    this.numbersTex = tex.numbers;
     this.element.dataset.highlight = on ?? 'none';
+    this.flush();
+  }
+
+  /** Resolves once KaTeX has loaded (or failed to) and the latest LaTeX is typeset. */
+  typeset(): Promise<void> {
+    return this.loaded;
+  }
+
+  // each line is typeset only when its own LaTeX changed: a slider moves the numbers, and the
+  // symbolic line changes only with the highlighted term or the lobe's form
+  private flush(): void {
+    if (!this.render) return;
+    if (this.symbolicTex !== this.shown.symbolic) {
+      this.shown.symbolic = this.symbolicTex;
+      this.render(this.symbolicTex, this.symbolic, KATEX_OPTIONS);
+    }
+    if (this.numbersTex !== this.shown.numbers) {
+      this.shown.numbers = this.numbersTex;
+      this.render(this.numbersTex, this.numbers, KATEX_OPTIONS);
+    }
   }
 }

@@ -271,6 +271,8 @@ function mount(host: PanelHost): PanelInstance {
         shaderSummary.textContent = `Compiled fragment shader (${src.split('\n').length - 1} lines): only what this scene uses`;
         shaderPre.textContent = src;
       }
+      // after the views: their first frame does not wait for KaTeX's chunk; data-ready does
+      await equation.typeset();
     },
     dispose() {
       // the views (and their scenes) are disposed by the host

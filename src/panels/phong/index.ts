@@ -147,6 +147,8 @@ function mount(host: PanelHost): PanelInstance {
           c.view.draw();
         }
       }
+      // after the views: their first frame does not wait for KaTeX's chunk; data-ready does
+      await equation.typeset();
     },
     dispose() {
       // the view (and its scene) is disposed by the host
