@@ -2,6 +2,7 @@ import { createHash } from 'node:crypto';
 import { readdir, readFile } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { routePreload } from './scripts/route-preload.ts';
 import { stripGlslComments } from './src/shaderlib/strip.ts';
 
 const root = import.meta.dirname;
@@ -126,7 +127,7 @@ export default defineConfig(({ mode, command }) => {
   }
   return {
     base: './',
-    plugins: [stripShaderComments(), serviceWorker()],
+    plugins: [stripShaderComments(), routePreload(), serviceWorker()],
     // a built site has dist/sw.js; the dev server and the one-file build have none
     define: { __SERVICE_WORKER__: JSON.stringify(command === 'build') },
     build: {
