@@ -28,6 +28,14 @@ export function parseArgs(argv) {
   return o;
 }
 
+/** A headless Chromium with the bench's flags (Chromium's default compositing, as users have it). */
+export async function launchBench() {
+  const executablePath = findBrowser();
+  if (!executablePath) throw new Error('No Chromium found: set PUPPETEER_EXECUTABLE_PATH or install chromium.');
+  const puppeteer = (await import('puppeteer')).default;
+  return puppeteer.launch({ executablePath, headless: true, args: process.getuid?.() === 0 ? [...ARGS, '--no-sandbox'] : ARGS });
+}
+
 function findBrowser() {
   for (const p of [process.env.PUPPETEER_EXECUTABLE_PATH, '/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome']) {
     if (!p) continue;
@@ -100,8 +108,13 @@ export async function jsLoaded(browser, root, url, ready) {
   }
 }
 
-export function serve(root) {
-  const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
+/**
+ * A static server for `root` on 127.0.0.1, no caching. `gzip`: text files (HTML, JS, CSS, SVG,
+ * JSON) are sent gzip-compressed to a browser that accepts it, as a web host serves them.
+ */
+export function serve(root, { gzip = false } = {}) {
+  const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8', '.svg': 'image/svg+xml', '.json': 'application/json', '.webmanifest': 'application/manifest+json' };
+  const compressed = new Map();
   const server = createServer((req, res) => {
     const url = new URL(req.url ?? '/', 'http://127.0.0.1');
     const file = join(root, normalize(decodeURIComponent(url.pathname)).replace(/^(\.\.[/\\])+/, ''));
@@ -111,7 +124,13 @@ export function serve(root) {
       res.writeHead(404).end();
       return;
     }
-    res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    const type = types[extname(file)] ?? 'application/octet-stream';
+    if (gzip && type !== 'application/octet-stream' && /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''))) {
+      if (!compressed.has(file)) compressed.set(file, gzipSync(readFileSync(file), { level: 6 }));
+      res.writeHead(200, { 'content-type': type, 'content-encoding': 'gzip', vary: 'accept-encoding', 'cache-control': 'no-store' }).end(compressed.get(file));
+      return;
+    }
+    res.writeHead(200, { 'content-type': type, 'cache-control': 'no-store' });
     createReadStream(file).pipe(res);
   });
   // close() ends the keep-alive connections too: a browser that stays open (the test suite's)
@@ -156,10 +175,7 @@ export async function runBench(opts = {}) {
     server = await serve(dir);
     if (o.browserWSEndpoint) browser = await puppeteer.connect({ browserWSEndpoint: o.browserWSEndpoint });
     else {
-      const executablePath = findBrowser();
-      if (!executablePath) throw new Error('No Chromium found: set PUPPETEER_EXECUTABLE_PATH or install chromium.');
-      const args = process.getuid?.() === 0 ? [...ARGS, '--no-sandbox'] : ARGS;
-      browser = await puppeteer.launch({ executablePath, headless: true, args });
+      browser = await launchBench();
       ownBrowser = true;
     }
 
