@@ -2,6 +2,7 @@ import { createHash } from 'node:crypto';
 import { readdir, readFile } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { glslClosure } from './scripts/glsl-closure.ts';
 import { stripGlslComments } from './src/shaderlib/strip.ts';
 
 const root = import.meta.dirname;
@@ -112,7 +113,7 @@ export default defineConfig(({ mode, command }) => {
     return {
       base: './',
       publicDir: false, // public/boot.js is inlined: dist-single holds the one file only
-      plugins: [stripShaderComments(), inlineIntoHtml('shading-lab.html')],
+      plugins: [glslClosure(), stripShaderComments(), inlineIntoHtml('shading-lab.html')],
       define: { __SERVICE_WORKER__: 'false' },
       build: {
         outDir: 'dist-single',
@@ -126,7 +127,7 @@ export default defineConfig(({ mode, command }) => {
   }
   return {
     base: './',
-    plugins: [stripShaderComments(), serviceWorker()],
+    plugins: [glslClosure(), stripShaderComments(), serviceWorker()],
     // a built site has dist/sw.js; the dev server and the one-file build have none
     define: { __SERVICE_WORKER__: JSON.stringify(command === 'build') },
     build: {

@@ -1,6 +1,9 @@
 import { defineConfig } from 'vitest/config';
+import { glslClosure } from './scripts/glsl-closure.ts';
 
 export default defineConfig({
+  // the panels' GLSL records (virtual:glsl/…), served as the files are on disk
+  plugins: [glslClosure()],
   test: {
     projects: [
       {
