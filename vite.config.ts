@@ -3,7 +3,6 @@ import { readdir, readFile } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { glslClosure } from './scripts/glsl-closure.ts';
-import { stripGlslComments } from './src/shaderlib/strip.ts';
 
 const root = import.meta.dirname;
 
@@ -56,24 +55,6 @@ function inlineIntoHtml(fileName: string): Plugin {
 }
 
 /**
- * Builds ship the GLSL under shaders/ without its comments (every line kept, so a driver's line
- * number still names the file's line): about half the shader text, gzip, of every panel. The dev
- * server and the tests read the files as written. The benchmark's build uses this plugin too.
- */
-export function stripShaderComments(): Plugin {
-  return {
-    name: 'shading-lab:strip-glsl-comments',
-    apply: 'build',
-    enforce: 'pre',
-    async load(id) {
-      const [file, query] = id.split('?');
-      if (query !== 'raw' || !file || !/[/\\]shaders[/\\].+\.(glsl|vert|frag)$/.test(file)) return null;
-      return `export default ${JSON.stringify(stripGlslComments(await readFile(file, 'utf8')))};`;
-    },
-  };
-}
-
-/**
  * `npm run build` writes dist/sw.js, the service worker that keeps the site usable offline
  * (scripts/sw-template.js): it lists every file of the build and of public/, and a version that
  * changes with their content, so a new deployment replaces the old cache on the next visit.
@@ -113,7 +94,7 @@ export default defineConfig(({ mode, command }) => {
     return {
       base: './',
       publicDir: false, // public/boot.js is inlined: dist-single holds the one file only
-      plugins: [glslClosure(), stripShaderComments(), inlineIntoHtml('shading-lab.html')],
+      plugins: [glslClosure(), inlineIntoHtml('shading-lab.html')],
       define: { __SERVICE_WORKER__: 'false' },
       build: {
         outDir: 'dist-single',
@@ -127,7 +108,7 @@ export default defineConfig(({ mode, command }) => {
   }
   return {
     base: './',
-    plugins: [glslClosure(), stripShaderComments(), serviceWorker()],
+    plugins: [glslClosure(), serviceWorker()],
     // a built site has dist/sw.js; the dev server and the one-file build have none
     define: { __SERVICE_WORKER__: JSON.stringify(command === 'build') },
     build: {

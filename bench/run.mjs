@@ -51,8 +51,9 @@ const ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disab
 export async function buildPages(outDir) {
   const { build, loadConfigFromFile } = await import('vite');
   const loaded = await loadConfigFromFile({ command: 'build', mode: 'production' }, resolve(ROOT, 'vite.config.ts'), ROOT, 'silent');
-  const shipped = (loaded?.config.plugins ?? []).flat().filter((p) => p && p.name === 'shading-lab:strip-glsl-comments');
-  if (shipped.length !== 1) throw new Error('bench: the build plugin that strips GLSL comments was not found in vite.config.ts');
+  // the plugin that serves the GLSL records (virtual:glsl/…), comments stripped as they ship
+  const shipped = (loaded?.config.plugins ?? []).flat().filter((p) => p && p.name === 'shading-lab:glsl-closure');
+  if (shipped.length !== 1) throw new Error('bench: the GLSL plugin (scripts/glsl-closure.ts) was not found in vite.config.ts');
   await build({ root: ROOT, logLevel: 'warn', build: { outDir: join(outDir, 'site'), emptyOutDir: true } });
   for (const page of ['lab', 'three', 'three-min']) {
     await build({

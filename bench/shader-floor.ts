@@ -10,8 +10,8 @@ import { provideChunks } from '../src/gl/sources.ts';
 import { Target } from '../src/gl/target.ts';
 import { KD, KS, lightDirView, meshData, meshSpec, projection } from '../src/panels/accuracy/model.ts';
 import { defines } from '../src/panels/accuracy/scene.ts';
+import SOURCES from 'virtual:glsl/programs/bench-bare.frag,programs/bench-guarded.frag';
 
-const SOURCES = import.meta.glob(['../shaders/programs/bench-bare.frag', '../shaders/programs/bench-guarded.frag'], { eager: true, query: '?raw', import: 'default' }) as Record<string, string>;
 
 export type FloorShader = 'bare' | 'guarded';
 

@@ -7,7 +7,8 @@
  * Each file is a module of its own (`<file>?glsl`) that the record imports, so a chunk used by
  * several panels is one module, and the bundler puts it in one shared file, downloaded once.
  * Builds ship the text without comments (stripGlslComments, every line kept, so a driver's line
- * number still names the file's line); the dev server and vitest serve it as it is on disk.
+ * number still names the file's line): about half the shader text, gzip, of every panel. The dev
+ * server and vitest serve it as it is on disk.
  * A missing program or include, or an #include cycle, fails the build naming the file and who
  * includes it. Used by vite.config.ts, vitest.config.ts and bench/run.mjs.
  */

@@ -1,22 +1,17 @@
 /**
  * The GLSL sources the assembler reads, by name ("chunks/lambert.glsl"). A panel brings its own
- * with its code: `src/panels/<id>/shaders.ts` imports exactly the files its programs use, with
- * their includes, so they arrive in the panel's chunk instead of in a second round of requests
- * after it (tests/unit/panel-shaders.test.ts checks that each list is closed under #include).
+ * with its code: it names its programs in an `import … from 'virtual:glsl/programs/…'`, and the
+ * build adds every chunk they include (scripts/glsl-closure.ts), so they arrive in the panel's
+ * chunk instead of in a second round of requests after it.
  */
 const cache = new Map<string, string>();
 
-/** "chunks/lambert.glsl" from an import path such as "../../../shaders/chunks/lambert.glsl". */
-export function chunkName(path: string): string {
-  return path.replace(/^(\.\.\/)+shaders\//, '');
-}
-
 /**
- * Make sources available to the assembler: `modules` as `import.meta.glob(…, { eager: true,
- * query: '?raw', import: 'default' })` returns them. A chunk already there (an override) stays.
+ * Make sources available to the assembler: a record by chunk name, as a `virtual:glsl/…` import
+ * gives it. A chunk already there (an override) stays.
  */
-export function provideChunks(modules: Record<string, string>): void {
-  for (const [path, src] of Object.entries(modules)) if (!cache.has(chunkName(path))) cache.set(chunkName(path), src);
+export function provideChunks(sources: Readonly<Record<string, string>>): void {
+  for (const [name, src] of Object.entries(sources)) if (!cache.has(name)) cache.set(name, src);
 }
 
 /** The source of a provided chunk by name ("chunks/lambert.glsl"), or undefined. */

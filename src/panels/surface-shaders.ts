@@ -1,30 +1,17 @@
 import type { Program } from '../gl/program.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
+import SOURCES from 'virtual:glsl/programs/surface.vert,programs/surface.frag,programs/exact-sphere.vert,programs/exact-sphere.frag';
 
 /**
  * The lit-surface program (programs/surface.*), the exact sphere (programs/exact-sphere.*) and
  * every chunk they include, imported with the code of the panels that draw them (lambert,
  * phong, lights, mach, normals, npr, accuracy): one shared module, so
  * the text is downloaded once and never in a second round of requests after the panel's code.
- * tests/unit/panel-shaders.test.ts checks that the list is closed under #include.
+ * A binding of this module, not a re-export (`export { default as … } from`): re-exported, the
+ * panels would import the record past this module, and the rest of it (the exact sphere) became
+ * a file of its own for #/accuracy (+103 B gzip, one more request).
  */
-export const SURFACE_SHADERS = import.meta.glob(
-  [
-    '../../shaders/programs/surface.vert',
-    '../../shaders/programs/surface.frag',
-    '../../shaders/programs/exact-sphere.vert',
-    '../../shaders/programs/exact-sphere.frag',
-    '../../shaders/chunks/common.glsl',
-    '../../shaders/chunks/fp16.glsl',
-    '../../shaders/chunks/lights.glsl',
-    '../../shaders/chunks/lambert.glsl',
-    '../../shaders/chunks/phong.glsl',
-    '../../shaders/chunks/blinn.glsl',
-    '../../shaders/chunks/lobe.glsl',
-    '../../shaders/chunks/encode.glsl',
-  ],
-  { eager: true, query: '?raw', import: 'default' },
-) as Record<string, string>;
+export const SURFACE_SHADERS = SOURCES;
 
 /**
  * The orthographic lit sphere of #/lambert, #/phong and #/accuracy's reference, drawn exactly:

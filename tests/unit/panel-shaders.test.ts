@@ -1,60 +1,73 @@
 /**
- * Each panel imports the GLSL its programs use with its own code (src/panels/<id>/shaders.ts,
- * src/panels/surface-shaders.ts): nothing is fetched later, so a missing file would only show
- * as a compile error in the browser. These checks catch it here: every list is closed under
- * #include, and every program a panel's code names is in what that panel provides.
+ * Each panel names the programs it draws in a `virtual:glsl/…` import and gets them with every
+ * chunk they include (scripts/glsl-closure.ts, tested on fixtures in glsl-closure.test.ts), with
+ * its own code: nothing is fetched later, so a missing file would only show as a compile error in
+ * the browser. Checked here: the records the lab imports against shaders/ on disk, and each
+ * panel's code against what it provides.
  */
 import { readdirSync, readFileSync } from 'node:fs';
-import { join, resolve } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { chunkName } from '../../src/gl/sources.ts';
-import { ACCURACY_SHADERS } from '../../src/panels/accuracy/chunks.ts';
-import { COLOUR_SHADERS } from '../../src/panels/colour/shaders.ts';
-import { MACH_SHADERS } from '../../src/panels/mach/shaders.ts';
-import { NPR_SHADERS } from '../../src/panels/npr/shaders.ts';
-import { REFLECT_SHADERS } from '../../src/panels/reflect/shaders.ts';
-import { SHADER_TASK_SHADERS } from '../../src/panels/shader/shaders.ts';
-import { SURFACE_SHADERS } from '../../src/panels/surface-shaders.ts';
+import { programsOf } from '../../scripts/glsl-closure.ts';
 import { includesOf } from '../../src/shaderlib/preprocess.ts';
 
-const PANELS = resolve(import.meta.dirname, '../../src/panels');
-const SHADERS_DIR = resolve(import.meta.dirname, '../../shaders');
-const RECORDS = { SURFACE_SHADERS, ACCURACY_SHADERS, COLOUR_SHADERS, MACH_SHADERS, NPR_SHADERS, REFLECT_SHADERS, SHADER_TASK_SHADERS } as const;
+const ROOT = resolve(import.meta.dirname, '../..');
+const PANELS = join(ROOT, 'src/panels');
+const SHADERS_DIR = join(ROOT, 'shaders');
 
-/** Which records each panel provides, read from its code: provideChunks(NAME) or provideAccuracyShaders(). */
-function provided(id: string): Map<string, string> {
-  const code = readdirSync(join(PANELS, id)).filter((f) => f.endsWith('.ts')).map((f) => readFileSync(join(PANELS, id, f), 'utf8')).join('\n');
-  const names = new Set([...code.matchAll(/provideChunks\((\w+)\)/g)].map((m) => m[1]!));
+function walk(d: string): string[] {
+  return readdirSync(d, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? walk(join(d, e.name)) : [join(d, e.name)]));
+}
+
+/** Every `virtual:glsl/…` import of the lab and the benchmark. */
+const specs = [...new Set([...walk(join(ROOT, 'src')), ...walk(join(ROOT, 'bench'))].filter((f) => f.endsWith('.ts')).flatMap((f) => [...readFileSync(f, 'utf8').matchAll(/^import \w+ from '(virtual:glsl\/[^']+)';$/gm)].map((m) => m[1]!)))];
+const records = new Map<string, Readonly<Record<string, string>>>();
+for (const s of specs) records.set(s, ((await import(/* @vite-ignore */ s)) as { default: Readonly<Record<string, string>> }).default);
+
+describe('the records the lab imports', () => {
+  it('are found', () => expect(specs.length).toBeGreaterThanOrEqual(7));
+
+  it.each(specs)('%s: the files as they are on disk, closed under #include', (spec) => {
+    const rec = records.get(spec)!;
+    for (const p of programsOf(spec)) expect(rec[p], p).toBeDefined();
+    for (const [name, src] of Object.entries(rec)) {
+      expect(src, name).toBe(readFileSync(join(SHADERS_DIR, name), 'utf8'));
+      for (const inc of includesOf(src)) expect(rec[inc], `${name} includes ${inc}, which is not in the record`).toBeDefined();
+    }
+  });
+});
+
+const tsFiles = (id: string): string[] => readdirSync(join(PANELS, id)).filter((f) => f.endsWith('.ts')).map((f) => join(PANELS, id, f));
+const codeOf = (id: string): string => tsFiles(id).map((f) => readFileSync(f, 'utf8')).join('\n');
+
+/**
+ * What a panel provides, read from its code: each provideChunks(NAME) in one of its files, NAME
+ * a default import of a `virtual:glsl/…` record there or a named import from a shared module.
+ */
+async function provided(id: string): Promise<Map<string, string>> {
   const out = new Map<string, string>();
-  for (const n of names) {
-    const rec = RECORDS[n as keyof typeof RECORDS];
-    expect(rec, `${id} provides ${n}, which this test does not know`).toBeDefined();
-    for (const [path, src] of Object.entries(rec)) out.set(chunkName(path), src);
+  for (const file of tsFiles(id)) {
+    const code = readFileSync(file, 'utf8');
+    for (const [, name] of code.matchAll(/provideChunks\((\w+)\)/g)) {
+      const own = new RegExp(`import ${name} from '(virtual:glsl/[^']+)'`).exec(code);
+      const shared = new RegExp(`import \\{[^}]*\\b${name}\\b[^}]*\\} from '(\\.[^']+)'`).exec(code);
+      const rec = own ? records.get(own[1]!) : shared ? ((await import(/* @vite-ignore */ resolve(dirname(file), shared[1]!))) as Record<string, unknown>)[name!] : undefined;
+      expect(rec, `${id} provides ${name}, which this test cannot find`).toBeDefined();
+      for (const [n, src] of Object.entries(rec as Record<string, string>)) out.set(n, src);
+    }
   }
   return out;
 }
 
-const codeOf = (id: string): string => readdirSync(join(PANELS, id)).filter((f) => f.endsWith('.ts')).map((f) => readFileSync(join(PANELS, id, f), 'utf8')).join('\n');
 /** panels with WebGL views; an SVG-only panel (raster) provides and names no shaders */
 const ids = readdirSync(PANELS, { withFileTypes: true }).filter((e) => e.isDirectory()).map((e) => e.name).filter((id) => /provideChunks\(|host\.view\(|'programs\//.test(codeOf(id)));
 
-describe('panel shader lists', () => {
-  it('are read from shaders/ as they are on disk', () => {
-    for (const rec of Object.values(RECORDS)) {
-      for (const [path, src] of Object.entries(rec)) expect(src, path).toBe(readFileSync(join(SHADERS_DIR, chunkName(path)), 'utf8'));
-    }
-  });
+describe('panel shaders', () => {
+  it('the panels with GL views are found', () => expect(ids.length).toBeGreaterThanOrEqual(10));
 
-  it.each(ids)('%s: every include of what it provides is provided too', (id) => {
-    const have = provided(id);
-    expect(have.size, `${id} provides no shaders`).toBeGreaterThan(0);
-    for (const [name, src] of have) for (const inc of includesOf(src)) expect(have.has(inc), `${name} includes ${inc}, which ${id} does not provide`).toBe(true);
-  });
-
-  it.each(ids)('%s: every program its code names is provided', (id) => {
-    const have = provided(id);
-    const code = readdirSync(join(PANELS, id)).filter((f) => f.endsWith('.ts') && f !== 'shaders.ts' && f !== 'chunks.ts').map((f) => readFileSync(join(PANELS, id, f), 'utf8')).join('\n');
-    const named = new Set([...code.matchAll(/'(programs\/[\w-]+\.(?:vert|frag))'/g)].map((m) => m[1]!));
+  it.each(ids)('%s: every program its code names is provided', async (id) => {
+    const have = await provided(id);
+    const named = new Set([...codeOf(id).matchAll(/'(programs\/[\w-]+\.(?:vert|frag))'/g)].map((m) => m[1]!));
     expect(named.size, `${id} names no programs`).toBeGreaterThan(0);
     for (const n of named) expect(have.has(n), `${id} uses ${n} but does not provide it`).toBe(true);
   });

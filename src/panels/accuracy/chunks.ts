@@ -1,15 +1,7 @@
 import { provideChunks } from '../../gl/sources.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
-
-/**
- * The accuracy scene's programs beyond the lit surface: the exact sphere (the reference) and the
- * benchmark's fill, with the panel's code (see surface-shaders.ts).
- */
-export const ACCURACY_SHADERS = import.meta.glob(['../../../shaders/programs/fill.vert', '../../../shaders/programs/fill.frag'], {
-  eager: true,
-  query: '?raw',
-  import: 'default',
-}) as Record<string, string>;
+/** The accuracy scene's programs beyond the lit surface and the exact sphere (the reference): the benchmark's fill. */
+import ACCURACY_SHADERS from 'virtual:glsl/programs/fill.vert,programs/fill.frag';
 
 /** Make the accuracy scene's sources available to the assembler (the panel and the benchmark page). */
 export function provideAccuracyShaders(): void {

@@ -11,7 +11,8 @@ import { CubeDiagram, HexconeDiagram, LuminanceSwatches, MixingDiagram } from '.
 import { compute, LOCUS, SRGB_PRIMARIES, stateOf } from './model.ts';
 import { MonitorScene } from './scene.ts';
 import { schema } from './schema.ts';
-import { COLOUR_SHADERS } from './shaders.ts';
+/** The colour panel's programs, with the chunks they include (scripts/glsl-closure.ts). */
+import COLOUR_SHADERS from 'virtual:glsl/programs/fullscreen.vert,programs/monitor.frag';
 
 const f3 = (x: number): string => formatNumber(x, 3);
 const css = (c: readonly number[]): string => `rgb(${c.map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255)).join(', ')})`;

@@ -1,7 +1,8 @@
 import { provideChunks } from '../../gl/sources.ts';
 import type { GLView } from '../../gl/view.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
-import { MACH_SHADERS } from './shaders.ts';
+/** The Mach-band panel's own programs (beyond the lit surface), with the chunks they include. */
+import MACH_SHADERS from 'virtual:glsl/programs/lines.vert,programs/lines.frag,programs/fullscreen.vert,programs/stimulus.frag,programs/plane.vert,programs/plane.frag,programs/vcolour.vert,programs/vcolour.frag';
 import { triangleCount } from '../../mesh/mesh.ts';
 import { lateralInhibition } from '../../model/mach.ts';
 import { Plot } from '../../plot/plot.ts';

@@ -12,7 +12,8 @@ import { loadModel } from '../model-files.ts';
 import './npr.css';
 import { BACKGROUND, EDGE_COLOURS, NprScene } from './scene.ts';
 import { schema } from './schema.ts';
-import { NPR_SHADERS } from './shaders.ts';
+/** The NPR panel's own programs (beyond the lit surface), with the chunks they include. */
+import NPR_SHADERS from 'virtual:glsl/programs/gooch.vert,programs/gooch.frag,programs/edges.vert,programs/edges.frag';
 
 interface BuiltModel {
   name: ModelName;

@@ -10,7 +10,8 @@ import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type Step
 import './reflect.css';
 import { ReflectScene } from './scene.ts';
 import { schema } from './schema.ts';
-import { REFLECT_SHADERS } from './shaders.ts';
+/** The reflection panel's programs, with the chunks they include. */
+import REFLECT_SHADERS from 'virtual:glsl/programs/reflect.vert,programs/reflect.frag,programs/reflect-arrow.frag,programs/reflect-probe.vert';
 
 function mount(host: PanelHost): PanelInstance {
   provideChunks(REFLECT_SHADERS);

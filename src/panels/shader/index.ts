@@ -6,7 +6,12 @@ import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { check, differenceImage, DIFF_SCALE, TOLERANCE_LEVELS } from './check.ts';
 import { CodeEditor } from './editor.ts';
-import { SHADER_TASK_SHADERS } from './shaders.ts';
+/**
+ * The shader task's programs with the chunks they include: chunks/student.glsl is the placeholder
+ * that the student's body replaces (overrideChunk, before each compile), chunks/task-<id>.glsl
+ * the lab's own solutions.
+ */
+import SHADER_TASK_SHADERS from 'virtual:glsl/programs/shader-task.vert,programs/shader-task.frag,programs/shader-diff.frag';
 import { refuse, studentPlace } from './guard.ts';
 import { DiffScene, TaskScene } from './scene.ts';
 import { schema } from './schema.ts';
