@@ -2,8 +2,8 @@ import { createHash } from 'node:crypto';
 import { readdir, readFile } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { glslClosure } from './scripts/glsl-closure.ts';
 import { routePreload } from './scripts/route-preload.ts';
-import { stripGlslComments } from './src/shaderlib/strip.ts';
 
 const root = import.meta.dirname;
 
@@ -56,24 +56,6 @@ function inlineIntoHtml(fileName: string): Plugin {
 }
 
 /**
- * Builds ship the GLSL under shaders/ without its comments (every line kept, so a driver's line
- * number still names the file's line): about half the shader text, gzip, of every panel. The dev
- * server and the tests read the files as written. The benchmark's build uses this plugin too.
- */
-export function stripShaderComments(): Plugin {
-  return {
-    name: 'shading-lab:strip-glsl-comments',
-    apply: 'build',
-    enforce: 'pre',
-    async load(id) {
-      const [file, query] = id.split('?');
-      if (query !== 'raw' || !file || !/[/\\]shaders[/\\].+\.(glsl|vert|frag)$/.test(file)) return null;
-      return `export default ${JSON.stringify(stripGlslComments(await readFile(file, 'utf8')))};`;
-    },
-  };
-}
-
-/**
  * `npm run build` writes dist/sw.js, the service worker that keeps the site usable offline
  * (scripts/sw-template.js): it lists every file of the build and of public/, and a version that
  * changes with their content, so a new deployment replaces the old cache on the next visit.
@@ -113,7 +95,7 @@ export default defineConfig(({ mode, command }) => {
     return {
       base: './',
       publicDir: false, // public/boot.js is inlined: dist-single holds the one file only
-      plugins: [stripShaderComments(), inlineIntoHtml('shading-lab.html')],
+      plugins: [glslClosure(), inlineIntoHtml('shading-lab.html')],
       define: { __SERVICE_WORKER__: 'false' },
       build: {
         outDir: 'dist-single',
@@ -127,7 +109,7 @@ export default defineConfig(({ mode, command }) => {
   }
   return {
     base: './',
-    plugins: [stripShaderComments(), routePreload(), serviceWorker()],
+    plugins: [glslClosure(), routePreload(), serviceWorker()],
     // a built site has dist/sw.js; the dev server and the one-file build have none
     define: { __SERVICE_WORKER__: JSON.stringify(command === 'build') },
     build: {
