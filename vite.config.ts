@@ -3,7 +3,6 @@ import { readdir, readFile } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { glslClosure } from './scripts/glsl-closure.ts';
-import { routePreload } from './scripts/route-preload.ts';
 
 const root = import.meta.dirname;
 
@@ -109,7 +108,7 @@ export default defineConfig(({ mode, command }) => {
   }
   return {
     base: './',
-    plugins: [glslClosure(), routePreload(), serviceWorker()],
+    plugins: [glslClosure(), serviceWorker()],
     // a built site has dist/sw.js; the dev server and the one-file build have none
     define: { __SERVICE_WORKER__: JSON.stringify(command === 'build') },
     build: {
