@@ -73,12 +73,14 @@ async function visit(browser, url, network, { ready = false, width = 1280, heigh
  * `runs` first visits of the lab's `route` at `siteUrl` (…/index.html) and of three.js's minimal
  * scene at `threeUrl`, alternately, under `network`. Medians; the requests and bytes of the last run.
  */
-export async function firstFrameOverNetwork(browser, { siteUrl, threeUrl, route = '#/phong', runs = 5, network = CAMPUS } = {}) {
+export async function firstFrameOverNetwork(browser, { siteUrl, threeUrl, route = '#/phong', runs = 5, network = CAMPUS, warmup = true } = {}) {
   const lab = [], three = [];
-  // an untimed first visit of each: the browser's GPU process starts its first WebGL context
-  // (SwiftShader here: 1–1.5 s), which no later page pays
-  await visit(browser, `${siteUrl}${route}`, null, { ready: true });
-  await visit(browser, threeUrl, null);
+  if (warmup) {
+    // an untimed first visit of each: the browser's GPU process starts its first WebGL context
+    // (SwiftShader here: 1–1.5 s), which no later page pays
+    await visit(browser, `${siteUrl}${route}`, null, { ready: true });
+    await visit(browser, threeUrl, null);
+  }
   for (let i = 0; i < runs; i++) {
     lab.push(await visit(browser, `${siteUrl}${route}`, network, { ready: true }));
     three.push(await visit(browser, threeUrl, network));

@@ -256,6 +256,26 @@ export async function runBench(opts = {}) {
     const itf = await inputToFrame(browser, `${server.url}/site/index.html`, { changes, width: o.smoke ? 640 : 1280, height: o.smoke ? 360 : 720 });
     for (const r of itf.rows) log(`  input to frame #/${r.panel} (${r.control ?? 'no slider'}): median ${r.median_ms?.toFixed(1) ?? '—'} ms, p95 ${r.p95_ms?.toFixed(1) ?? '—'} ms, open ${r.open_ms.toFixed(0)} ms`);
 
+    // first frame over a throttled network (bench/first-frame-network.mjs): #/phong on the lab's
+    // site against three.js's minimal scene, each a fresh first visit, the files served as they
+    // are and gzip-compressed (as a web host serves them). The smoke run: one throttled visit of
+    // each, gzip only, no warm-up
+    const { CAMPUS, firstFrameOverNetwork } = await import('./first-frame-network.mjs');
+    const network = { route: '#/phong', profile: CAMPUS.name, goal: 'lab ≤ 0.25× three.js (issue 19)', served: {} };
+    for (const gzip of o.smoke ? [true] : [false, true]) {
+      const host = gzip ? await serve(dir, { gzip: true }) : server;
+      try {
+        const where = { siteUrl: `${host.url}/site/index.html`, threeUrl: `${host.url}/three-min/bench/three-min.html`, route: network.route, runs: o.smoke ? 1 : o.quick ? 1 : 5, warmup: !o.smoke };
+        const served = (network.served[gzip ? 'gzip' : 'uncompressed'] = {});
+        for (const [name, net] of o.smoke ? [['throttled', CAMPUS]] : [['throttled', CAMPUS], ['loopback', null]]) {
+          const r = (served[name] = await firstFrameOverNetwork(browser, { ...where, network: net }));
+          log(`  first frame ${network.route}, ${gzip ? 'gzip' : 'uncompressed'}, ${name}: lab ${r.lab.first_frame_ms.toFixed(0)} ms (ready ${r.lab.ready_ms.toFixed(0)}), three.js ${r['three.js'].first_frame_ms.toFixed(0)} ms: ${r.first_frame_vs_three.toFixed(3)}×`);
+        }
+      } finally {
+        if (host !== server) await host.close();
+      }
+    }
+
     const at = (renderer, method) => rows.find((r) => r.renderer === renderer && r.method === method && r.width === W && r.height === H);
     const labPhong = at('lab', 'phong-specular'), threePhong = at('three.js', 'phong-specular'), fill = at('fill', 'fill');
     const results = {
@@ -268,6 +288,9 @@ export async function runBench(opts = {}) {
         first_frame_vs_three: median(firstFrames['lab']) / median(firstFrames['three.js']),
         js_vs_three: panel.gzip / threeMin.gzip,
         frame_vs_floor: labPhong.ms_median / fill.ms_median,
+        // the lab's #/phong against three.js's minimal scene at 1.6 Mbit/s and 150 ms, as the issue measured it (files uncompressed; the smoke run has gzip only)
+        first_frame_network_vs_three: (network.served.uncompressed ?? network.served.gzip).throttled.first_frame_vs_three,
+        first_frame_network_gzip_vs_three: network.served.gzip.throttled.first_frame_vs_three,
       },
       first_frame_ms: { lab: median(firstFrames['lab']), 'three.js': median(firstFrames['three.js']), width: W, height: H, runs: firstRuns },
       js_gzip_bytes: { lab_panel: panel.gzip, lab_bench_page: labPage.gzip, three_minimal_scene: threeMin.gzip },
@@ -276,6 +299,7 @@ export async function runBench(opts = {}) {
       shader_floors: { bare_vs_three: at('bare-shader', 'phong-specular').ms_median / threePhong.ms_median, guarded_vs_three: at('guarded-shader', 'phong-specular').ms_median / threePhong.ms_median },
       // a real input event on each panel's first slider to the next frame with data-ready
       input_to_frame: { ...itf, changes, goal: 'p95 ≤ 50 ms per panel (issue 19)' },
+      first_frame_network: network,
       // where the interior's error sits: the largest error among pixels at least d px (d = 1..20)
       // from the interior's edge; d = 1 is maxerr itself
       interior_maxerr_by_edge_px: edge,
@@ -318,6 +342,14 @@ export function table(r) {
     `| js_vs_three (lab site + #/accuracy ${js.lab_panel} B / three.js minimal scene ${js.three_minimal_scene} B, gzip) | ${fmt(q.js_vs_three)} | ${goal(q.js_vs_three, 0.25)} |`,
     `| frame_vs_floor (lab per-pixel Phong / fill) | ${fmt(q.frame_vs_floor)} | |`,
   );
+  const net = r.first_frame_network;
+  if (net) {
+    for (const [served, by] of Object.entries(net.served)) {
+      const t = by.throttled;
+      lines.push(`| first frame ${net.route} over the network, ${served} (${fmt(t.lab.first_frame_ms)} ms / ${fmt(t['three.js'].first_frame_ms)} ms; the whole panel ready at ${fmt(t.lab.ready_ms)} ms) | ${fmt(t.first_frame_vs_three)} | ${goal(t.first_frame_vs_three, 0.25)} |`);
+    }
+    lines.push('', `Network: ${net.profile}, each a fresh first visit (empty cache, no service worker), median of ${Object.values(net.served)[0].throttled.runs}.` + (Object.values(net.served)[0].loopback ? ` On loopback: ${Object.entries(net.served).map(([k, v]) => `${k} ${fmt(v.loopback.lab.first_frame_ms)} ms / ${fmt(v.loopback['three.js'].first_frame_ms)} ms = ${fmt(v.loopback.first_frame_vs_three)}`).join(', ')}.` : ''));
+  }
   if (r.shader_floors) {
     lines.push(
       '',

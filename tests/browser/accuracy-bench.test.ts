@@ -23,7 +23,7 @@ describe('npm run bench -- --smoke', () => {
       expect(typeof saved.device).toBe('string');
       expect(saved.device).toMatch(/SwiftShader/i);
       for (const row of saved.rows) expect(Object.keys(row).sort()).toEqual(['height', 'maxerr', 'method', 'ms_iqr', 'ms_median', 'renderer', 'rmse', 'triangles', 'width']);
-      expect(Object.keys(saved.ratios).sort()).toEqual(['first_frame_vs_three', 'frame_vs_floor', 'frame_vs_three', 'js_vs_three']);
+      expect(Object.keys(saved.ratios).sort()).toEqual(['first_frame_network_gzip_vs_three', 'first_frame_network_vs_three', 'first_frame_vs_three', 'frame_vs_floor', 'frame_vs_three', 'js_vs_three']);
       for (const v of Object.values(saved.ratios)) expect(Number.isFinite(v) && (v as number) > 0).toBe(true);
       const row = (renderer: string, method: string) => saved.rows.find((x: { renderer: string; method: string }) => x.renderer === renderer && x.method === method);
       for (const m of ['flat', 'gouraud', 'phong']) for (const s of ['diffuse', 'specular']) expect(row('lab', `${m}-${s}`), `${m}-${s}`).toBeDefined();
@@ -70,6 +70,16 @@ describe('npm run bench -- --smoke', () => {
         expect(x.p95_ms, x.panel).toBeGreaterThanOrEqual(x.median_ms);
       }
       expect(itf.rows.filter((x: { control: string | null }) => x.control !== null).length).toBeGreaterThanOrEqual(9);
+      // first frame over the throttled network: both pages drew, the lab's panel became ready after
+      // its first frame, and more than the HTML crossed the throttled link (gzip-compressed: fewer bytes than the files)
+      const net = saved.first_frame_network.served.gzip.throttled;
+      expect(net.lab.first_frame_ms).toBeGreaterThan(0);
+      expect(net.lab.ready_ms).toBeGreaterThanOrEqual(net.lab.first_frame_ms);
+      expect(net['three.js'].first_frame_ms).toBeGreaterThan(0);
+      expect(net.lab.requests).toBeGreaterThan(5);
+      expect(net['three.js'].bytes).toBeLessThan(saved.js_gzip_bytes.three_minimal_scene * 1.2);
+      expect(net['three.js'].bytes).toBeGreaterThan(saved.js_gzip_bytes.three_minimal_scene * 0.8);
+      expect(table(r)).toMatch(/first frame #\/phong over the network, gzip/);
 
     } finally {
       rmSync(dir, { recursive: true, force: true });
