@@ -36,6 +36,21 @@ export default defineConfig({
           hookTimeout: 180_000,
         },
       },
+      {
+        // `npm run deep`: the long runs kept out of `npm test` (its goal: 8 minutes here)
+        extends: true,
+        test: {
+          name: 'deep',
+          include: ['tests/deep/**/*.test.ts'],
+          environment: 'node',
+          globalSetup: ['tests/browser/global-setup.ts'],
+          setupFiles: ['tests/browser/setup.ts'],
+          fileParallelism: false,
+          isolate: false,
+          testTimeout: 15 * 60_000,
+          hookTimeout: 180_000,
+        },
+      },
     ],
   },
 });

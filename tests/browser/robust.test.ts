@@ -19,6 +19,33 @@ type Stats = { draws: number; live: Record<string, number> };
 const stats = (page: import('puppeteer').Page): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats)) as Stats);
 const liveTotal = (s: Stats): number => Object.values(s.live).reduce((a, b) => a + b, 0);
 
+/**
+ * What the page's heap still holds after a full garbage collection: the live objects of the
+ * kinds a panel makes and must let go (Runtime.queryObjects counts them exactly, attached to
+ * the document or not), and the listeners on window and document.
+ */
+async function retained(page: import('puppeteer').Page, cdp: import('puppeteer').CDPSession): Promise<Record<string, number>> {
+  // work the closed panel had in flight (a measurement awaiting its GPU query) ends first
+  await page.evaluate(() => new Promise<void>((resolve) => requestIdleCallback(() => resolve(), { timeout: 2000 })));
+  // (Blink's DOM objects die over more than one collection: a detached tree's wrappers, then its nodes)
+  for (let i = 0; i < 4; i++) await cdp.send('HeapProfiler.collectGarbage');
+  const out: Record<string, number> = {};
+  for (const name of ['HTMLCanvasElement', 'WebGL2RenderingContext', 'Element', 'ResizeObserver', 'MutationObserver', 'IntersectionObserver', 'AbortController']) {
+    const proto = await page.evaluateHandle((n) => (window as unknown as Record<string, { prototype: object }>)[n]!.prototype, name);
+    const objects = await page.queryObjects(proto);
+    out[name] = await objects.evaluate((xs) => xs.length);
+    await objects.dispose();
+    await proto.dispose();
+  }
+  for (const target of ['window', 'document']) {
+    const { result } = await cdp.send('Runtime.evaluate', { expression: target });
+    const { listeners } = await cdp.send('DOMDebugger.getEventListeners', { objectId: result.objectId! });
+    out[`${target} listeners`] = listeners.length;
+    await cdp.send('Runtime.releaseObject', { objectId: result.objectId! });
+  }
+  return out;
+}
+
 describe('hostile addresses', () => {
   it('at least 500 malformed routes each give a working panel and never run anything', async () => {
     const p = await openPage('#/', SMALL);
@@ -265,40 +292,36 @@ describe('lost context', () => {
 });
 
 describe('no leaks', () => {
-  it('switching between all panels 100 times leaves live GL objects and the JS heap flat', async () => {
+  it('opening and closing every panel leaves no GL object, canvas, context, observer or listener behind, nor its elements', async () => {
     const p = await openPage('#/', SMALL);
     const ids = await panelIds(p.page);
     const cdp = await p.page.createCDPSession();
-    const heap = async (): Promise<number> => {
-      await cdp.send('HeapProfiler.collectGarbage');
-      return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    const round = async (): Promise<void> => {
+      for (const id of ids) await navigate(p.page, `#/${id}`);
+      await navigate(p.page, '#/');
     };
-    // one switch opens the next panel in turn (round-robin over all of them, with the home page
-    // between rounds), so every panel is opened and closed many times
-    let k = 0;
-    const switches = async (n: number): Promise<void> => {
-      for (let i = 0; i < n; i++, k++) await navigate(p.page, k % (ids.length + 1) === ids.length ? '#/' : `#/${ids[k % (ids.length + 1)]}`);
-    };
-    // warm up: caches, JIT (eleven panels now: each needs a few visits before V8 settles).
-    // Measured on 640×400, heap after each 96 switches following 4 warm-up rounds: 7.46, 9.20,
-    // 9.37, 9.46 MB: it settles (no leak), but after 4 rounds it still grew 1.7 MB of the 2 MB
-    // margin; after 8 rounds the growth left is a few hundred kB
-    await switches(8 * (ids.length + 1));
-    await navigate(p.page, '#/');
-    const heap0 = await heap();
+    // one round first: what a panel allocates once for the page (its chunk's module state,
+    // shared caches) stays, and is in the baseline
+    await round();
+    const before = await retained(p.page, cdp);
     const live0 = await stats(p.page);
-    await switches(100);
-    await navigate(p.page, '#/');
-    const heap1 = await heap();
+    await round();
+    await round();
+    const after = await retained(p.page, cdp);
     const live1 = await stats(p.page);
-    console.log(`heap before ${(heap0 / 1e6).toFixed(2)} MB, after 100 more switches ${(heap1 / 1e6).toFixed(2)} MB; live GL objects ${liveTotal(live0)} → ${liveTotal(live1)}`);
+    console.log(`before: ${JSON.stringify(before)}; after ${2 * (ids.length + 1)} more switches: ${JSON.stringify(after)}; live GL objects ${liveTotal(live0)} → ${liveTotal(live1)}`);
     expect(live1.live).toEqual(live0.live);
     expect(liveTotal(live1)).toBe(0);
-    // margin: 2 MB or 10 %, whichever is larger. Two runs of the same code grew by 0.22 and 0.85 MB
-    // (V8's caches settling); a leak of 20 kB per switch (one canvas or program kept) exceeds it
-    expect(heap1 - heap0).toBeLessThan(Math.max(2e6, heap0 * 0.1));
+    // exact: a panel that keeps one canvas, context, observer or listener per visit shows here
+    const { Element: elements0, ...exact0 } = before;
+    const { Element: elements1, ...exact1 } = after;
+    expect(exact1).toEqual(exact0);
+    // elements within one closed panel's section (≈ 45): the last #/shader stays referenced after
+    // it closes, and is let go at a later visit (CodeMirror's, not yet traced); a section kept per
+    // switch would add over a thousand
+    expect(elements1! - elements0!, `detached elements ${elements0} → ${elements1}`).toBeLessThanOrEqual(60);
     await p.close();
-  }, 15 * 60_000);
+  }, 5 * 60_000);
 });
 
 describe('a shader that fails to compile', () => {
