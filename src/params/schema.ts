@@ -80,29 +80,62 @@ export interface TextParam extends Common {
 }
 
 export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColourParam | VectorParam | NamesParam | TextParam;
+/**
+ * A panel's parameters. Declare it `[...] as const satisfies Schema`: the literal names, enum
+ * options and vector sizes then give the panel typed values (ValuesOf).
+ */
 export type Schema = readonly ParamSpec[];
 
+/** A vector's value: a tuple of its size where the schema says 2 or 3, else a list. */
+export type VectorValue<N> = N extends 2 ? readonly [number, number] : N extends 3 ? readonly [number, number, number] : readonly number[];
+
+/** The value type of one parameter: an enum's is the union of its options. */
+export type ValueOf<P extends ParamSpec> = P extends { type: 'number' | 'integer' }
+  ? number
+  : P extends { type: 'boolean' }
+    ? boolean
+    : P extends { type: 'enum'; options: readonly (infer O extends string)[] }
+      ? O
+      : P extends { type: 'colour' }
+        ? Colour
+        : P extends { type: 'vector'; size: infer N }
+          ? VectorValue<N>
+          : string; // names, text
+
+/**
+ * The values of a schema, one typed property per parameter (a spec whose name is a union, as
+ * the lights panel's per-light specs, gives each of those names). ValuesOf<Schema> is the
+ * untyped record.
+ */
+export type ValuesOf<S extends Schema> = { readonly [P in S[number] as P['name']]: ValueOf<P> };
+
+/** A parameter name of a schema. */
+export type ParamName<S extends Schema> = S[number]['name'];
+
 /** Parameters every panel has. */
-export const COMMON_PARAMS: Schema = [
+export const COMMON_PARAMS = [
   { name: 'gamma', label: 'Display gamma correction (γ = 2.2)', type: 'boolean', default: false, help: 'off: values are written to the framebuffer as computed, as OpenGL does' },
   { name: 'embed', label: 'Embedded (no navigation)', type: 'boolean', default: false, help: 'the bare panel, for an iframe in a course page' },
   { name: 'theme', label: 'Theme', type: 'enum', options: ['default', 'projector'], default: 'default', help: 'projector: high contrast on a light background, thick lines, large readouts, for bright rooms' },
   { name: 'layout', label: 'Layout', type: 'enum', options: ['document', 'stage', 'compact'], default: 'document', help: 'stage: one projected screen, no scrolling, the picture largest (the default in lecture mode, with theme=projector and in full screen); compact: the picture and its key controls only, for course pages' },
   { name: 'controls', label: 'Controls shown', type: 'names', default: '', help: 'comma-separated parameter names: show only these controls, the others keep their values (empty: all)' },
-];
+] as const satisfies Schema;
+
+/** A panel's schema followed by the common parameters (withCommon). */
+export type WithCommon<S extends Schema> = readonly [...S, ...typeof COMMON_PARAMS];
+export type CommonValues = ValuesOf<typeof COMMON_PARAMS>;
+/**
+ * What a panel's update and host.values() receive: its own parameters and the common ones.
+ * PanelValues<Schema>, the shell's view of any panel, is the untyped record with typed common ones.
+ */
+export type PanelValues<S extends Schema> = ValuesOf<WithCommon<S>>;
 
 /** Common parameters the shell offers in its toolbar, not among the panel's controls. */
 export const SHELL_PARAMS: ReadonlySet<string> = new Set(['embed', 'theme', 'layout', 'controls']);
 
 /** A panel's schema followed by the common parameters. */
-export function withCommon(schema: Schema): Schema {
+export function withCommon<S extends Schema>(schema: S): WithCommon<S> {
   return [...schema, ...COMMON_PARAMS];
-}
-
-export function defaults(schema: Schema): ParamValues {
-  const v: ParamValues = {};
-  for (const p of schema) v[p.name] = p.default;
-  return v;
 }
 
 export function findParam(schema: Schema, name: string): ParamSpec | undefined {

@@ -1,4 +1,4 @@
-import { defaults, findParam, type Colour, type ParamSpec, type ParamValue, type ParamValues, type Schema } from './schema.ts';
+import { findParam, type Colour, type ParamSpec, type ParamValue, type ParamValues, type Schema, type ValuesOf } from './schema.ts';
 
 /**
  * A value that could not be used as given. The shell shows it in the role="alert" notice area;
@@ -11,8 +11,8 @@ export interface Notice {
   message: string;
 }
 
-export interface ParseResult {
-  values: ParamValues;
+export interface ParseResult<V = ParamValues> {
+  values: V;
   notices: Notice[];
 }
 
@@ -165,8 +165,8 @@ function safeDecode(s: string): string {
  * Parse a query string against a schema: start from the defaults, apply each known parameter
  * (the last occurrence wins), and report everything that could not be used. Never throws.
  */
-export function parseQuery(query: string, schema: Schema, base: ParamValues = defaults(schema)): ParseResult {
-  const values: ParamValues = { ...base };
+export function parseQuery<S extends Schema>(query: string, schema: S): ParseResult<ValuesOf<S>> {
+  const values: ParamValues = Object.fromEntries(schema.map((p) => [p.name, p.default]));
   const notices: Notice[] = [];
   for (const [k, v] of splitQuery(query)) {
     const p = findParam(schema, k);
@@ -182,15 +182,27 @@ export function parseQuery(query: string, schema: Schema, base: ParamValues = de
     values[k] = r.value;
     if (r.notice) notices.push(r.notice);
   }
-  return { values, notices };
+  // The one conversion from untyped to typed values, and a sound one: every name of the schema
+  // is present (its default), and every other value is coerce(p, …), which returns
+  // a valid value of p's type (an enum's option, a vector of p.size numbers, ...). TypeScript
+  // cannot follow the switch in coerce from a spec to its value type, so it is said here once.
+  return { values: values as ValuesOf<S>, notices };
 }
 
-/** Serialise the values that differ from the defaults, in schema order. */
+/** Every parameter at its default. */
+export function defaults<S extends Schema>(schema: S): ValuesOf<S> {
+  return parseQuery('', schema).values;
+}
+
+/**
+ * Serialise the values that differ from the defaults, in schema order. `values` has every name
+ * of the schema (as parseQuery gives them, and the shell only ever holds those).
+ */
 export function serializeQuery(values: ParamValues, schema: Schema): string {
   const parts: string[] = [];
   for (const p of schema) {
-    const v = values[p.name];
-    if (v === undefined || sameValue(v, p.default)) continue;
+    const v = values[p.name]!;
+    if (sameValue(v, p.default)) continue;
     parts.push(`${p.name}=${encodeURIComponent(formatValue(p, v)).replace(/%2C/g, ',')}`);
   }
   return parts.join('&');

@@ -2,7 +2,8 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { defaults, SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
+import { SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
+import { defaults } from '../../src/params/url.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { navigate, openPage, recordingPage, waitReady, type OpenPage } from './harness.ts';
 
@@ -100,7 +101,7 @@ describe('axe-core finds no violations', () => {
  * default state shows: a vector's text box or a colour well takes typing or a picker instead.
  */
 function mainControl(schema: readonly ParamSpec[]): ParamSpec {
-  const all = withCommon(schema);
+  const all: readonly ParamSpec[] = withCommon(schema);
   const values = defaults(all);
   return all.find((p) => !SHELL_PARAMS.has(p.name) && ['number', 'integer', 'boolean', 'enum'].includes(p.type) && (!p.when || p.when(values)))!;
 }

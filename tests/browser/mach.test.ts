@@ -4,7 +4,7 @@ import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
 import { meshCamera, meshLighting, meshTilt, QUAD_BRIGHT, QUAD_DARK, STIMULUS, type MeshCamera } from '../../src/panels/mach/scene.ts';
 import type { MeshData } from '../../src/mesh/mesh.ts';
 import { tJunctionPanel, tJunctionVertex } from '../../src/mesh/tjunction.ts';
-import { defaults } from '../../src/params/schema.ts';
+import { defaults } from '../../src/params/url.ts';
 import { builtinShape, stateOf, withNormals, type MachState } from '../../src/panels/mach/model.ts';
 import { dirToView, machShade, pickPixel, tJunctionStep, toView, type PixelHit } from '../../src/panels/mach/probe.ts';
 import { schema } from '../../src/panels/mach/schema.ts';

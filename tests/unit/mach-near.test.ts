@@ -3,7 +3,7 @@ import { facetNormals } from '../../src/mesh/mesh.ts';
 import { tJunctionPanel, tJunctionVertex } from '../../src/mesh/tjunction.ts';
 import { closestPointOnTriangle, facetNdotLRange, facetViewSpread } from '../../src/model/facet.ts';
 import { cross, dot, length, normalize, sub, type Vec3 } from '../../src/model/vec.ts';
-import { defaults } from '../../src/params/schema.ts';
+import { defaults } from '../../src/params/url.ts';
 import { buildMesh, meshKey, stateOf, withNormals, builtinShape } from '../../src/panels/mach/model.ts';
 import { facetSpread, pickPixel, tJunctionStep, toView } from '../../src/panels/mach/probe.ts';
 import { MESH_FILL, meshCamera, meshLighting } from '../../src/panels/mach/scene.ts';

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { defaults, validateSchema, withCommon, type NumberParam, type Schema } from '../../src/params/schema.ts';
-import { coerce, formatRoute, parseColour, parseNumber, parseQuery, parseRoute, serializeQuery } from '../../src/params/url.ts';
+import { validateSchema, withCommon, type NumberParam, type Schema } from '../../src/params/schema.ts';
+import { coerce, defaults, formatRoute, parseColour, parseNumber, parseQuery, parseRoute, serializeQuery } from '../../src/params/url.ts';
 import { logSliderToValue, valueToLogSlider } from '../../src/ui/controls.ts';
 import { schema as phongSchema } from '../../src/panels/phong/schema.ts';
 import { PANEL_INFO } from './panels.ts';
@@ -35,7 +35,8 @@ describe('numbers in the address', () => {
 
 describe('parseQuery', () => {
   it('gives the defaults for an empty query', () => {
-    expect(parseQuery('', schema)).toEqual({ values: defaults(schema), notices: [] });
+    expect(parseQuery('', schema)).toEqual({ values: Object.fromEntries(schema.map((p) => [p.name, p.default])), notices: [] });
+    expect(defaults(schema)).toEqual(parseQuery('', schema).values);
   });
   it('reads every type', () => {
     const r = parseQuery('theta=-45&n=1e4&steps=2&model=blinn&clamp=0&light=%23ff8000&pos=1,2,3&gamma=1', schema);

@@ -5,8 +5,8 @@ import { blinnLobeAngle, blinnMatchingExponent, blinnSpecular, halfLobeFirstStep
 import { cosDeg } from '../../src/model/lambert.ts';
 import { reflectVector } from '../../src/model/reflect.ts';
 import { dot, type Vec3 } from '../../src/model/vec.ts';
-import { defaults, validateSchema, withCommon } from '../../src/params/schema.ts';
-import { parseQuery } from '../../src/params/url.ts';
+import { validateSchema, withCommon } from '../../src/params/schema.ts';
+import { defaults, parseQuery } from '../../src/params/url.ts';
 import { lobeOf, planeDir, readouts, stateOf, useRobust } from '../../src/panels/phong/model.ts';
 import { schema } from '../../src/panels/phong/schema.ts';
 import { crossings, samplePeaked } from '../../src/plot/sample.ts';
