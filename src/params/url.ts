@@ -35,17 +35,12 @@ export function parseNumber(s: string): number | undefined {
   return Number(t);
 }
 
-/** Format a value for a URL or an attribute: the shortest text that reads back the same. */
+/**
+ * Format a value for a URL or an attribute: the shortest text that reads back the same. A
+ * colour or vector is its numbers, comma-separated: String of an array joins them with ','.
+ */
 export function formatValue(p: ParamSpec, v: ParamValue): string {
-  switch (p.type) {
-    case 'boolean':
-      return v ? '1' : '0';
-    case 'colour':
-    case 'vector':
-      return (v as readonly number[]).map((x) => String(x)).join(',');
-    default:
-      return String(v);
-  }
+  return p.type === 'boolean' ? (v ? '1' : '0') : String(v);
 }
 
 function clampNum(p: { min: number; max: number }, x: number): number {
