@@ -16,7 +16,6 @@
  * comes back, is touched or changes.
  */
 import css from './style.css?inline';
-import type { ParamValues } from './params/schema.ts';
 import { findPanel, loadPanel } from './panels/registry.ts';
 import { mountPanel, type MountedPanel } from './shell/host.ts';
 import { setSiteRoot } from './shell/site.ts';
@@ -207,7 +206,7 @@ export class ShadingLabElement extends HTMLElement {
         this.state = q;
         this.dispatchEvent(new CustomEvent('shading-lab-change', { detail: { panel: id, params: q }, bubbles: true, composed: true }));
       },
-      onFrame: (values: ParamValues) => {
+      onFrame: (values) => {
         toolbar.sync(values);
         if (!settled) {
           settled = true;

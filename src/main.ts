@@ -159,9 +159,9 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
     },
     onFrame: (values) => {
       toolbar.sync(values);
-      setPageTheme(String(values.theme));
+      setPageTheme(values.theme);
       setPageLayout(mounted.layout());
-      document.body.classList.toggle('embedded', values.embed === true);
+      document.body.classList.toggle('embedded', values.embed);
     },
   });
   mounted.toolbarSlot.append(toolbar.element);
@@ -169,7 +169,7 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
   setPageLayout(mounted.layout());
   current.mounted = mounted;
   current.toolbar = toolbar;
-  document.body.classList.toggle('embedded', mounted.values().embed === true);
+  document.body.classList.toggle('embedded', mounted.values().embed);
   return mounted;
 }
 

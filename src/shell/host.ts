@@ -1,6 +1,6 @@
 import { GLView } from '../gl/view.ts';
-import { parseQuery, serializeQuery, type Notice } from '../params/url.ts';
-import { SHELL_PARAMS, withCommon, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
+import { serializeQuery } from '../params/url.ts';
+import type { PanelValues, ParamValue, Schema } from '../params/schema.ts';
 import { splitQuery } from '../params/url.ts';
 import { Announcer } from '../ui/announce.ts';
 import { buildControls, type ControlSet } from '../ui/controls.ts';
@@ -9,27 +9,28 @@ import type { NoticeArea } from '../ui/notices.ts';
 import { Readout } from '../ui/readout.ts';
 import { applyLayout, markPrimary, type Layout } from './layout.ts';
 import type { FigureOptions, PanelHost, PanelInstance, PanelMeta, PanelModule } from './panel.ts';
+import { panelState } from './values.ts';
 
 export interface MountOptions {
   /** the address should follow the state (the page's own panel; not an embedded element) */
   onQueryChange?: (query: string) => void;
   notices: NoticeArea;
   /** after each frame, with the values it shows (the page follows the theme) */
-  onFrame?: (values: ParamValues) => void;
+  onFrame?: (values: PanelValues<Schema>) => void;
   /** the title's heading level: 1 where the panel is the page, 2 (default) inside another page */
   headingLevel?: 1 | 2;
   /**
    * The layout when the address names none: the page's answer (stage in lecture mode, with
    * theme=projector and in full screen). Default: document.
    */
-  autoLayout?: (values: ParamValues) => Layout;
+  autoLayout?: (values: PanelValues<Schema>) => Layout;
 }
 
 export interface MountedPanel {
   readonly root: HTMLElement;
   readonly schema: Schema;
   readonly views: ReadonlyMap<string, GLView>;
-  values(): ParamValues;
+  values(): PanelValues<Schema>;
   /** apply a new query (the address changed, an attribute changed) */
   setQuery(query: string): void;
   /** change parameters as a control would (the toolbar's theme switch); the address follows */
@@ -50,10 +51,8 @@ export interface MountedPanel {
  * data-ready is removed when something changes and set again once the frame is drawn.
  */
 export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelModule, query: string, o: MountOptions): MountedPanel {
-  const schema = withCommon(mod.schema);
-  const parsed = parseQuery(query, schema);
-  parsed.notices.push(...checkControlNames(parsed.values, schema));
-  let values: ParamValues = parsed.values;
+  /** a notice of this panel; with a key it replaces the last of that key */
+  const notify = (message: string | null, key?: string): void => o.notices.show(message, key === undefined ? undefined : `${meta.id}:${key}`, root);
   const views = new Map<string, GLView>();
   const readouts: Readout[] = [];
 
@@ -84,7 +83,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   const givesLayout = (q: string): boolean => splitQuery(q).some(([k]) => k === 'layout');
   let layoutGiven = givesLayout(query);
   let layout: Layout = 'document';
-  const currentLayout = (): Layout => (layoutGiven ? (values.layout as Layout) : (o.autoLayout?.(values) ?? 'document'));
+  const currentLayout = (): Layout => (layoutGiven ? state.values().layout : (o.autoLayout?.(state.values()) ?? 'document'));
   const relayout = (): void => {
     layout = currentLayout();
     applyLayout(root, layout);
@@ -94,7 +93,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   const onFullscreen = (): void => invalidate(['layout']);
   document.addEventListener('fullscreenchange', onFullscreen);
 
-  let pending = new Set<string>(schema.map((p) => p.name));
+  let pending = new Set<string>();
   let scheduled = false;
   // one update at a time: an update that awaits (shaders loading, a measurement sweep) must
   // not overlap the next, or data-ready could be set while a later state is still drawing
@@ -111,14 +110,11 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     return readouts.slice(0, 3).map((r) => `${r.element.getAttribute('aria-label') ?? r.name}: ${r.element.textContent ?? ''}`).join('; ');
   };
 
-  const showNotices = (ns: Notice[]): void => {
-    for (const n of ns) o.notices.show(n.message, undefined, root);
-  };
 
   /** the state as a query; an explicit layout=document stays (without it the page may choose stage) */
   const stateQuery = (): string => {
-    const q = serializeQuery(values, schema);
-    return layoutGiven && values.layout === 'document' ? `${q}${q ? '&' : ''}layout=document` : q;
+    const q = serializeQuery(state.values(), schema);
+    return layoutGiven && state.values().layout === 'document' ? `${q}${q ? '&' : ''}layout=document` : q;
   };
   const writeQuery = (): void => o.onQueryChange?.(stateQuery());
 
@@ -132,9 +128,10 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     running = true;
     const changed = pending;
     pending = new Set();
-    gammaNote.hidden = values.gamma !== true;
-    root.classList.toggle('embedded', values.embed === true);
-    root.dataset.theme = String(values.theme ?? 'default');
+    const values = state.values();
+    gammaNote.hidden = !values.gamma;
+    root.classList.toggle('embedded', values.embed);
+    root.dataset.theme = values.theme;
     if (currentLayout() !== layout || changed.has('layout')) relayout();
     try {
       await instance.update(values, changed);
@@ -157,7 +154,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       const text = spoken();
       if (text) announcer.say(text);
     }
-    o.onFrame?.(values);
+    o.onFrame?.(state.values());
     // a view waiting for its context (GLView.resume) is not showing this state yet: the
     // restored event invalidates again
     if (!scheduled && ![...views.values()].some((v) => v.restoring)) root.setAttribute('data-ready', '');
@@ -172,29 +169,21 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     }
   };
 
-  const apply = (changes: Record<string, ParamValue>, fromControl: boolean): void => {
-    const next = { ...values };
-    const names: string[] = [];
-    for (const [k, v] of Object.entries(changes)) {
-      if (!schema.some((p) => p.name === k)) continue;
-      next[k] = v;
-      names.push(k);
-      if (k === 'layout') layoutGiven = true;
-    }
-    values = next;
+  /** a control, the panel's own set, the shell's (the theme switch, a lecture glide) */
+  const apply = (changes: { readonly [name: string]: ParamValue | undefined }): void => {
+    const r = state.change(changes);
+    if (r.changed.has('layout')) layoutGiven = true;
     announceNext = true;
-    if (!fromControl) controls.show(values);
+    controls.show(state.values());
     writeQuery();
-    invalidate(names);
+    invalidate(r.changed);
   };
 
-  const key = checkedKey(mod.key, schema, meta.id);
+  const state = panelState(mod, query, notify);
+  const { schema, opened } = state;
   const controls: ControlSet = buildControls(schema, {
-    key,
-    onChange: (name, value) => {
-      apply({ [name]: value }, true);
-      controls.show(values);
-    },
+    key: mod.key, // names of the panel's own parameters: PanelModule<S> checks them
+    onChange: (name, value) => apply({ [name]: value }),
     onInvalid: (name, given, used) => {
       const p = schema.find((q) => q.name === name)!;
       o.notices.show(`${p.label}: “${given.slice(0, 40)}” cannot be used; using ${Array.isArray(used) ? used.join(',') : String(used)} instead.`, undefined, root);
@@ -203,7 +192,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   // one landmark per panel: several panels on one course page must be told apart
   controls.element.setAttribute('aria-label', `Parameters of ${meta.title}`);
   controlsBox.append(controls.element);
-  controls.show(values);
+  controls.show(state.values());
 
   const summaries = new WeakMap<HTMLElement, HTMLElement>();
   const declare = (element: HTMLElement, f: FigureOptions = {}): void => {
@@ -213,13 +202,13 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     if (f.primary) markPrimary(element);
   };
 
-  const host: PanelHost = {
+  const host: PanelHost<PanelValues<Schema>> = {
     root,
     figures,
     side,
-    values: () => values,
-    set: (changes) => apply(changes, false),
-    notify: (message, key) => o.notices.show(message, key === undefined ? undefined : `${meta.id}:${key}`, root),
+    values: state.values,
+    set: apply,
+    notify,
     figure: (element, f) => {
       declare(element, f);
       return element;
@@ -271,33 +260,29 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
 
   instance = mod.mount(host);
   relayout();
-  showNotices(parsed.notices);
-  if (parsed.notices.length) writeQuery(); // the address now shows what is used
-  invalidate();
+  if (opened.fixed || opened.notices!.length) writeQuery(); // the address now shows what is used
+  invalidate(opened.changed); // every parameter: the first frame draws everything
 
   return {
     root,
     schema,
     views,
-    values: () => values,
+    values: state.values,
     setQuery(q: string) {
-      const r = parseQuery(q, schema);
       o.notices.dropOwner(root, true); // the last address's notices go with it
-      showNotices(r.notices);
+      const r = state.read(q);
       const wasGiven = layoutGiven;
       layoutGiven = givesLayout(q);
-      showNotices(checkControlNames(r.values, schema));
-      const changed = schema.filter((p) => JSON.stringify(r.values[p.name]) !== JSON.stringify(values[p.name])).map((p) => p.name);
-      if (!changed.length) {
+      if (r.fixed) writeQuery(); // the address shows what is used
+      if (!r.changed.size) {
         if (wasGiven !== layoutGiven) invalidate(['layout']);
         return;
       }
-      values = r.values;
       announceNext = true;
-      controls.show(values);
-      invalidate(changed);
+      controls.show(state.values());
+      invalidate(r.changed);
     },
-    set: (changes) => apply(changes, false),
+    set: apply,
     query: stateQuery,
     announcer,
     toolbarSlot,
@@ -315,26 +300,4 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       root.remove();
     },
   };
-}
-
-/** The panel's key group, without names its schema lacks (a slip in a panel is a console warning). */
-function checkedKey(key: readonly string[] | undefined, schema: Schema, id: string): string[] {
-  const known = (key ?? []).filter((n) => schema.some((p) => p.name === n));
-  if (import.meta.env?.DEV && known.length !== (key ?? []).length) console.warn(`panel ${id}: key controls ${(key ?? []).join(',')} name a parameter it does not have`);
-  return known;
-}
-
-/**
- * `controls=a,b` may name only the panel's own controls: unknown names are dropped (in place)
- * with a notice that says which, and what is shown instead.
- */
-function checkControlNames(values: ParamValues, schema: Schema): Notice[] {
-  const given = typeof values.controls === 'string' && values.controls ? values.controls.split(',') : [];
-  const own = (n: string): boolean => schema.some((p) => p.name === n && !SHELL_PARAMS.has(n));
-  const bad = given.filter((n) => !own(n));
-  if (!bad.length) return [];
-  const kept = given.filter(own);
-  values.controls = kept.join(',');
-  const used = kept.length ? kept.join(',') : 'every control';
-  return [{ param: 'controls', given: given.join(','), used, message: `controls names ${bad.map((b) => `“${b.slice(0, 40)}”`).join(', ')}, which ${bad.length === 1 ? 'is not a control' : 'are not controls'} of this panel; showing ${used} instead.` }];
 }

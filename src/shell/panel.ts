@@ -1,5 +1,6 @@
 import type { GLView } from '../gl/view.ts';
-import type { ParamValue, ParamValues, Schema } from '../params/schema.ts';
+import type { PanelValues, ParamName, ParamValues, Schema } from '../params/schema.ts';
+import type { Notice } from '../params/url.ts';
 import type { Readout } from '../ui/readout.ts';
 
 /** What the home page knows of a panel without loading it. */
@@ -12,8 +13,8 @@ export interface PanelMeta {
   order: number;
 }
 
-/** What the shell gives a panel. */
-export interface PanelHost {
+/** What the shell gives a panel; V: its values (PanelValues of its schema). */
+export interface PanelHost<V = ParamValues> {
   /** `<section data-panel="id">` */
   readonly root: HTMLElement;
   /**
@@ -24,9 +25,9 @@ export interface PanelHost {
   /** beside the controls: readouts and explanations */
   readonly side: HTMLElement;
   /** the current (valid) parameter values */
-  values(): ParamValues;
+  values(): V;
   /** change parameters from the panel itself (a drag in a diagram); controls and address follow */
-  set(changes: Record<string, ParamValue>): void;
+  set(changes: Partial<V>): void;
   /** a message for the role="alert" notice area; with a key it replaces the last of that key */
   notify(message: string | null, key?: string): void;
   /**
@@ -61,9 +62,9 @@ export interface FigureOptions {
   before?: Element | null;
 }
 
-export interface PanelInstance {
+export interface PanelInstance<V = ParamValues> {
   /** show the current state everywhere; `changed` names what changed since the last call */
-  update(values: ParamValues, changed: ReadonlySet<string>): void | Promise<void>;
+  update(values: V, changed: ReadonlySet<string>): void | Promise<void>;
   /**
    * Optional: the key readouts in words for screen readers ("n·l = 0.50, 60 degrees from the
    * normal"), spoken (throttled) after a change. Without it the shell reads the first readouts.
@@ -72,12 +73,34 @@ export interface PanelInstance {
   dispose(): void;
 }
 
-export interface PanelModule {
-  schema: Schema;
+/**
+ * What reconcile returns: the parameters it changed, with their new values, and one notice per
+ * value that could not be used (a pure follow-on, as a preset's material, needs none).
+ */
+export interface Reconciled<V> {
+  fixes: Fixes<V>;
+  notices: Notice[];
+}
+
+/** Some of a panel's values, to be written: a change, or reconcile's fixes. */
+export type Fixes<V> = { -readonly [K in keyof V]?: V[K] };
+
+export interface PanelModule<S extends Schema = Schema> {
+  schema: S;
   /**
    * The key group: the two to four controls the lesson turns on, shown beside the primary
    * figure in every layout (and alone in `compact`).
    */
-  key: readonly string[];
-  mount(host: PanelHost): PanelInstance;
+  key: readonly ParamName<S>[];
+  /**
+   * Optional: the rules between parameters that the schema's per-parameter checks cannot say
+   * (a spot cutoff of 120° is in 0..180 but is neither a cone nor none). Pure and idempotent:
+   * of values it returned, it changes nothing. The shell runs it wherever values come in (the
+   * address, an embed attribute, a lecture step, a control, the panel's own set) before
+   * update and before the address is written, so the address shows what is used and the
+   * notice says what was not; a panel never writes parameters back from its update.
+   * `changed`: the parameters that just came in (all of them when the panel opens).
+   */
+  reconcile?(values: PanelValues<S>, changed: ReadonlySet<string>): Reconciled<PanelValues<S>>;
+  mount(host: PanelHost<PanelValues<S>>): PanelInstance<PanelValues<S>>;
 }

@@ -1,4 +1,4 @@
-import type { ParamValues } from '../params/schema.ts';
+import type { CommonValues } from '../params/schema.ts';
 import { h, uid } from '../ui/dom.ts';
 import type { MountedPanel } from './host.ts';
 import type { PanelMeta } from './panel.ts';
@@ -22,7 +22,7 @@ export interface ToolbarOptions {
 export interface Toolbar {
   element: HTMLElement;
   /** follow the values on screen (the theme switch's state) */
-  sync(values: ParamValues): void;
+  sync(values: CommonValues): void;
   /** show a short status message (role="status") */
   status(text: string): void;
 }

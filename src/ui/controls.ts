@@ -1,5 +1,5 @@
 import { colourToHex, formatValue, parseColour, parseNumber } from '../params/url.ts';
-import { SHELL_PARAMS, type NumberParam, type ParamSpec, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
+import { SHELL_PARAMS, type CommonValues, type NumberParam, type ParamSpec, type ParamValue, type ParamValues, type Schema } from '../params/schema.ts';
 import { h, uid } from './dom.ts';
 
 /**
@@ -34,7 +34,7 @@ function roundSig(v: number): number {
 export interface ControlSet {
   element: HTMLElement;
   /** show these values without firing change events; rows follow `when` and `controls=` */
-  show(values: ParamValues): void;
+  show(values: ParamValues & CommonValues): void;
   /** the row of each parameter's control (label and inputs) */
   readonly rows: ReadonlyMap<string, HTMLElement>;
 }
@@ -107,10 +107,8 @@ export function buildControls(schema: Schema, o: ControlOptions): ControlSet {
 }
 
 /** The names of `controls=a,b,c` (null when absent: every control shows). */
-export function trimmedControls(values: ParamValues): string[] | null {
-  const v = values.controls;
-  if (typeof v !== 'string' || v === '') return null;
-  return v.split(',');
+function trimmedControls(values: CommonValues): string[] | null {
+  return values.controls ? values.controls.split(',') : null;
 }
 
 function addInput(row: HTMLElement, p: ParamSpec, id: string, o: ControlOptions): (v: ParamValues) => void {
