@@ -400,5 +400,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['model', 'method', 'mesh', 'metric'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['model', 'method', 'mesh', 'metric'], mount };
 export default panel;

@@ -139,5 +139,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['rgb', 'monitor_gamma', 'a'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['rgb', 'monitor_gamma', 'a'], mount };
 export default panel;

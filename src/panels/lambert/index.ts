@@ -81,5 +81,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['theta', 'kd', 'clamp'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'kd', 'clamp'], mount };
 export default panel;

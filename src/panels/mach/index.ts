@@ -483,5 +483,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['shading', 'mesh', 'slices', 'normals'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['shading', 'mesh', 'slices', 'normals'], mount };
 export default panel;

@@ -8,7 +8,7 @@ const specular = (v: ParamValues): boolean => v.model !== 'lambert';
 // the compared row draws every shading frequency: the shading control has no effect there
 const comparing = (v: ParamValues): boolean => v.compare === 'shading' && v.focus !== 'bands';
 
-export const schema: Schema = [
+export const schema = [
   { name: 'shading', label: 'Shading frequency', type: 'enum', options: ['flat', 'gouraud', 'phong'], default: 'gouraud', help: 'where lighting is computed: once per polygon, at the vertices (colours interpolated), or per pixel (normals interpolated)', when: (v) => !comparing(v) },
   { name: 'compare', label: 'Compare side by side', type: 'enum', options: ['none', 'shading'], default: 'none', help: 'shading: flat | Gouraud | Phong of the same mesh, light and turn in one row', when: (v) => v.focus !== 'bands' },
   { name: 'focus', label: 'Main figure', type: 'enum', options: ['mesh', 'bands'], default: 'mesh', help: 'mesh: the shaded mesh first; bands: the Mach-band stimulus and what the eye reports of it' },
@@ -33,4 +33,4 @@ export const schema: Schema = [
   { name: 'sigma_c', label: 'Eye model: centre σ', type: 'number', unit: 'px', min: 0.5, max: 20, default: 2, step: 0.1, help: 'difference-of-Gaussians lateral inhibition: width of a receptor’s centre' },
   { name: 'sigma_s', label: 'Eye model: surround σ', type: 'number', unit: 'px', min: 1, max: 60, default: 16, step: 0.1, help: 'width of the inhibiting surround' },
   { name: 'inhibit', label: 'Eye model: surround weight k', type: 'number', min: 0, max: 0.95, default: 0.6, step: 0.01, help: 'how strongly the surround subtracts; 0 = no lateral inhibition' },
-];
+] as const satisfies Schema;

@@ -120,5 +120,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['winding', 'spec', 'p0', 'crease'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['winding', 'spec', 'p0', 'crease'], mount };
 export default panel;

@@ -1,6 +1,6 @@
 import type { Schema } from '../../params/schema.ts';
 
-export const schema: Schema = [
+export const schema = [
   { name: 'p0', label: 'Vertex p0 (x,y,z)', type: 'vector', size: 3, min: -12, max: 12, default: [3, 4, 5], help: 'drag it in the diagram (x and y; z stays)' },
   { name: 'p1', label: 'Vertex p1 (x,y,z)', type: 'vector', size: 3, min: -12, max: 12, default: [10, 5, 2] },
   { name: 'p2', label: 'Vertex p2 (x,y,z)', type: 'vector', size: 3, min: -12, max: 12, default: [4, 9, 3] },
@@ -12,4 +12,4 @@ export const schema: Schema = [
   { name: 'model', label: 'Model (facet against averaged)', type: 'enum', options: ['teapot', 'bunny', 'cube'], default: 'teapot' },
   { name: 'crease', label: 'Crease angle of the averaged normals', type: 'number', unit: '°', min: 0, max: 180, default: 180, step: 1, help: 'facets meeting at a sharper angle than this are not averaged together: 180 averages all, 0 is the facets’ own normals' },
   { name: 'turn', label: 'Model turned about the vertical axis', type: 'number', unit: '°', min: -180, max: 180, default: 30, step: 0.5 },
-];
+] as const satisfies Schema;

@@ -201,5 +201,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['theta', 'style', 'model', 'crease_angle'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'style', 'model', 'crease_angle'], mount };
 export default panel;

@@ -5,7 +5,7 @@ const lecture = (v: ParamValues): boolean => gooch(v) && v.gooch === 'lecture';
 const paper = (v: ParamValues): boolean => gooch(v) && v.gooch === 'paper';
 const orbit = (v: ParamValues): boolean => v.model !== 'sphere';
 
-export const schema: Schema = [
+export const schema = [
   { name: 'theta', label: 'Light angle θ from the view axis', type: 'number', unit: '°', min: -180, max: 180, default: 45, step: 0.5, help: 'the light turns in the x–z plane: 0 = from the eye, 90 = from the right, 180 = from behind' },
   { name: 'style', label: 'Shading', type: 'enum', options: ['gooch', 'lambert', 'phong'], default: 'gooch', help: 'cool-to-warm, or the realistic models to compare: diffuse only, or diffuse plus a Phong highlight' },
   { name: 'model', label: 'Model', type: 'enum', options: ['sphere', 'cube', 'teapot', 'bunny', 'tube'], default: 'sphere', help: 'sphere: orthographic, centred; the Utah teapot and the Stanford bunny are loaded when chosen; tube: an open cylinder' },
@@ -28,4 +28,4 @@ export const schema: Schema = [
   { name: 'turn', label: 'Turn (about the vertical axis)', type: 'number', unit: '°', min: -180, max: 180, default: 30, step: 0.5, when: orbit },
   { name: 'tilt', label: 'Tilt (toward the viewer)', type: 'number', unit: '°', min: -90, max: 90, default: 20, step: 0.5, when: orbit },
   { name: 'probe', label: 'Probe point (x,y in the view, 0..1)', type: 'vector', size: 2, min: 0, max: 1, default: [0.5, 0.5], help: 'click the view to probe a pixel' },
-];
+] as const satisfies Schema;

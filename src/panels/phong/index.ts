@@ -154,5 +154,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['n', 'phi', 'theta', 'model'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['n', 'phi', 'theta', 'model'], mount };
 export default panel;

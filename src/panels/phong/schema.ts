@@ -5,7 +5,7 @@ export const COMPARED_N = [1, 5, 10, 30, 100] as const;
 /** the panel's own sphere view (and its readouts, diagram and plots) shows this one */
 export const MAIN_COMPARED_N = 10;
 
-export const schema: Schema = [
+export const schema = [
   { name: 'n', label: 'Shininess n_shiny', type: 'number', min: 0, max: 1e6, default: 10, scale: 'log', logMin: 1, sliderMax: 1000, help: 'exponent of the lobe (cos φ)^n: larger is a tighter, shinier highlight. The slider runs 1..1000 (slide 66’s 1..100 over two thirds of it); type up to 10⁶ in the box', when: (v) => v.compare !== 'n' },
   { name: 'compare', label: 'Compare side by side', type: 'enum', options: ['none', 'n'], default: 'none', help: `n: spheres for n = ${COMPARED_N.join(', ')} in one row (slide 67), the same light, viewer and coefficients` },
   { name: 'phi', label: 'Viewer angle φ from r', type: 'number', unit: '°', min: -90, max: 90, default: 10, step: 0.1, help: 'angle between v and the mirror direction r, in the plane of incidence' },
@@ -20,4 +20,4 @@ export const schema: Schema = [
   { name: 'magnify', label: 'Magnify the view on the highlight', type: 'number', unit: '×', min: 1, max: 1000, default: 1, scale: 'log', logMin: 1, help: 'zoom the sphere view onto the highlight: at n = 10⁶ it is smaller than a pixel' },
   { name: 'logy', label: 'Logarithmic y axis', type: 'boolean', default: false },
   { name: 'zoom', label: 'Zoom the falloff plot on the peak', type: 'boolean', default: false },
-];
+] as const satisfies Schema;

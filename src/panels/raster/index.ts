@@ -135,5 +135,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['p', 'fill', 'w2'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['p', 'fill', 'w2'], mount };
 export default panel;

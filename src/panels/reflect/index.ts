@@ -202,5 +202,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
 export default panel;

@@ -128,5 +128,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['task'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['task'], mount };
 export default panel;
