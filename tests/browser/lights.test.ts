@@ -1,20 +1,21 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { toByte } from '../../src/model/encode.ts';
-import { saturationColour } from '../../src/model/lighting.ts';
+import { MATERIAL_PRESETS, saturationColour } from '../../src/model/lighting.ts';
 import { dot, type Vec3 } from '../../src/model/vec.ts';
-import { withCommon } from '../../src/params/schema.ts';
+import { withCommon, type ParamValues } from '../../src/params/schema.ts';
 import { parseQuery, splitQuery } from '../../src/params/url.ts';
-import { LIGHT_PRESETS, probePixel, shadePixel, stateOf, type LightsState } from '../../src/panels/lights/model.ts';
+import { LIGHT_PRESETS, probePixel, reconcile, shadePixel, stateOf, type LightsState } from '../../src/panels/lights/model.ts';
 import { schema } from '../../src/panels/lights/schema.ts';
 import { compareGolden } from './golden.ts';
-import { navigate, notices, openPage, readout, readView, type Frame, type OpenPage } from './harness.ts';
+import { navigate, notices, openPage, readout, readView, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 const SCHEMA = withCommon(schema);
 
 /** The panel's state for a route, computed in Node the way the page computes it. */
 function stateFor(route: string): LightsState {
   const q = route.includes('?') ? route.slice(route.indexOf('?') + 1) : '';
-  return stateOf(parseQuery(q, SCHEMA).values).state;
+  const v = parseQuery(q, SCHEMA).values;
+  return stateOf({ ...v, ...reconcile(v, new Set(Object.keys(v))).fixes });
 }
 
 function px(f: Frame, x: number, y: number): Vec3 {
@@ -100,7 +101,7 @@ describe('#/lights', () => {
     await p.page.click('button[data-preset="directional"]');
     await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
     const hash = await p.page.evaluate(() => location.hash);
-    const values = parseQuery(hash.slice(hash.indexOf('?') + 1), SCHEMA).values;
+    const values: ParamValues = parseQuery(hash.slice(hash.indexOf('?') + 1), SCHEMA).values;
     for (const [k, v] of Object.entries(LIGHT_PRESETS.directional.values)) expect(values[k], k).toEqual(v);
   });
 
@@ -373,4 +374,24 @@ describe('#/lights with bad addresses', () => {
       await p.close();
     });
   }
+});
+
+describe('#/lights: a value that cannot be used with the others, from a control', () => {
+  it('is fixed before the address is written, with a notice naming it; the preset follows as well', async () => {
+    const p = await openPage('#/lights?type=spot');
+    await p.page.$eval('input[type="number"][name="cutoff"]', (e) => {
+      (e as HTMLInputElement).value = '120';
+      e.dispatchEvent(new Event('change'));
+    });
+    await waitReady(p.page);
+    expect(await p.page.evaluate(() => location.hash)).toContain('cutoff=90');
+    expect(await p.page.$eval('input[type="number"][name="cutoff"]', (e) => (e as HTMLInputElement).value)).toBe('90');
+    expect((await notices(p.page)).filter((n) => n.includes('cutoff = “120”'))).toHaveLength(1);
+    await p.page.select('select[name="preset"]', 'gold');
+    await waitReady(p.page);
+    const values = parseQuery((await p.page.evaluate(() => location.hash)).split('?')[1] ?? '', SCHEMA).values;
+    expect(values.preset).toBe('gold');
+    expect(values.kd).toEqual(MATERIAL_PRESETS.gold.kd);
+    await p.close();
+  });
 });

@@ -6,14 +6,19 @@ import { MATERIAL_PRESETS, saturationColour, selectTerms, shade } from '../../sr
 import { length, sub, type Vec3 } from '../../src/model/vec.ts';
 import { validateSchema, withCommon } from '../../src/params/schema.ts';
 import { parseQuery } from '../../src/params/url.ts';
-import { invertRigid, lookAt, mainView, modelLights, mulMat, placeLights, shadePixel, stateOf, transformPoint, usedTerms } from '../../src/panels/lights/model.ts';
+import { invertRigid, lookAt, mainView, modelLights, mulMat, placeLights, reconcile, shadePixel, stateOf, transformPoint, usedTerms } from '../../src/panels/lights/model.ts';
 import { featuresOf } from '../../src/panels/lights/scene.ts';
-import { LIGHT_FIELDS, lightPrefix, MAX_LIGHTS, PRESET_NAMES, schema } from '../../src/panels/lights/schema.ts';
+import { LIGHT_FIELDS, LIGHT_INDICES, lightPrefix, PRESET_NAMES, schema } from '../../src/panels/lights/schema.ts';
 import { assembleStage } from '../../src/shaderlib/assemble.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
 
 const SCHEMA = withCommon(schema);
-const state = (q: string) => stateOf(parseQuery(q, SCHEMA).values);
+/** The panel's state for an address, as the page opens it: parsed, then reconciled (with every parameter new). */
+const state = (q: string) => {
+  const v = parseQuery(q, SCHEMA).values;
+  const { fixes, notices } = reconcile(v, new Set(Object.keys(v)));
+  return { state: stateOf({ ...v, ...fixes }), fixes, notices };
+};
 
 describe('attenuation 1 / (k_c + k_l r + k_q r²)', () => {
   it('equals the closed form over a range of distances and coefficients', () => {
@@ -120,7 +125,7 @@ describe('material presets', () => {
 describe('the lights schema', () => {
   it('is valid, with light 0 unprefixed and l1_..l7_ for the others', () => {
     expect(validateSchema(SCHEMA)).toEqual([]);
-    for (let k = 0; k < MAX_LIGHTS; k++) for (const f of LIGHT_FIELDS) expect(schema.some((p) => p.name === lightPrefix(k) + f), lightPrefix(k) + f).toBe(true);
+    for (const k of LIGHT_INDICES) for (const f of LIGHT_FIELDS) expect(schema.some((p) => p.name === lightPrefix(k) + f), lightPrefix(k) + f).toBe(true);
     for (const name of ['ka', 'kd', 'ks', 'shininess', 'emission', 'preset', 'space', 'terms', 'probe']) expect(schema.some((p) => p.name === name), name).toBe(true);
   });
   it('fixes what a single parameter cannot say is wrong, naming it', () => {

@@ -1,9 +1,8 @@
 import { provideChunks } from '../../gl/sources.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { attenuation, spotFactor } from '../../model/lights.ts';
-import type { Light, MaterialPresetName, ShadeResult } from '../../model/lighting.ts';
+import type { Light, ShadeResult } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
-import type { ParamValue } from '../../params/schema.ts';
 import { FigureText, textSizes } from '../../plot/figure-text.ts';
 import { Plot } from '../../plot/plot.ts';
 import { sampleUniform } from '../../plot/sample.ts';
@@ -14,10 +13,10 @@ import type { Readout } from '../../ui/readout.ts';
 import { CodeListing } from './code.ts';
 import { LiveEquation, type EquationNumbers, type LightTerm } from '../equation.ts';
 import './lights.css';
-import { LIGHT_PRESETS, mainView, modelLights, transformDir, matchesPreset, placeLights, presetValues, probePixel, shadePixel, stateOf, type LightsState } from './model.ts';
+import { LIGHT_PRESETS, mainView, modelLights, transformDir, placeLights, probePixel, reconcile, shadePixel, stateOf, type LightsState, type LightsValues } from './model.ts';
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
 import { LightsScene } from './scene.ts';
-import { lightPrefix, MAX_LIGHTS, schema } from './schema.ts';
+import { LIGHT_INDICES, lightPrefix, schema } from './schema.ts';
 
 /**
  * The distance readout. A directional or ambient light has no position, so there is no distance
@@ -47,7 +46,7 @@ class DistanceReadout {
 }
 
 /** Which parameters of a light of this type matter (the others' controls are hidden). */
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<LightsValues>): PanelInstance<LightsValues> {
   provideChunks(SURFACE_SHADERS);
 
   // ---- the two views ----
@@ -66,7 +65,7 @@ function mount(host: PanelHost): PanelInstance {
   view.canvas.tabIndex = 0;
 
   const orbit = (dAz: number, dEl: number): void => {
-    const e = host.values().eye as readonly number[];
+    const e = host.values().eye;
     const r = Math.hypot(e[0]!, e[1]!, e[2]!);
     let az = Math.atan2(e[0]!, e[2]!);
     let el = Math.asin(Math.max(-1, Math.min(1, e[1]! / r)));
@@ -107,7 +106,7 @@ function mount(host: PanelHost): PanelInstance {
     if (!d) return;
     e.preventDefault();
     if (e.shiftKey) {
-      const p = host.values().probe as readonly number[];
+      const p = host.values().probe;
       const c = (x: number): number => Number(Math.min(1, Math.max(0, x)).toFixed(4));
       host.set({ probe: [c(p[0]! + d[0] * 0.02), c(p[1]! + d[1] * 0.02)] });
     } else orbit(d[0] * 5, -d[1] * 5);
@@ -140,7 +139,7 @@ function mount(host: PanelHost): PanelInstance {
   const num = (x: number): string => formatNumber(x, 4);
   const perLight: Array<{ row: HTMLElement; distance: DistanceReadout; attenuation: Readout; spot: Readout; ndotl: Readout; rdotv: Readout; ndoth: Readout }> = [];
   const probeTable = h('table', { class: 'probe-table' }, h('caption', { text: 'At the probe, per light' }), h('tr', {}, ...['light', 'distance', 'attenuation', 'spot', 'n·l', 'r·v', 'n·h'].map((t) => h('th', { text: t }))));
-  for (let k = 0; k < MAX_LIGHTS; k++) {
+  for (const k of LIGHT_INDICES) {
     const p = lightPrefix(k);
     const r = {
       distance: new DistanceReadout(`${p}distance`, `light ${k} distance`),
@@ -175,20 +174,10 @@ function mount(host: PanelHost): PanelInstance {
   let shownKey = '';
 
   return {
-    async update(values, changed) {
-      const { state: s, fixes, notices } = stateOf(values);
-      for (const n of notices) host.notify(n.message, `fix:${n.key}`);
-      const preset = values.preset as string;
-      const sync: Record<string, ParamValue> = { ...fixes };
-      if (preset !== 'custom' && !matchesPreset(values, preset as MaterialPresetName)) {
-        if (changed.has('preset')) Object.assign(sync, presetValues(preset as MaterialPresetName));
-        else sync.preset = 'custom';
-      }
-      if (Object.keys(sync).length) host.set(sync);
-
-
+    async update(values) {
+      const s = stateOf(values);
       const placed = placeLights(s);
-      const gamma = values.gamma === true;
+      const gamma = values.gamma;
       scene.state = s;
       scene.view = mainView(s);
       scene.gamma = gamma;
@@ -311,5 +300,5 @@ function spotAxisView(k: number, s: LightsState): Vec3 {
   return normalize(transformDir(mainView(s), placeLights(s)[k]!.dirWorld));
 }
 
-const panel: PanelModule = { schema, key: ['type', 'pos', 'shininess', 'terms'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['type', 'pos', 'shininess', 'terms'], reconcile, mount };
 export default panel;

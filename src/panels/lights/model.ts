@@ -1,12 +1,16 @@
 import { MATERIAL_PRESETS, selectTerms, shade, type Light, type Material, type MaterialPresetName, type ShadeResult, type Terms } from '../../model/lighting.ts';
 import { invert, lookAt, multiply, normalMatrix, perspective, transformDir, transformPoint, type ReadonlyMat4 } from '../../model/camera.ts';
 import { add, dot, length, normalize, scale, sub, type Vec3 } from '../../model/vec.ts';
-import type { ParamValue, ParamValues } from '../../params/schema.ts';
-import { LIGHT_FIELDS, lightPrefix, type LightType } from './schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { Notice } from '../../params/url.ts';
+import type { Fixes, Reconciled } from '../../shell/panel.ts';
+import { LIGHT_INDICES, lightPrefix, type LightIndex, type LightType, type schema } from './schema.ts';
+
+export type LightsValues = PanelValues<typeof schema>;
 
 /** One light as the user set it, in the space the `space` parameter names. */
 export interface LightParams {
-  index: number;
+  index: LightIndex;
   type: LightType;
   pos: Vec3;
   dir: Vec3;
@@ -23,7 +27,7 @@ export interface LightParams {
 
 export interface LightsState {
   lights: LightParams[];
-  preset: string;
+  preset: LightsValues['preset'];
   material: Material;
   specular: 'phong' | 'blinn';
   space: 'world' | 'camera';
@@ -40,104 +44,94 @@ export const FAR = 100;
 /** The eye must stay outside the unit sphere: at least this far from its centre. */
 export const MIN_EYE_DISTANCE = 1.5;
 
-export interface Validated {
-  state: LightsState;
-  /** parameter values to write back (the nearest valid ones) */
-  fixes: Record<string, ParamValue>;
-  /** one message per fixed parameter, naming it, what was given and what is used */
-  notices: Array<{ key: string; message: string }>;
+/**
+ * The panel's reconcile step: the combinations of valid values that cannot be used together,
+ * fixed to the nearest that can, each with a notice; and the preset, which the material
+ * follows (choosing a preset sets k_a, k_d, k_s, n_shiny; changing one of them makes it custom).
+ */
+export function reconcile(v: LightsValues, changed: ReadonlySet<string>): Reconciled<LightsValues> {
+  const fixes: Fixes<LightsValues> = {};
+  const notices: Notice[] = [];
+  const fix = <K extends keyof LightsValues>(name: K, given: string, used: LightsValues[K], why: string): void => {
+    fixes[name] = used;
+    const text = String(used); // a vector's numbers, comma-separated
+    notices.push({ param: name, given, used: text, message: `${name} = “${given}” ${why}; using ${text} instead.` });
+  };
+  for (const k of LIGHT_INDICES.slice(0, v.lights)) {
+    const p = lightPrefix(k);
+    const cutoff = v[`${p}cutoff`];
+    if (cutoff > 90 && cutoff < 180) fix(`${p}cutoff`, String(cutoff), cutoff < 135 ? 90 : 180, 'is neither in 0..90 nor 180 (no cone)');
+    if (v[`${p}kc`] === 0 && v[`${p}kl`] === 0 && v[`${p}kq`] === 0) fix(`${p}kc`, '0', 1, `with ${p}kl = ${p}kq = 0 leaves no attenuation 1/(k_c + k_l r + k_q r²) defined`);
+    if (v[`${p}type`] === 'directional' && length(v[`${p}pos`]) === 0) fix(`${p}pos`, '0,0,0', [0, 0, 1], 'gives a directional light no direction');
+    if (v[`${p}type`] === 'spot' && length(v[`${p}dir`]) === 0) fix(`${p}dir`, '0,0,0', [0, 0, -1], 'gives the spot no axis');
+  }
+  const d = length(v.eye);
+  if (!(d >= MIN_EYE_DISTANCE)) {
+    const e = scale(v.eye, MIN_EYE_DISTANCE / d);
+    const round = (x: number): number => Number(x.toFixed(4));
+    const used: Vec3 = d > 0 ? [round(e[0]), round(e[1]), round(e[2])] : [0, 0, 5];
+    fix('eye', String(v.eye), used, `puts the eye inside or on the sphere (it must be ${MIN_EYE_DISTANCE} or more from its centre)`);
+  }
+  if (v.preset !== 'custom' && !matchesPreset(v, v.preset)) {
+    if (changed.has('preset')) Object.assign(fixes, presetValues(v.preset));
+    else fixes.preset = 'custom';
+  }
+  return { fixes, notices };
 }
 
-const v3 = (x: ParamValue): Vec3 => x as unknown as Vec3;
-const fmt = (v: readonly number[]): string => v.map((x) => String(x)).join(',');
+/** Light k as the model and the scene use it. */
+function lightOf(v: LightsValues, k: LightIndex): LightParams {
+  const p = lightPrefix(k);
+  return {
+    index: k,
+    type: v[`${p}type`],
+    pos: v[`${p}pos`],
+    dir: v[`${p}dir`],
+    color: v[`${p}color`],
+    ambient: v[`${p}ambient`],
+    diffuse: v[`${p}diffuse`],
+    specular: v[`${p}specular`],
+    kc: v[`${p}kc`],
+    kl: v[`${p}kl`],
+    kq: v[`${p}kq`],
+    cutoff: v[`${p}cutoff`],
+    exponent: v[`${p}exponent`],
+  };
+}
 
-/** The panel's state from valid parameter values, with the combinations that cannot be used fixed. */
-export function stateOf(v: ParamValues): Validated {
-  const fixes: Record<string, ParamValue> = {};
-  const notices: Array<{ key: string; message: string }> = [];
-  const fix = (name: string, given: string, used: ParamValue, why: string): void => {
-    fixes[name] = used;
-    notices.push({ key: name, message: `${name} = “${given}” ${why}; using ${Array.isArray(used) ? fmt(used) : String(used)} instead.` });
-  };
-  const n = v.lights as number;
-  const lights: LightParams[] = [];
-  for (let k = 0; k < n; k++) {
-    const p = lightPrefix(k);
-    const get = (f: (typeof LIGHT_FIELDS)[number]): ParamValue => v[p + f]!;
-    const l: LightParams = {
-      index: k,
-      type: get('type') as LightType,
-      pos: v3(get('pos')),
-      dir: v3(get('dir')),
-      color: v3(get('color')),
-      ambient: get('ambient') as number,
-      diffuse: get('diffuse') as number,
-      specular: get('specular') as number,
-      kc: get('kc') as number,
-      kl: get('kl') as number,
-      kq: get('kq') as number,
-      cutoff: get('cutoff') as number,
-      exponent: get('exponent') as number,
-    };
-    if (l.cutoff > 90 && l.cutoff < 180) {
-      const used = l.cutoff < 135 ? 90 : 180;
-      fix(`${p}cutoff`, String(l.cutoff), used, 'is neither in 0..90 nor 180 (no cone)');
-      l.cutoff = used;
-    }
-    if (l.kc === 0 && l.kl === 0 && l.kq === 0) {
-      fix(`${p}kc`, '0', 1, `with ${p}kl = ${p}kq = 0 leaves no attenuation 1/(k_c + k_l r + k_q r²) defined`);
-      l.kc = 1;
-    }
-    if (l.type === 'directional' && length(l.pos) === 0) {
-      fix(`${p}pos`, '0,0,0', [0, 0, 1], 'gives a directional light no direction');
-      l.pos = [0, 0, 1];
-    }
-    if (l.type === 'spot' && length(l.dir) === 0) {
-      fix(`${p}dir`, '0,0,0', [0, 0, -1], 'gives the spot no axis');
-      l.dir = [0, 0, -1];
-    }
-    lights.push(l);
-  }
-  let eye = v3(v.eye);
-  const d = length(eye);
-  if (!(d >= MIN_EYE_DISTANCE)) {
-    const used: Vec3 = d > 0 ? (scale(eye, MIN_EYE_DISTANCE / d).map((x) => Number(x.toFixed(4))) as unknown as Vec3) : [0, 0, 5];
-    fix('eye', fmt(eye), used, `puts the eye inside or on the sphere (it must be ${MIN_EYE_DISTANCE} or more from its centre)`);
-    eye = used;
-  }
-  const preset = v.preset as string;
-  const pm = preset !== 'custom' ? MATERIAL_PRESETS[preset as MaterialPresetName] : undefined;
+/** The panel's state from its (reconciled) values: the lights that are on, the material a preset names. */
+export function stateOf(v: LightsValues): LightsState {
+  const pm = v.preset !== 'custom' ? MATERIAL_PRESETS[v.preset] : undefined;
   const material: Material = {
-    ka: pm ? pm.ka : v3(v.ka),
-    kd: pm ? pm.kd : v3(v.kd),
-    ks: pm ? pm.ks : v3(v.ks),
-    shininess: pm ? pm.shininess : (v.shininess as number),
-    emission: v3(v.emission), // the table has no emission: it stays the user's
+    ka: pm ? pm.ka : v.ka,
+    kd: pm ? pm.kd : v.kd,
+    ks: pm ? pm.ks : v.ks,
+    shininess: pm ? pm.shininess : v.shininess,
+    emission: v.emission, // the table has no emission: it stays the user's
   };
-  const state: LightsState = {
-    lights,
-    preset,
+  return {
+    lights: LIGHT_INDICES.slice(0, v.lights).map((k) => lightOf(v, k)),
+    preset: v.preset,
     material,
-    specular: v.model as 'phong' | 'blinn',
-    space: v.space as 'world' | 'camera',
-    eye,
-    terms: v.terms as Terms,
-    saturation: v.saturation === true,
-    probe: v.probe as unknown as readonly [number, number],
+    specular: v.model,
+    space: v.space,
+    eye: v.eye,
+    terms: v.terms,
+    saturation: v.saturation,
+    probe: v.probe,
   };
-  return { state, fixes, notices };
 }
 
 /** The material parameters a preset stands for (what the controls and the address show); emission is not one. */
-export function presetValues(name: MaterialPresetName): Record<string, ParamValue> {
+export function presetValues(name: MaterialPresetName): Pick<LightsValues, 'ka' | 'kd' | 'ks' | 'shininess'> {
   const p = MATERIAL_PRESETS[name];
-  return { ka: [...p.ka], kd: [...p.kd], ks: [...p.ks], shininess: p.shininess };
+  return { ka: p.ka, kd: p.kd, ks: p.ks, shininess: p.shininess }; // readonly: shared, never written
 }
 
 /** Whether the material parameters still equal the preset's (else the preset becomes custom). */
-export function matchesPreset(v: ParamValues, name: MaterialPresetName): boolean {
+export function matchesPreset(v: LightsValues, name: MaterialPresetName): boolean {
   const want = presetValues(name);
-  return Object.entries(want).every(([k, x]) => JSON.stringify(v[k]) === JSON.stringify(x));
+  return (['ka', 'kd', 'ks', 'shininess'] as const).every((k) => JSON.stringify(v[k]) === JSON.stringify(want[k]));
 }
 
 // ---- camera ----------------------------------------------------------------------------------
@@ -288,7 +282,7 @@ export function ambientSum(s: LightsState): Vec3 {
 // ---- presets of slides 44–46 -----------------------------------------------------------------
 
 /** The three light-type slides as parameter sets (lights 0 and 1; everything else unchanged). */
-export const LIGHT_PRESETS: Record<'ambient' | 'directional' | 'point', { title: string; values: Record<string, ParamValue> }> = {
+export const LIGHT_PRESETS: Record<'ambient' | 'directional' | 'point', { title: string; values: Partial<LightsValues> }> = {
   ambient: {
     title: 'Ambient only (slide 44)',
     values: { lights: 1, type: 'ambient', color: [1, 1, 1], space: 'world' },

@@ -1,13 +1,18 @@
-import { MATERIAL_PRESETS } from '../../model/lighting.ts';
-import type { ParamSpec, ParamValues, Schema } from '../../params/schema.ts';
+import { MATERIAL_PRESETS, type MaterialPresetName } from '../../model/lighting.ts';
+import type { ParamValues, Schema } from '../../params/schema.ts';
 
-export const MAX_LIGHTS = 8;
+/** The lights: 0 … 7. */
+export const LIGHT_INDICES = [0, 1, 2, 3, 4, 5, 6, 7] as const;
+export type LightIndex = (typeof LIGHT_INDICES)[number];
+export const MAX_LIGHTS = LIGHT_INDICES.length;
 export const LIGHT_TYPES = ['ambient', 'directional', 'point', 'spot'] as const;
 export type LightType = (typeof LIGHT_TYPES)[number];
-export const PRESET_NAMES = ['custom', ...Object.keys(MATERIAL_PRESETS)] as const;
+export const PRESET_NAMES = ['custom', ...(Object.keys(MATERIAL_PRESETS) as MaterialPresetName[])] as const;
+
+export type LightPrefix = '' | `l${Exclude<LightIndex, 0>}_`;
 
 /** Light 0's parameters have no prefix, light k ≥ 1's the prefix `l<k>_`. */
-export function lightPrefix(k: number): string {
+export function lightPrefix(k: LightIndex): LightPrefix {
   return k === 0 ? '' : `l${k}_`;
 }
 
@@ -42,13 +47,14 @@ export const FIELDS_OF: Record<LightType, ReadonlySet<LightField>> = {
   spot: new Set(LIGHT_FIELDS),
 };
 
-function lightParams(k: number): ParamSpec[] {
+/** Light k's parameters; their names are typed (`${LightPrefix}cutoff`), so the values of all eight lights are. */
+function lightParams(k: LightIndex) {
   const p = lightPrefix(k);
   const d = LIGHT_DEFAULTS[k]!;
   const who = `Light ${k}`;
   // a light that is off, or a field its type does not use, has no control on screen
   const uses = (field: LightField) => (v: ParamValues): boolean => k < Number(v.lights) && (FIELDS_OF[v[`${p}type`] as LightType] ?? FIELDS_OF.spot).has(field);
-  const fields: ParamSpec[] = [
+  const fields = [
     { name: `${p}type`, label: `${who}: type`, type: 'enum', options: LIGHT_TYPES, default: d.type, help: 'ambient (no direction), directional (w = 0), point (w = 1), spot (point + direction + cutoff)' },
     { name: `${p}pos`, label: `${who}: position (directional: direction toward the light)`, type: 'vector', size: 3, min: -10, max: 10, default: d.pos, help: 'GL_POSITION x,y,z; w = 0 for a directional light, whose position is the direction toward it' },
     { name: `${p}dir`, label: `${who}: spot direction`, type: 'vector', size: 3, min: -10, max: 10, default: d.dir, help: 'GL_SPOT_DIRECTION: the spot’s axis, from the light outward' },
@@ -61,13 +67,13 @@ function lightParams(k: number): ParamSpec[] {
     { name: `${p}kq`, label: `${who}: quadratic attenuation k_q (slide 77’s a)`, type: 'number', min: 0, max: 10, default: 0, step: 0.01 },
     { name: `${p}cutoff`, label: `${who}: spot cutoff`, type: 'number', unit: '°', min: 0, max: 180, default: k === 4 ? 30 : 180, step: 0.5, help: 'cone half-angle 0..90, or 180 for no cone' },
     { name: `${p}exponent`, label: `${who}: spot exponent`, type: 'number', min: 0, max: 128, default: k === 4 ? 8 : 0, step: 0.5, help: 'cos^e of the angle from the axis; 0 is uniform inside the cone' },
-  ];
+  ] as const;
   return fields.map((f) => ({ ...f, when: uses(f.name.slice(p.length) as LightField) }));
 }
 
-export const schema: Schema = [
+export const schema = [
   { name: 'lights', label: 'Number of lights', type: 'integer', min: 1, max: MAX_LIGHTS, default: 2, help: 'lights 0 … n−1 are on; the shader is compiled for exactly these' },
-  ...Array.from({ length: MAX_LIGHTS }, (_, k) => lightParams(k)).flat(),
+  ...LIGHT_INDICES.flatMap(lightParams),
   { name: 'preset', label: 'Material preset', type: 'enum', options: PRESET_NAMES, default: 'custom', help: 'classic OpenGL materials (McReynolds & Blythe); custom: k_a, k_d, k_s, shininess as set' },
   { name: 'ka', label: 'Material ambient k_a', type: 'colour', default: [0.7, 0.45, 0.2] },
   { name: 'kd', label: 'Material diffuse k_d', type: 'colour', default: [0.8, 0.5, 0.25] },
@@ -80,4 +86,4 @@ export const schema: Schema = [
   { name: 'terms', label: 'Show terms', type: 'enum', options: ['all', 'ambient', 'diffuse', 'specular'], default: 'all' },
   { name: 'saturation', label: 'Mark clamped pixels (false colour)', type: 'boolean', default: false, help: 'magenta to yellow where the sum exceeds 1 and the framebuffer clamps it' },
   { name: 'probe', label: 'Probe point (x,y in the view, 0..1)', type: 'vector', size: 2, min: 0, max: 1, default: [0.4, 0.4], help: 'click the view to probe a pixel' },
-];
+] as const satisfies Schema;
