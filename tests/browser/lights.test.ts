@@ -364,6 +364,8 @@ describe('#/lights with bad addresses', () => {
     ['#/lights?lights=9', 'lights'],
     ['#/lights?l3_type=laser&lights=4', 'l3_type'],
     ['#/lights?eye=0,0,0.2', 'eye'],
+    // the eye moved out to 1.5 and rounded to the nearest 4 decimals was inside again: fixed for ever, never ready
+    ['#/lights?eye=0.1,0.1,0.1', 'eye'],
     ['#/lights?type=directional&pos=0,0,0', 'pos'],
   ] as const) {
     it(`${route} gives a notice naming ${param} and a working panel`, async () => {

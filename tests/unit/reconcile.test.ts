@@ -91,9 +91,12 @@ describe('the lights panel’s reconcile step', () => {
     'type=spot&dir=0,0,0',
     'eye=0,0,0',
     'eye=0,0,1',
+    // rounding 0.866025… to 4 decimals lands 1.49995 from the centre: inside again
+    'eye=0.1,0.1,0.1',
+    'eye=-0.3,0.2,0.01',
     'preset=gold',
     'preset=pearl&kd=0.1,0.1,0.1',
-    'lights=8&l7_type=spot&l7_cutoff=100&l7_kc=0&l7_kl=0&l7_kq=0&l7_dir=0,0,0&preset=chrome',
+    'lights=8&l7_type=spot&l7_cutoff=100&l7_kc=0&l7_kl=0&l7_kq=0&l7_dir=0,0,0&eye=0.5,0.5,0.5&preset=chrome',
   ];
 
   it('is idempotent: what it returns needs no fix, whatever came in', () => {
@@ -113,5 +116,8 @@ describe('the lights panel’s reconcile step', () => {
     expect(reconcile(parseQuery('', SCHEMA).values, new Set()).fixes).toEqual({});
     // light 3 is off (lights=2): its cone is nobody's business
     expect(reconcile(parseQuery('l3_type=spot&l3_cutoff=120', SCHEMA).values, new Set()).fixes).toEqual({});
+    const eye = reconcile(parseQuery('eye=0.1,0.1,0.1', SCHEMA).values, new Set()).fixes.eye!;
+    expect(Math.hypot(...eye)).toBeGreaterThanOrEqual(1.5);
+    expect(eye).toEqual([0.8661, 0.8661, 0.8661]);
   });
 });

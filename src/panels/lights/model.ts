@@ -68,8 +68,11 @@ export function reconcile(v: LightsValues, changed: ReadonlySet<string>): Reconc
   const d = length(v.eye);
   if (!(d >= MIN_EYE_DISTANCE)) {
     const e = scale(v.eye, MIN_EYE_DISTANCE / d);
-    const round = (x: number): number => Number(x.toFixed(4));
-    const used: Vec3 = d > 0 ? [round(e[0]), round(e[1]), round(e[2])] : [0, 0, 5];
+    const at = (round: (x: number) => number): Vec3 => [round(e[0]), round(e[1]), round(e[2])];
+    let used = d > 0 ? at((x) => Number(x.toFixed(4))) : ([0, 0, 5] as const);
+    // the nearest 4 decimals can be inside again (0.1,0.1,0.1 → 0.866 each, 1.49995 from the
+    // centre): then round away from it, so that the fixed eye needs no fix
+    if (length(used) < MIN_EYE_DISTANCE) used = at((x) => (Math.sign(x) * Math.ceil(Math.abs(x) * 1e4)) / 1e4);
     fix('eye', String(v.eye), used, `puts the eye inside or on the sphere (it must be ${MIN_EYE_DISTANCE} or more from its centre)`);
   }
   if (v.preset !== 'custom' && !matchesPreset(v, v.preset)) {
