@@ -3,7 +3,7 @@ import { encodeColour } from '../../src/model/encode.ts';
 import { halfVector, roundHalf, specularLobe, specularLobeHalf } from '../../src/model/phong.ts';
 import { reflectVector } from '../../src/model/reflect.ts';
 import { dot, normalize, type Vec3 } from '../../src/model/vec.ts';
-import { lightDirView, normalizationOf, readouts, stateOf, viewCentre, type Model, type PhongState } from '../../src/panels/phong/model.ts';
+import { lightDirView, normalizationOf, readouts, viewCentre, type Model, type PhongState } from '../../src/panels/phong/model.ts';
 import { schema } from '../../src/panels/phong/schema.ts';
 import { SPHERE_FILL } from '../../src/panels/phong/scene.ts';
 import { withCommon } from '../../src/params/schema.ts';
@@ -12,7 +12,7 @@ import { compareGolden } from './golden.ts';
 import { navigate, notices, openPage, readout, readView, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 const V: Vec3 = [0, 0, 1];
-const state = (q: string): PhongState => stateOf(parseQuery(q, withCommon(schema)).values);
+const state = (q: string): PhongState => parseQuery(q, withCommon(schema)).values;
 
 /** The analytic unit normal under a pixel centre, or null outside the sphere's interior. */
 function normalAt(f: Frame, x: number, y: number, rMax = 0.85): Vec3 | null {

@@ -7,7 +7,7 @@ import { reflectVector } from '../../src/model/reflect.ts';
 import { dot, type Vec3 } from '../../src/model/vec.ts';
 import { validateSchema, withCommon } from '../../src/params/schema.ts';
 import { defaults, parseQuery } from '../../src/params/url.ts';
-import { lobeOf, planeDir, readouts, stateOf, useRobust } from '../../src/panels/phong/model.ts';
+import { lobeOf, planeDir, readouts, useRobust } from '../../src/panels/phong/model.ts';
 import { schema } from '../../src/panels/phong/schema.ts';
 import { crossings, samplePeaked } from '../../src/plot/sample.ts';
 import { assembleStage } from '../../src/shaderlib/assemble.ts';
@@ -16,7 +16,7 @@ import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/featur
 const NS = [0.5, 1, 2, 5, 10, 33.3, 100, 1000, 1e4, 1e5, 1e6];
 const PHIS = [0, 1e-3, 0.01, 0.1, 1, 5, 10, 30, 45, 60, 89, 89.999, 90];
 const rad = (d: number): number => (d * Math.PI) / 180;
-const state = (q: string) => stateOf(parseQuery(q, withCommon(schema)).values);
+const state = (q: string) => parseQuery(q, withCommon(schema)).values;
 
 function close(a: number, b: number, rel: number, abs = 0): boolean {
   return Math.abs(a - b) <= Math.max(abs, rel * Math.max(Math.abs(a), Math.abs(b)));

@@ -1,7 +1,6 @@
 import './accuracy.css';
 import type { summarize } from '../../gl/timer.ts';
 import { Plot } from '../../plot/plot.ts';
-import type { ParamValues } from '../../params/schema.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
@@ -10,7 +9,7 @@ import { provideAccuracyShaders } from './chunks.ts';
 import type * as Lesson from './lesson.ts';
 import type { TimedPoint } from './lesson.ts';
 import { NARROW, paretoFront, relativeSpread, timeUntilNarrow, type Spread } from './metrics.ts';
-import { MESH_IDS, METHODS, meshSpec, stateOf, type AccuracyState, type Method } from './model.ts';
+import { MESH_IDS, METHODS, meshSpec, type AccuracyState, type Method } from './model.ts';
 import { AccuracyScene, type Measurement, type Sweep } from './scene.ts';
 import { schema } from './schema.ts';
 import { ErrorImage } from './view.ts';
@@ -51,7 +50,7 @@ function decadeDomain(values: number[], floor: number): [number, number] {
   return [lo, hi > lo ? hi : lo * 10];
 }
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
   provideAccuracyShaders();
 
   const plot = new Plot({
@@ -276,8 +275,7 @@ function mount(host: PanelHost): PanelInstance {
       return { ...r, points: r.points.map((p) => ({ ...p, ...spread, ms: spread.median, msIqr: spread.q3 - spread.q1 })) };
     });
 
-  const update = async (values: ParamValues): Promise<void> => {
-    const s = stateOf(values);
+  const update = async (s: AccuracyState): Promise<void> => {
     const key = keyOf(s);
     if (partial && partial.key !== key) {
       generation++; // abandon the sweep of an older state
@@ -314,10 +312,10 @@ function mount(host: PanelHost): PanelInstance {
         for (const method of METHODS) {
           if (gen !== generation || partial?.key !== key) return;
           if (has(partial.sweep, method, mesh)) continue;
-          const r = await measureOne(stateOf(host.values()), method, mesh, gen);
+          const r = await measureOne(host.values(), method, mesh, gen);
           if (!r || gen !== generation || partial?.key !== key) return;
           const part = (partial.sweep = merged(partial.sweep, r));
-          await exclusive(async () => show(part, stateOf(host.values())));
+          await exclusive(async () => show(part, host.values()));
         }
       }
       // not needed before the sweep is done; a failed load leaves the sentence out, nothing else
@@ -327,7 +325,7 @@ function mount(host: PanelHost): PanelInstance {
       finished.set(key, done);
       while (finished.size > KEEP) finished.delete(finished.keys().next().value!);
       partial = null;
-      await exclusive(async () => show(done, stateOf(host.values())));
+      await exclusive(async () => show(done, host.values()));
     } finally {
       if (background === key) background = '';
     }
@@ -382,7 +380,7 @@ function mount(host: PanelHost): PanelInstance {
     /** time the selected point once with the GPU timer (where present) or the CPU fallback */
     async time(useGpuTimer: boolean): Promise<{ source: string; samples: number[] } | null> {
       if (!view.available || !view.draw()) return null;
-      const v = stateOf(host.values());
+      const v = host.values();
       const r = await scene.timeOnce(v.size, { method: v.method, mesh: v.mesh }, useGpuTimer, REPEATS, BATCH);
       view.draw();
       return r;

@@ -3,7 +3,8 @@ import { specularLobe } from '../../model/phong.ts';
 import { encodeColour } from '../../model/encode.ts';
 import { cosDeg } from '../../model/lambert.ts';
 import { normalize, type Vec3 } from '../../model/vec.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 import { SPHERE_FILL, sphereScale } from '../surface-shaders.ts';
 
 /**
@@ -27,27 +28,8 @@ export { SPHERE_FILL };
 /** Elevation of the light above the view's horizontal plane, so the highlight is off the equator. */
 export const LIGHT_ELEVATION = 30;
 
-export interface AccuracyState {
-  model: LightingModel;
-  n: number;
-  light: number;
-  size: number;
-  metric: 'rmse' | 'max' | 'p99';
-  method: Method;
-  mesh: string;
-}
-
-export function stateOf(v: ParamValues): AccuracyState {
-  return {
-    model: v.model as LightingModel,
-    n: v.n as number,
-    light: v.light as number,
-    size: v.size as number,
-    metric: v.metric as AccuracyState['metric'],
-    method: v.method as Method,
-    mesh: v.mesh as string,
-  };
-}
+/** The panel's state is its values (the schema's, typed). */
+export type AccuracyState = PanelValues<typeof schema>;
 
 /** Unit vector toward the light in view space: θ from the view axis toward +x, raised by LIGHT_ELEVATION. */
 export function lightDirView(thetaDeg: number): Vec3 {

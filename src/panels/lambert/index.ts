@@ -11,11 +11,11 @@ import { formatNumber, formatPercent } from '../../ui/format.ts';
 import { ROLE_COLOURS } from '../../ui/palette.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { BeamDiagram } from './beam.ts';
-import { LECTURE_TABLE, readouts, stateOf } from './model.ts';
+import { LECTURE_TABLE, readouts, type LambertState } from './model.ts';
 import { LambertScene } from './scene.ts';
 import { schema } from './schema.ts';
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<LambertState>): PanelInstance<LambertState> {
   provideChunks(SURFACE_SHADERS);
   const beam = new BeamDiagram((theta) => host.set({ theta }));
 
@@ -49,8 +49,7 @@ function mount(host: PanelHost): PanelInstance {
 
   let spoken = '';
   return {
-    async update(values) {
-      const s = stateOf(values);
+    async update(s) {
       spoken = `n·l = ${readouts(s).ratio.toFixed(2).replace('-', '−')}, ${formatNumber(Math.abs(s.theta))} degrees from the normal${s.theta < 0 ? ' on the other side' : ''}`;
       beam.update(s.theta);
       const r = readouts(s);
@@ -58,7 +57,7 @@ function mount(host: PanelHost): PanelInstance {
       diffuse.set(r.diffuse);
       // grazing light the 8-bit frame cannot show: say so next to θ (issue 7)
       const lit = r.diffuse * Math.max(s.light[0] * s.surface[0], s.light[1] * s.surface[1], s.light[2] * s.surface[2]);
-      showHonestyNotes(host.root, ['theta'], [belowOneLevelNote('theta', lit, 'The centre', values.gamma === true)]);
+      showHonestyNotes(host.root, ['theta'], [belowOneLevelNote('theta', lit, 'The centre', s.gamma)]);
       const curve = sampleUniform((t) => lambertRatio(t, s.clamp), -180, 180, 720);
       plot.line('curve', curve, { stroke: ROLE_COLOURS.curve, 'stroke-width': 2.5 });
       if (!s.clamp) {
@@ -71,7 +70,7 @@ function mount(host: PanelHost): PanelInstance {
       plot.vline('theta', s.theta, `θ = ${formatNumber(s.theta)}°`);
       plot.point('current', s.theta, r.ratio, '', { fill: ROLE_COLOURS.mark, r: 6 });
       scene.state = s;
-      scene.gamma = values.gamma === true;
+      scene.gamma = s.gamma;
       view.draw();
     },
     announce: () => spoken,

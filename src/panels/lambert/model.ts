@@ -1,6 +1,7 @@
 import { cosDeg, lambertRatio } from '../../model/lambert.ts';
 import type { Vec3 } from '../../model/vec.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 
 /** The lecture's table (slide 55, after the Light Measurement Handbook): angle → percentage. */
 export const LECTURE_TABLE: ReadonlyArray<readonly [number, number]> = [
@@ -10,25 +11,8 @@ export const LECTURE_TABLE: ReadonlyArray<readonly [number, number]> = [
   [85, 9],
 ];
 
-export interface LambertState {
-  theta: number;
-  kd: number;
-  intensity: number;
-  light: Vec3;
-  surface: Vec3;
-  clamp: boolean;
-}
-
-export function stateOf(v: ParamValues): LambertState {
-  return {
-    theta: v.theta as number,
-    kd: v.kd as number,
-    intensity: v.intensity as number,
-    light: v.light as unknown as Vec3,
-    surface: v.surface as unknown as Vec3,
-    clamp: v.clamp as boolean,
-  };
-}
+/** The panel's state is its values (the schema's, typed). */
+export type LambertState = PanelValues<typeof schema>;
 
 /** Direction toward the light in view space: θ from the view axis +z, toward +x. */
 export function lightDirView(thetaDeg: number): Vec3 {

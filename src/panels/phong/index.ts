@@ -13,7 +13,7 @@ import { FalloffPlot, FAMILY } from './falloff.ts';
 import { IntensityPlots } from './intensity.ts';
 import { LiveEquation } from '../equation.ts';
 import { cosDeg } from '../../model/lambert.ts';
-import { readouts, ROBUST_FROM, stateOf, useRobust, viewerAbove } from './model.ts';
+import { readouts, ROBUST_FROM, useRobust, viewerAbove, type PhongState } from './model.ts';
 import { PhongScene, SPHERE_FILL } from './scene.ts';
 import './phong.css';
 import { COMPARED_N, MAIN_COMPARED_N, schema } from './schema.ts';
@@ -21,7 +21,7 @@ import { COMPARED_N, MAIN_COMPARED_N, schema } from './schema.ts';
 /** Three significant digits: an exponent people can read and type back. */
 const sig3 = (x: number): number => Number(x.toPrecision(3));
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<PhongState>): PanelInstance<PhongState> {
   provideChunks(SURFACE_SHADERS);
   const diagram = new ReflectionDiagram((phi) => host.set({ phi }));
   const falloff = new FalloffPlot();
@@ -84,7 +84,7 @@ function mount(host: PanelHost): PanelInstance {
   ]));
   const matchButton = h('button', { type: 'button', class: 'match' });
   matchButton.addEventListener('click', () => {
-    const s = stateOf(host.values());
+    const s = host.values();
     host.set({ model: 'blinn', n: Math.min(1e6, sig3(readouts(s).blinnmatch)) });
   });
   host.side.append(h('p', {}, matchButton));
@@ -98,7 +98,7 @@ function mount(host: PanelHost): PanelInstance {
     async update(values) {
       setComparing(values.compare === 'n');
       // in the compared row the n control has no effect: the panel shows its middle sphere
-      const s = comparing ? { ...stateOf(values), n: MAIN_COMPARED_N } : stateOf(values);
+      const s = comparing ? { ...values, n: MAIN_COMPARED_N } : values;
       const r = readouts(s);
       rPhong.set(r.phong);
       rBlinn.set(r.blinn);
@@ -136,9 +136,9 @@ function mount(host: PanelHost): PanelInstance {
       viewCaption.textContent = `One white light, fixed to the sphere, on the left. At the diagram's point (normal n, ${formatNumber(vFromN)}° left of the view axis) l is θ = ${formatNumber(s.theta)}° from n and the eye is θ + φ = ${formatNumber(vFromN)}° from n: φ moves the eye around the sphere. The highlight sits where the normal bisects l and v, ${formatNumber(highlightAt)}° from the view axis${Math.abs(highlightAt) >= 90 ? ': on the far side, this eye cannot see it' : ''}.${above ? '' : ' The diagram\'s point faces away from this eye (v is below its surface): its specular reaches no one.'}${s.magnify > 1 ? ` Magnified ${formatNumber(s.magnify)}× about the highlight.` : ''}${s.n > 3e4 && s.magnify < 30 ? ' At this n the highlight is narrower than a pixel: magnify the view to see it.' : ''}`;
       // next to the n control: what this view cannot show honestly at this n (src/model/honesty.ts)
       const radiusPx = (Math.min(view.canvas.width, view.canvas.height) / 2) * SPHERE_FILL * s.magnify;
-      showHonestyNotes(host.root, ['n'], honestyNotes({ model: s.model, n: s.n, radiusPx, precision: s.precision, robust, peak: s.ks * (s.normalized ? r.normalization : 1), gamma: values.gamma === true }));
+      showHonestyNotes(host.root, ['n'], honestyNotes({ model: s.model, n: s.n, radiusPx, precision: s.precision, robust, peak: s.ks * (s.normalized ? r.normalization : 1), gamma: values.gamma }));
       scene.state = s;
-      scene.gamma = values.gamma === true;
+      scene.gamma = values.gamma;
       view.draw();
       if (comparing) {
         for (const [n, c] of compared) {

@@ -1,43 +1,13 @@
 import { cosDeg } from '../../model/lambert.ts';
 import { blinnLobeAngle, blinnMatchingExponent, blinnNormalization, halfMaxAngleOf, phongLobeAngle, phongNormalization } from '../../model/phong.ts';
 import type { Vec3 } from '../../model/vec.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 
 export type Model = 'phong' | 'blinn';
 
-export interface PhongState {
-  n: number;
-  phi: number;
-  theta: number;
-  model: Model;
-  ka: number;
-  kd: number;
-  ks: number;
-  normalized: boolean;
-  precision: 'highp' | 'mediump';
-  lobe: 'auto' | 'pow' | 'robust';
-  logy: boolean;
-  zoom: boolean;
-  magnify: number;
-}
-
-export function stateOf(v: ParamValues): PhongState {
-  return {
-    n: v.n as number,
-    phi: v.phi as number,
-    theta: v.theta as number,
-    model: v.model === 'blinn' ? 'blinn' : 'phong',
-    ka: v.ka as number,
-    kd: v.kd as number,
-    ks: v.ks as number,
-    normalized: v.normalized === true,
-    precision: v.precision === 'mediump' ? 'mediump' : 'highp',
-    lobe: v.lobe === 'pow' || v.lobe === 'robust' ? v.lobe : 'auto',
-    logy: v.logy === true,
-    zoom: v.zoom === true,
-    magnify: typeof v.magnify === 'number' && v.magnify >= 1 ? v.magnify : 1,
-  };
-}
+/** The panel's state is its values (the schema's, typed). */
+export type PhongState = PanelValues<typeof schema>;
 
 /** The normalisation factor of the model's lobe. */
 export function normalizationOf(model: Model, n: number): number {
