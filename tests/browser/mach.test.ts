@@ -4,6 +4,7 @@ import { planeColour, planeUAt } from '../../src/panels/mach/plane.ts';
 import { meshCamera, meshLighting, meshTilt, QUAD_BRIGHT, QUAD_DARK, STIMULUS, type MeshCamera } from '../../src/panels/mach/scene.ts';
 import type { MeshData } from '../../src/mesh/mesh.ts';
 import { tJunctionPanel, tJunctionVertex } from '../../src/mesh/tjunction.ts';
+import { withCommon } from '../../src/params/schema.ts';
 import { defaults } from '../../src/params/url.ts';
 import { builtinShape, stateOf, withNormals, type MachState } from '../../src/panels/mach/model.ts';
 import { dirToView, machShade, pickPixel, tJunctionStep, toView, type PixelHit } from '../../src/panels/mach/probe.ts';
@@ -355,7 +356,7 @@ describe('#/mach with bad addresses', () => {
 
 function stateFor(route: string): MachState {
   const q = new URLSearchParams(route.split('?')[1] ?? '');
-  return stateOf({ ...defaults(schema), ...Object.fromEntries([...q].map(([k, v]) => [k, /^-?[\d.]+(e-?\d+)?$/.test(v) ? Number(v) : v === '1' && k === 'wire' ? true : v])) } as never);
+  return stateOf({ ...defaults(withCommon(schema)), ...Object.fromEntries([...q].map(([k, v]) => [k, /^-?[\d.]+(e-?\d+)?$/.test(v) ? Number(v) : v === '1' && k === 'wire' ? true : v])) } as never);
 }
 
 /**

@@ -3,14 +3,15 @@ import { facetNormals } from '../../src/mesh/mesh.ts';
 import { tJunctionPanel, tJunctionVertex } from '../../src/mesh/tjunction.ts';
 import { closestPointOnTriangle, facetNdotLRange, facetViewSpread } from '../../src/model/facet.ts';
 import { cross, dot, length, normalize, sub, type Vec3 } from '../../src/model/vec.ts';
+import { withCommon } from '../../src/params/schema.ts';
 import { defaults } from '../../src/params/url.ts';
-import { buildMesh, meshKey, stateOf, withNormals, builtinShape } from '../../src/panels/mach/model.ts';
+import { buildMesh, meshKey, stateOf, withNormals, builtinShape, type MachValues } from '../../src/panels/mach/model.ts';
 import { facetSpread, pickPixel, tJunctionStep, toView } from '../../src/panels/mach/probe.ts';
 import { MESH_FILL, meshCamera, meshLighting } from '../../src/panels/mach/scene.ts';
 import { schema } from '../../src/panels/mach/schema.ts';
 import { transformPoint } from '../../src/panels/mach/mat.ts';
 
-const state = (o: Record<string, unknown> = {}) => stateOf({ ...defaults(schema), ...o } as never);
+const state = (o: Partial<MachValues> = {}) => stateOf({ ...defaults(withCommon(schema)), ...o });
 
 /** n·l and v at a dense grid of barycentric points of abc: the brute force the closed forms must match. */
 function sample(a: Vec3, b: Vec3, c: Vec3, f: (p: Vec3) => number, n = 120): { min: number; max: number } {

@@ -4,7 +4,7 @@ import { icosphere } from '../../src/mesh/mesh.ts';
 import { cube } from '../../src/mesh/shapes.ts';
 import { tube } from '../../src/mesh/tube.ts';
 import { coolToWarm, goochPaper, goochPaperColours, warmWeight } from '../../src/model/npr.ts';
-import { camera, stateOf } from '../../src/panels/npr/model.ts';
+import { camera, stateOf, type ModelName, type NprState } from '../../src/panels/npr/model.ts';
 import { schema } from '../../src/panels/npr/schema.ts';
 import { defaults } from './npr-helpers.ts';
 
@@ -36,7 +36,7 @@ describe('cool-to-warm shading (slide 105)', () => {
   });
 });
 
-const toward = (turnDeg: number, tiltDeg: number, model = 'cube', cam = 'orthographic'): Eye => camera(stateOf({ ...defaults(schema), model, camera: cam, turn: turnDeg, tilt: tiltDeg }), 400, 400).eye;
+const toward = (turnDeg: number, tiltDeg: number, model: ModelName = 'cube', cam: NprState['camera'] = 'orthographic'): Eye => camera(stateOf({ ...defaults(schema), model, camera: cam, turn: turnDeg, tilt: tiltDeg }), 400, 400).eye;
 
 describe('edges by slide 106’s tests', () => {
   const c = cube();

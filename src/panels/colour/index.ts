@@ -8,7 +8,7 @@ import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import './colour.css';
 import { CubeDiagram, HexconeDiagram, LuminanceSwatches, MixingDiagram } from './figures.ts';
-import { compute, LOCUS, SRGB_PRIMARIES, stateOf } from './model.ts';
+import { compute, LOCUS, SRGB_PRIMARIES, stateOf, type ColourValues } from './model.ts';
 import { MonitorScene } from './scene.ts';
 import { schema } from './schema.ts';
 import { COLOUR_SHADERS } from './shaders.ts';
@@ -23,7 +23,7 @@ function swatchOf(background: string): HTMLElement {
   return e;
 }
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<ColourValues>): PanelInstance<ColourValues> {
   provideChunks(COLOUR_SHADERS);
 
   // primary: the RGB cube. Every readout but the monitor's is computed from this one point

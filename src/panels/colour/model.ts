@@ -1,6 +1,7 @@
 import { converter, displayable } from 'culori';
 import { chromaticity, cmf, cmyOf, gammaCorrect, hsvOf, metamerOf, monitorDisplayed, smoothSpectrum, tristimulus, WAVELENGTHS, yiqOf, type Hsv, type Rgb } from '../../model/colour.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 
 // culori (not the slides' formulas): sRGB ↔ CIE XYZ with the D65 white
 const toRgb = converter('rgb');
@@ -14,8 +15,11 @@ export interface ColourState {
   width: number;
 }
 
-export function stateOf(v: ParamValues): ColourState {
-  return { rgb: v.rgb as unknown as Rgb, gamma: v.monitor_gamma as number, a: v.a as number, peak: v.peak as number, width: v.width as number };
+export type ColourValues = PanelValues<typeof schema>;
+
+/** The state: the values, with the monitor's γ by its name in the model (gamma is the lab's switch). */
+export function stateOf(v: ColourValues): ColourState {
+  return { rgb: v.rgb, gamma: v.monitor_gamma, a: v.a, peak: v.peak, width: v.width };
 }
 
 /** sRGB's white in XYZ (D65, Y = 1), from culori. */

@@ -14,7 +14,7 @@ import type { MeshData } from '../../mesh/mesh.ts';
 import { tJunctionPanel, tJunctionVertex } from '../../mesh/tjunction.ts';
 import type { Vec3 } from '../../model/vec.ts';
 import { loadModel } from '../model-files.ts';
-import { buildMesh, isLoadedModel, meshKey, normalsUsed, stateOf, type MachState } from './model.ts';
+import { buildMesh, isLoadedModel, meshKey, normalsUsed, stateOf, type MachState, type MachValues } from './model.ts';
 import { facetSpread, pickPixel, tJunctionStep } from './probe.ts';
 import type { ShadingFrequency } from './shaded.ts';
 import { analyseProfile, rowCrossings, rowPixel } from './profile.ts';
@@ -46,7 +46,7 @@ function group(title: string): HTMLElement {
   return h('div', { class: 'mach-group' }, h('h2', { text: title }));
 }
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
   provideChunks(SURFACE_SHADERS);
   provideChunks(MACH_SHADERS);
 
@@ -175,7 +175,7 @@ function mount(host: PanelHost): PanelInstance {
   rowHandle.addEventListener('keydown', (e) => {
     const hgt = meshView.canvas.height || 360;
     const step = (e.shiftKey ? 10 : 1) / hgt;
-    const row = host.values().row as number;
+    const row = host.values().row;
     let next = row;
     if (e.key === 'ArrowUp') next = row + step;
     else if (e.key === 'ArrowDown') next = row - step;
@@ -196,7 +196,7 @@ function mount(host: PanelHost): PanelInstance {
     if (acc >= 1) {
       const whole = Math.floor(acc);
       acc -= whole;
-      let turn = (host.values().turn as number) + whole;
+      let turn = host.values().turn + whole;
       if (turn > 180) turn -= 360;
       host.set({ turn: Math.round(turn * 10) / 10 });
     }
@@ -265,7 +265,7 @@ function mount(host: PanelHost): PanelInstance {
   };
 
   /** Draw the mesh views for s; false when a later state arrived while the model loaded (it is drawn next). */
-  const drawMesh = async (s: MachState, state: ReturnType<PanelHost['values']>, retry: boolean): Promise<boolean> => {
+  const drawMesh = async (s: MachState, state: MachValues, retry: boolean): Promise<boolean> => {
     // in the compared row the main view draws Gouraud (the shading control is hidden)
     if (arrangementOf(s) === 'compare') s = { ...s, shading: MAIN_COMPARED };
     const got = await meshOf(s, retry);

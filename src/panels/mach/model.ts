@@ -4,7 +4,8 @@ import { flatMesh, withCreaseNormals } from '../../mesh/normals.ts';
 import { cube, cylinder } from '../../mesh/shapes.ts';
 import { tJunctionPanel } from '../../mesh/tjunction.ts';
 import type { DogParams } from '../../model/mach.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 import type { LightingModel, ShadingFrequency } from './shaded.ts';
 
 export type MeshKind = 'uvsphere' | 'icosphere' | 'cube' | 'cylinder' | 'teapot' | 'bunny' | 'tjunction';
@@ -47,31 +48,34 @@ export interface MachState {
   gamma: boolean;
 }
 
-export function stateOf(v: ParamValues): MachState {
+export type MachValues = PanelValues<typeof schema>;
+
+/** The state: the values, with the distances and the eye model's parameters by their names in the model. */
+export function stateOf(v: MachValues): MachState {
   return {
-    compare: v.compare === 'shading' ? 'shading' : 'none',
-    focus: v.focus === 'bands' ? 'bands' : 'mesh',
-    shading: v.shading as ShadingFrequency,
-    model: v.model as LightingModel,
-    mesh: v.mesh as MeshKind,
-    slices: v.slices as number,
-    stacks: v.stacks as number,
-    subdiv: v.subdiv as number,
-    normals: v.normals as NormalSource,
-    crease: v.crease as number,
-    n: v.n as number,
-    turn: v.turn as number,
-    row: v.row as number,
-    wire: v.wire === true,
-    shownormals: v.shownormals as 'none' | 'face' | 'vertex',
-    interp: v.interp as 'perspective' | 'affine',
-    pan: v.pan as number,
-    light: v.light === 'point' ? 'point' : 'directional',
-    lightDist: v.light_dist as number,
-    camera: v.camera === 'perspective' ? 'perspective' : 'orthographic',
-    eyeDist: v.eye_dist as number,
-    dog: { sigmaCentre: v.sigma_c as number, sigmaSurround: v.sigma_s as number, inhibition: v.inhibit as number },
-    gamma: v.gamma === true,
+    compare: v.compare,
+    focus: v.focus,
+    shading: v.shading,
+    model: v.model,
+    mesh: v.mesh,
+    slices: v.slices,
+    stacks: v.stacks,
+    subdiv: v.subdiv,
+    normals: v.normals,
+    crease: v.crease,
+    n: v.n,
+    turn: v.turn,
+    row: v.row,
+    wire: v.wire,
+    shownormals: v.shownormals,
+    interp: v.interp,
+    pan: v.pan,
+    light: v.light,
+    lightDist: v.light_dist,
+    camera: v.camera,
+    eyeDist: v.eye_dist,
+    dog: { sigmaCentre: v.sigma_c, sigmaSurround: v.sigma_s, inhibition: v.inhibit },
+    gamma: v.gamma,
   };
 }
 

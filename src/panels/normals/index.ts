@@ -9,14 +9,14 @@ import { readoutList } from '../../ui/readout.ts';
 import { loadModel } from '../model-files.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
 import { TriangleDiagram } from './diagram.ts';
-import { computed, listing, listingCamera, modelCamera, normalsOfListing, stateOf, type NormalsState } from './model.ts';
+import { computed, listing, listingCamera, modelCamera, normalsOfListing, stateOf, type NormalsState, type NormalsValues } from './model.ts';
 import { MeshView } from './scene.ts';
 import { schema } from './schema.ts';
 
 const num = (x: number): string => (Number.isInteger(x) ? String(x) : formatNumber(x, 3));
 const vec = (v: readonly number[]): string => v.map(num).join(',');
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<NormalsValues>): PanelInstance<NormalsValues> {
   provideChunks(SURFACE_SHADERS);
 
   const diagram = new TriangleDiagram((name, p) => host.set({ [name]: p }), () => stateOf(host.values()));

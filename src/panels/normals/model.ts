@@ -1,7 +1,8 @@
 import { multiply, normalMatrix, orthographic, perspective, rotationX, rotationY, translation } from '../../model/camera.ts';
 import { normalsOfListing, triangleNormal, facing, type GlCall } from '../../model/normals.ts';
 import type { Vec3 } from '../../model/vec.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 
 export interface NormalsState {
   p: [Vec3, Vec3, Vec3];
@@ -14,18 +15,11 @@ export interface NormalsState {
   gamma: boolean;
 }
 
-export function stateOf(v: ParamValues): NormalsState {
-  const v3 = (x: unknown): Vec3 => x as Vec3;
-  return {
-    p: [v3(v.p0), v3(v.p1), v3(v.p2)],
-    winding: v.winding as 'ccw' | 'cw',
-    spec: v.spec as 'vertex' | 'face' | 'none',
-    n: [v3(v.n0), v3(v.n1), v3(v.n2)],
-    model: v.model as 'teapot' | 'bunny' | 'cube',
-    crease: v.crease as number,
-    turn: v.turn as number,
-    gamma: v.gamma === true,
-  };
+export type NormalsValues = PanelValues<typeof schema>;
+
+/** The state: the values, with the vertices and the normals given before them as triples. */
+export function stateOf(v: NormalsValues): NormalsState {
+  return { p: [v.p0, v.p1, v.p2], winding: v.winding, spec: v.spec, n: [v.n0, v.n1, v.n2], model: v.model, crease: v.crease, turn: v.turn, gamma: v.gamma };
 }
 
 /** The vertices in the order the triangle is sent: as given (ccw), or p1 and p2 swapped (cw); with their parameter names. */

@@ -7,7 +7,7 @@ import { h } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
-import { builtinMesh, camera, goochColours, normalToView, pixelRay, pointToView, shadeStyle, shadingMesh, stateOf, type ModelName, type NprState } from './model.ts';
+import { builtinMesh, camera, goochColours, normalToView, pixelRay, pointToView, shadeStyle, shadingMesh, stateOf, type ModelName, type NprState, type NprValues } from './model.ts';
 import { loadModel } from '../model-files.ts';
 import './npr.css';
 import { BACKGROUND, EDGE_COLOURS, NprScene } from './scene.ts';
@@ -22,7 +22,7 @@ interface BuiltModel {
 
 const css = (c: readonly number[]): string => `rgb(${c.map((x) => Math.round(Math.min(1, Math.max(0, x)) * 255)).join(',')})`;
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<NprValues>): PanelInstance<NprValues> {
   provideChunks(SURFACE_SHADERS);
   provideChunks(NPR_SHADERS);
 
@@ -46,10 +46,10 @@ function mount(host: PanelHost): PanelInstance {
     const v = host.values();
     if (press.moved && v.model !== 'sphere') {
       const clampDeg = (x: number, lo: number, hi: number): number => Math.round(Math.min(hi, Math.max(lo, x)) * 2) / 2;
-      let turn = (v.turn as number) + (e.clientX - press.lastX) * 0.5;
+      let turn = v.turn + (e.clientX - press.lastX) * 0.5;
       if (turn > 180) turn -= 360;
       if (turn < -180) turn += 360;
-      host.set({ turn: clampDeg(turn, -180, 180), tilt: clampDeg((v.tilt as number) + (e.clientY - press.lastY) * 0.5, -90, 90) });
+      host.set({ turn: clampDeg(turn, -180, 180), tilt: clampDeg(v.tilt + (e.clientY - press.lastY) * 0.5, -90, 90) });
       press.lastX = e.clientX;
       press.lastY = e.clientY;
     }
@@ -71,9 +71,9 @@ function mount(host: PanelHost): PanelInstance {
     const d = dirs[e.key];
     if (!d) return;
     e.preventDefault();
-    const p = host.values().probe as readonly number[];
+    const p = host.values().probe;
     const c = (x: number): number => Number(Math.min(1, Math.max(0, x)).toFixed(4));
-    host.set({ probe: [c(p[0]! + d[0] * 0.02), c(p[1]! + d[1] * 0.02)] });
+    host.set({ probe: [c(p[0] + d[0] * 0.02), c(p[1] + d[1] * 0.02)] });
   });
 
   // readouts

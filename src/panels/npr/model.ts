@@ -8,7 +8,8 @@ import { reflectVector } from '../../model/reflect.ts';
 import { identity, invert, multiply, normalMatrix as normalMatrixOf, orthographic, perspective, rotationX, rotationY, transform4, transformNormal, translation, type Mat3, type Mat4 } from '../../model/camera.ts';
 import { cosDeg } from '../../model/lambert.ts';
 import { dot, type Vec3 } from '../../model/vec.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 
 export type ModelName = 'sphere' | 'cube' | 'teapot' | 'bunny' | 'tube';
 export type Style = 'gooch' | 'lambert' | 'phong';
@@ -37,29 +38,32 @@ export interface NprState {
   gamma: boolean;
 }
 
-export function stateOf(v: ParamValues): NprState {
+export type NprValues = PanelValues<typeof schema>;
+
+/** The state: the values, with the edges' angle and width by their names in the model. */
+export function stateOf(v: NprValues): NprState {
   return {
-    theta: v.theta as number,
-    style: v.style as Style,
-    model: v.model as ModelName,
-    gooch: v.gooch as 'lecture' | 'paper',
-    cool: v.cool as unknown as Vec3,
-    warm: v.warm as unknown as Vec3,
-    b: v.b as number,
-    y: v.y as number,
-    alpha: v.alpha as number,
-    beta: v.beta as number,
-    surface: v.surface as unknown as Vec3,
-    silhouette: v.silhouette === true,
-    crease: v.crease === true,
-    boundary: v.boundary === true,
-    creaseAngle: v.crease_angle as number,
-    lineWidth: v.line_width as number,
-    camera: v.camera as 'perspective' | 'orthographic',
-    turn: v.turn as number,
-    tilt: v.tilt as number,
-    probe: v.probe as unknown as readonly [number, number],
-    gamma: v.gamma === true,
+    theta: v.theta,
+    style: v.style,
+    model: v.model,
+    gooch: v.gooch,
+    cool: v.cool,
+    warm: v.warm,
+    b: v.b,
+    y: v.y,
+    alpha: v.alpha,
+    beta: v.beta,
+    surface: v.surface,
+    silhouette: v.silhouette,
+    crease: v.crease,
+    boundary: v.boundary,
+    creaseAngle: v.crease_angle,
+    lineWidth: v.line_width,
+    camera: v.camera,
+    turn: v.turn,
+    tilt: v.tilt,
+    probe: v.probe,
+    gamma: v.gamma,
   };
 }
 

@@ -4,13 +4,13 @@ import { formatNumber } from '../../ui/format.ts';
 import { Animation } from '../../ui/motion.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { RasterDiagram } from './diagram.ts';
-import { compute, degenerateNotice, stateOf, type RasterResult, type RasterState } from './model.ts';
+import { compute, degenerateNotice, stateOf, type RasterResult, type RasterState, type RasterValues } from './model.ts';
 import './raster.css';
 import { schema } from './schema.ts';
 
 const f4 = (x: number): string => formatNumber(x, 4);
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<RasterValues>): PanelInstance<RasterValues> {
   const diagram = new RasterDiagram((name, at) => host.set({ [name]: at }));
   const loopText = h('span');
   let state: RasterState | null = null;
@@ -92,7 +92,7 @@ function mount(host: PanelHost): PanelInstance {
       loop.pause();
       loopText.textContent = '';
       state = stateOf(values);
-      gamma = values.gamma === true;
+      gamma = values.gamma;
       result = compute(state);
       const res = result;
       const b = res.bary;

@@ -1,6 +1,6 @@
 import { barycentric, combine, coverage, perspectiveWeights, scanlineInterpolate, type Barycentric, type Coverage, type Point, type ScanlineInterpolation, type Triple } from '../../model/raster.ts';
-import type { ParamValues } from '../../params/schema.ts';
-import { GRID } from './schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import { GRID, type schema } from './schema.ts';
 
 export interface RasterState {
   p: Point;
@@ -10,15 +10,16 @@ export interface RasterState {
   fill: 'affine' | 'perspective';
 }
 
-export function stateOf(v: ParamValues): RasterState {
-  const pt = (k: string): Point => v[k] as unknown as Point;
-  const c = (k: string): Triple => v[k] as unknown as Triple;
+export type RasterValues = PanelValues<typeof schema>;
+
+/** The state: the three vertices' positions, colours and depths as triples. */
+export function stateOf(v: RasterValues): RasterState {
   return {
-    p: pt('p'),
-    verts: [pt('p1'), pt('p2'), pt('p3')],
-    colours: [c('c1'), c('c2'), c('c3')],
-    depths: [v.w1 as number, v.w2 as number, v.w3 as number],
-    fill: v.fill === 'perspective' ? 'perspective' : 'affine',
+    p: v.p,
+    verts: [v.p1, v.p2, v.p3],
+    colours: [v.c1, v.c2, v.c3],
+    depths: [v.w1, v.w2, v.w3],
+    fill: v.fill,
   };
 }
 

@@ -6,13 +6,13 @@ import { readoutList } from '../../ui/readout.ts';
 import { project, viewProjection } from './camera.ts';
 import { applyStep, ReflectDiagram, StepButtons } from './diagram.ts';
 import { Equations, STEP_TITLES } from './equations.ts';
-import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type Step } from './model.ts';
+import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type ReflectValues, type Step } from './model.ts';
 import './reflect.css';
 import { ReflectScene } from './scene.ts';
 import { schema } from './schema.ts';
 import { REFLECT_SHADERS } from './shaders.ts';
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<ReflectValues>): PanelInstance<ReflectValues> {
   provideChunks(REFLECT_SHADERS);
   const current = (): Step => stateOf(host.values()).step;
 

@@ -1,9 +1,11 @@
 import { specularLobe } from '../../model/phong.ts';
 import { angleBetweenDeg, mirrorDirection, reflectGlsl, reflectVector } from '../../model/reflect.ts';
 import { cross, dot, length, rad, scale, type Vec3 } from '../../model/vec.ts';
-import type { ParamValues } from '../../params/schema.ts';
+import type { PanelValues } from '../../params/schema.ts';
+import type { schema } from './schema.ts';
 
-export type Step = 1 | 2 | 3 | 4;
+export const STEPS = [1, 2, 3, 4] as const;
+export type Step = (typeof STEPS)[number];
 
 export interface ReflectState {
   /** degrees, angle from N to L, counter-clockwise */
@@ -18,9 +20,11 @@ export interface ReflectState {
   gamma: boolean;
 }
 
-export function stateOf(v: ParamValues): ReflectState {
-  const step = Math.min(4, Math.max(1, Math.round(v.step as number))) as Step;
-  return { theta: v.theta as number, ntilt: v.ntilt as number, nlen: v.nlen as number, step, n: v.n as number, gamma: v.gamma === true };
+export type ReflectValues = PanelValues<typeof schema>;
+
+/** The state: the values, with the step (an integer in 1..4: the parser and the controls see to it) as a Step. */
+export function stateOf(v: ReflectValues): ReflectState {
+  return { theta: v.theta, ntilt: v.ntilt, nlen: v.nlen, step: STEPS[v.step - 1]!, n: v.n, gamma: v.gamma };
 }
 
 /**

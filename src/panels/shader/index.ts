@@ -1,5 +1,6 @@
 import { provideChunks } from '../../gl/sources.ts';
 import { ShaderCompileError } from '../../shaderlib/assemble.ts';
+import type { PanelValues } from '../../params/schema.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
@@ -16,7 +17,9 @@ import './shader.css';
 /** ms after the last keystroke before the code is compiled (and written to the address) */
 const DEBOUNCE_MS = 300;
 
-function mount(host: PanelHost): PanelInstance {
+type ShaderValues = PanelValues<typeof schema>;
+
+function mount(host: PanelHost<ShaderValues>): PanelInstance<ShaderValues> {
   provideChunks(SHADER_TASK_SHADERS);
 
   const studentView = host.view('student', 'Your sphere: shade() as you wrote it', { primary: true });
@@ -91,8 +94,8 @@ function mount(host: PanelHost): PanelInstance {
 
   return {
     update(values, changed) {
-      const t = taskOf(String(values.task));
-      const code = String(values.code) || t.starter;
+      const t = taskOf(values.task);
+      const code = values.code || t.starter;
       if (t !== task) {
         task = t;
         showTask(t);
