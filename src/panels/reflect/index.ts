@@ -6,14 +6,14 @@ import { readoutList } from '../../ui/readout.ts';
 import { project, viewProjection } from './camera.ts';
 import { applyStep, ReflectDiagram, StepButtons } from './diagram.ts';
 import { Equations, STEP_TITLES } from './equations.ts';
-import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type Step } from './model.ts';
+import { checks, derive, GLSL_LINE, shaderLine, stateOf, VIEWER_ANGLE, type ReflectValues, type Step } from './model.ts';
 import './reflect.css';
 import { ReflectScene } from './scene.ts';
 import { schema } from './schema.ts';
 /** The reflection panel's programs, with the chunks they include. */
 import REFLECT_SHADERS from 'virtual:glsl/programs/reflect.vert,programs/reflect.frag,programs/reflect-arrow.frag,programs/reflect-probe.vert';
 
-function mount(host: PanelHost): PanelInstance {
+function mount(host: PanelHost<ReflectValues>): PanelInstance<ReflectValues> {
   provideChunks(REFLECT_SHADERS);
   const current = (): Step => stateOf(host.values()).step;
 
@@ -203,5 +203,5 @@ function mount(host: PanelHost): PanelInstance {
   };
 }
 
-const panel: PanelModule = { schema, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
+const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
 export default panel;
