@@ -186,6 +186,20 @@ describe('motion', () => {
     expect(await probe()).toBe('2s');
     await p.page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
     expect(parseFloat(await probe())).toBeLessThan(0.001);
+    // …and adds none where there was none: a size set now is the size on the page now. (A
+    // 0.01 ms duration on every element, the usual snippet, turned every change into a
+    // transition: each relayout showed a frame late, after data-ready.)
+    const applied = await p.page.evaluate(() => {
+      const e = document.createElement('div');
+      e.style.width = '10px';
+      document.body.append(e);
+      e.getBoundingClientRect();
+      e.style.width = '200px';
+      const w = e.getBoundingClientRect().width;
+      e.remove();
+      return w;
+    });
+    expect(applied).toBe(200);
     await p.close();
   });
 });
