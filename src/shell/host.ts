@@ -84,11 +84,23 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   let layoutGiven = givesLayout(query);
   let layout: Layout = 'document';
   const currentLayout = (): Layout => (layoutGiven ? state.values().layout : (o.autoLayout?.(state.values()) ?? 'document'));
+  // The box the layout was computed for: a stage fits the body's width and height, the other
+  // layouts its width. When the body changes size after a frame (the window, or the page's own
+  // layout arriving with the panel's first frame: html[data-layout]), that frame's figures have
+  // the old size: lay out again, draw again, and data-ready waits for it. A GL view says so
+  // itself (GLView's own observer); an SVG-only panel (#/raster) was ready at the old size.
+  let laidOutFor = '';
+  const boxKey = (): string => (layout === 'stage' ? `${body.clientWidth}x${body.clientHeight}` : `${body.clientWidth}`);
   const relayout = (): void => {
     layout = currentLayout();
     applyLayout(root, layout);
+    laidOutFor = boxKey();
   };
-  const resizeObserver = new ResizeObserver(() => relayout());
+  const resizeObserver = new ResizeObserver(() => {
+    const drawnFor = laidOutFor;
+    relayout(); // also when the box is the same: what the last update added may need the room
+    if (laidOutFor !== drawnFor) invalidate(['layout']);
+  });
   resizeObserver.observe(body);
   const onFullscreen = (): void => invalidate(['layout']);
   document.addEventListener('fullscreenchange', onFullscreen);
@@ -133,6 +145,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     root.classList.toggle('embedded', values.embed);
     root.dataset.theme = values.theme;
     if (currentLayout() !== layout || changed.has('layout')) relayout();
+    laidOutFor = boxKey(); // the box this frame is drawn for
     try {
       await instance.update(values, changed);
     } catch (e) {

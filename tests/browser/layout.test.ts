@@ -131,6 +131,9 @@ describe('layout=stage: one projected screen, the picture largest', () => {
       }
 
       it('every lecture step (stage is the default in lecture mode)', async () => {
+        // the reveals jump to their answer states instead of gliding there for REVEAL_MS (the
+        // glide is questions.test.ts's): the walk measures states, not the frames between them
+        await p.page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
         await openLecture(p.page, 1);
         for (let i = 0; i < STEPS.length; i++) {
           await p.page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`), { polling: 'mutation' }, i + 1);
@@ -139,10 +142,10 @@ describe('layout=stage: one projected screen, the picture largest', () => {
           expectStage(m, `step ${i + 1} “${STEPS[i]!.name}”`, size);
           if (STEPS[i]!.question) {
             // a question step: → first reveals the answer state, which must fit as well
+            // (the key's handler shows the answer and hands the panel its answer state in one
+            // task, which takes data-ready away when the state differs: no older frame is read)
             await p.page.keyboard.press('ArrowRight');
-            await p.page.waitForFunction(() => !document.querySelector('[data-answer]')?.closest('[hidden]'), { polling: 'mutation' });
-            await new Promise((r) => setTimeout(r, 100));
-            await waitReady(p.page);
+            await p.page.waitForFunction(() => !document.querySelector('[data-answer]')?.closest('[hidden]') && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
             expectStage(await measure(p.page), `step ${i + 1} “${STEPS[i]!.name}”, answered`, size);
           }
           await p.page.keyboard.press('ArrowRight');
