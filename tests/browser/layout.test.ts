@@ -162,6 +162,24 @@ describe('layout=stage: one projected screen, the picture largest', () => {
     await p.close();
   });
 
+  it('a new window size: data-ready waits until the figures are laid out and drawn for it, on an SVG-only panel too', async () => {
+    const p = await openPage('#/raster?layout=stage', { width: 1280, height: 720 });
+    // note, in the page, every time data-ready goes away
+    await p.page.evaluate(() => {
+      const w = window as unknown as { __unready: number };
+      w.__unready = 0;
+      const panel = document.querySelector('[data-panel]')!;
+      new MutationObserver(() => void (panel.hasAttribute('data-ready') || w.__unready++)).observe(panel, { attributes: true, attributeFilter: ['data-ready'] });
+    });
+    await p.page.setViewport({ width: 1920, height: 1080, deviceScaleFactor: 1 });
+    // the body's ResizeObserver runs in the frame after the resize: two frames later it has
+    await p.page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+    await waitReady(p.page);
+    expect(await p.page.evaluate(() => (window as unknown as { __unready: number }).__unready), 'data-ready went away with the resize').toBeGreaterThan(0);
+    expectStage(await measure(p.page), '#/raster after a resize to 1920×1080', [1920, 1080]);
+    await p.close();
+  });
+
   it('a phone in portrait: the key controls below the picture, and still no scroll', async () => {
     const p = await openPage('#/phong?layout=stage', { width: 390, height: 844 });
     const m = await measure(p.page);
