@@ -6,6 +6,7 @@ import type { MeshData } from '../../src/mesh/mesh.ts';
 import { tJunctionPanel, tJunctionVertex } from '../../src/mesh/tjunction.ts';
 import { withCommon } from '../../src/params/schema.ts';
 import { defaults } from '../../src/params/url.ts';
+import { dogStep } from '../../src/model/mach.ts';
 import { builtinShape, stateOf, withNormals, type MachState } from '../../src/panels/mach/model.ts';
 import { dirToView, machShade, pickPixel, tJunctionStep, toView, type PixelHit } from '../../src/panels/mach/probe.ts';
 import { schema } from '../../src/panels/mach/schema.ts';
@@ -221,6 +222,44 @@ describe('#/mach', () => {
       }
     }
     expect(worst, 'ramp against its formula').toBeLessThanOrEqual(1);
+  });
+
+  it('plots what lateral inhibition makes of the rows read back: each pixel step through the closed form of a DoG step', async () => {
+    // The drawn row is a staircase of pixel cells, so R is a sum of the closed-form responses to
+    // its steps, R(x) = I₀ + Σⱼ (Iⱼ − Iⱼ₋₁) · dogStep(x + ½ − j) (src/model/mach.ts), with the
+    // row's ends held (the panel's blur clamps them). The panel computes R by a pixel-integrated
+    // Gaussian FIR instead: two ways to the same numbers, one read from the plot.
+    const f = await readView(p.page, 'stimulus');
+    const dog = stateFor('#/mach').dog;
+    const plotted = await p.page.$eval('[data-plot="perceived"]', (e) => ({ stairs: (e as unknown as HTMLElement).dataset.stairs ?? '', ramp: (e as unknown as HTMLElement).dataset.ramp ?? '' }));
+    const rows = { stairs: rowOf(f, 0), ramp: rowOf(f, f.height - 1) };
+    const reach = Math.ceil(6 * Math.max(dog.sigmaCentre, dog.sigmaSurround));
+    for (const name of ['stairs', 'ramp'] as const) {
+      const got = plotted[name].split(',').map(Number);
+      const row = rows[name];
+      expect(got.length, name).toBe(row.length);
+      let worst = 0, at = -1;
+      const inner = (x: number): boolean => x >= reach && x < row.length - reach;
+      for (let x = 0; x < row.length; x++) {
+        let want = row[0]!;
+        for (let j = 1; j < row.length; j++) if (row[j] !== row[j - 1]) want += (row[j]! - row[j - 1]!) * dogStep(x + 0.5 - j, dog);
+        // near the ends the clamped row is the infinite staircase too, but a step there is
+        // within reach of one side only: compared where the whole kernel is inside
+        if (inner(x) && Math.abs(got[x]! - want) > worst) [worst, at] = [Math.abs(got[x]! - want), x];
+      }
+      expect(worst, `${name}: plotted R against the closed form, worst at x = ${at}`).toBeLessThanOrEqual(1e-3);
+      // and the bands are there: past each step up (the ramp's upper knee) the eye reports more
+      // than is drawn, before it (the ramp's lower knee) less
+      const hi = Math.max(...row), lo = Math.min(...row), w = Math.ceil(dog.sigmaSurround);
+      const ups = name === 'ramp'
+        ? [[row.lastIndexOf(lo) + 1, row.indexOf(hi)]]
+        : [...row.keys()].filter((j) => inner(j) && row[j]! > row[j - 1]! + 2).map((j) => [j, j]);
+      expect(ups.length, `${name}: steps up inside the row`).toBeGreaterThan(0);
+      for (const [foot, top] of ups) {
+        expect(Math.max(...got.slice(top, top + w)), `${name}: a bright band after x = ${top}`).toBeGreaterThan(Math.max(...row.slice(top, top + w)) + 1);
+        expect(Math.min(...got.slice(foot! - w, foot)), `${name}: a dark band before x = ${foot}`).toBeLessThan(Math.min(...row.slice(foot! - w, foot)) - 1);
+      }
+    }
   });
 
   it('interpolates the grazing plane perspective-correctly; affine differs only off the axis of symmetry', async () => {

@@ -442,8 +442,12 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
     const pts = (v: ArrayLike<number>): Array<[number, number]> => Array.from(v, (y, i) => [i + 0.5, y] as [number, number]);
     drawnPlot.line('stairs', pts(a), { stroke: '#0b5cad', 'stroke-width': 1.5 });
     drawnPlot.line('ramp', pts(b), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '5 3' });
-    perceivedPlot.line('stairs', pts(lateralInhibition(a, s.dog)), { stroke: '#0b5cad', 'stroke-width': 1.5 });
-    perceivedPlot.line('ramp', pts(lateralInhibition(b, s.dog)), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '5 3' });
+    const seenA = lateralInhibition(a, s.dog), seenB = lateralInhibition(b, s.dog);
+    perceivedPlot.line('stairs', pts(seenA), { stroke: '#0b5cad', 'stroke-width': 1.5 });
+    perceivedPlot.line('ramp', pts(seenB), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '5 3' });
+    // the plotted numbers, for tests (as the profile plot's data-values)
+    perceivedPlot.element.dataset.stairs = Array.from(seenA, (v) => v.toFixed(4)).join(',');
+    perceivedPlot.element.dataset.ramp = Array.from(seenB, (v) => v.toFixed(4)).join(',');
     dogCaption.textContent = `Solid: the staircase row; dashed: the ramp row. Eye model: R = [G(σc) ∗ I − k · G(σs) ∗ I] / (1 − k) with σc = ${formatNumber(s.dog.sigmaCentre)} px, σs = ${formatNumber(s.dog.sigmaSurround)} px, k = ${formatNumber(s.dog.inhibition)}. Each receptor reports its centre minus a share of its surround, which exaggerates changes of level and of slope.`;
   };
 
