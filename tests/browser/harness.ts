@@ -41,11 +41,17 @@ const tracked: Tracked[] = [];
  * A new, blank page at a fixed size (device pixel ratio 1) that records console errors,
  * uncaught exceptions and requests; in the shared browser unless another is given. Set up
  * interception or init scripts on it, then navigate. Any error it records fails the test that
- * was running (see assertNoPageErrors), unless the test called expectErrors().
+ * was running (see assertNoPageErrors), unless the test called expectErrors(). No service
+ * worker unless `serviceWorker` asks for one (below).
  */
-export async function recordingPage(o: { width?: number; height?: number; browser?: Browser } = {}): Promise<OpenPage> {
+export async function recordingPage(o: { width?: number; height?: number; browser?: Browser; serviceWorker?: boolean } = {}): Promise<OpenPage> {
   const b = o.browser ?? (await connect());
   const page = await freshPage(b);
+  // The lab registers its service worker 3 s after the first frame, which then fetches and
+  // caches the whole site (src/shell/offline.ts): on every page that stays open that long, and
+  // again after each storage clear. Only tests of the offline cache want that (serviceWorker:
+  // true); elsewhere the page has no navigator.serviceWorker, as in a browser without one.
+  if (!o.serviceWorker) await page.evaluateOnNewDocument(() => void delete (Navigator.prototype as unknown as { serviceWorker?: unknown }).serviceWorker);
   await page.setViewport({ width: o.width ?? 1280, height: o.height ?? 900, deviceScaleFactor: 1 });
   const errors: string[] = [];
   const requests: string[] = [];

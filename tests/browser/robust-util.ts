@@ -86,3 +86,15 @@ export const JUNK = [
   '__proto__',
   'constructor',
 ];
+
+/**
+ * A small window for the tests of robustness (addresses, context loss, leaks): what they check
+ * does not depend on the size. It saves little (the 500 addresses: 59 → 51 s): their cost is
+ * opening panels and compiling shaders, not filling pixels
+ */
+export const SMALL = { width: 640, height: 400 };
+
+export type Stats = { draws: number; live: Record<string, number> };
+/** The lab's count of draws and of live GL objects by kind (src/gl/stats.ts, window.__shadingLab.stats). */
+export const stats = (page: Page): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats)) as Stats);
+export const liveTotal = (s: Stats): number => Object.values(s.live).reduce((a, b) => a + b, 0);

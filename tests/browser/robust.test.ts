@@ -5,19 +5,8 @@ import { describe, expect, inject, it } from 'vitest';
 import { chromiumArgs } from './browser-path.ts';
 import { navigate, notices, openPage, readView, recordingPage, url, waitReady } from './harness.ts';
 import { visitRoutes } from './in-page.ts';
-import { afterNextFrame, badReadouts, fuzzSettings, JUNK, panelIds, pick, rng } from './robust-util.ts';
+import { afterNextFrame, badReadouts, fuzzSettings, JUNK, liveTotal, panelIds, pick, rng, SMALL, stats } from './robust-util.ts';
 import { serveStatic } from './server.ts';
-
-/**
- * A small window for the tests of robustness (addresses, context loss, leaks): what they check
- * does not depend on the size. It saves little (the 500 addresses: 59 → 51 s): their cost is
- * opening panels and compiling shaders, not filling pixels
- */
-const SMALL = { width: 640, height: 400 };
-
-type Stats = { draws: number; live: Record<string, number> };
-const stats = (page: import('puppeteer').Page): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats)) as Stats);
-const liveTotal = (s: Stats): number => Object.values(s.live).reduce((a, b) => a + b, 0);
 
 /**
  * What the page's heap still holds after a full garbage collection: the live objects of the

@@ -56,7 +56,7 @@ describe('offline after the first visit (service worker)', () => {
     dir = mkdtempSync(join(tmpdir(), 'shading-lab-sw-'));
     cpSync(inject('distDir'), dir, { recursive: true });
     site = await host(dir);
-    p = await recordingPage();
+    p = await recordingPage({ serviceWorker: true });
   });
   afterAll(async () => {
     await p.close();

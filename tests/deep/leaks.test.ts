@@ -7,12 +7,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { navigate, openPage } from '../browser/harness.ts';
-import { panelIds } from '../browser/robust-util.ts';
-
-const SMALL = { width: 640, height: 400 };
-type Stats = { draws: number; live: Record<string, number> };
-const stats = (page: import('puppeteer').Page): Promise<Stats> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats)) as Stats);
-const liveTotal = (s: Stats): number => Object.values(s.live).reduce((a, b) => a + b, 0);
+import { liveTotal, panelIds, SMALL, stats } from '../browser/robust-util.ts';
 
 describe('no leaks', () => {
   it('switching between all panels 100 times leaves live GL objects and the JS heap flat', async () => {
