@@ -305,10 +305,13 @@ describe('no leaks', () => {
     const { Element: elements0, ...exact0 } = before;
     const { Element: elements1, ...exact1 } = after;
     expect(exact1).toEqual(exact0);
-    // elements within one closed panel's section (≈ 45): the last #/shader stays referenced after
-    // it closes, and is let go at a later visit (CodeMirror's, not yet traced); a section kept per
-    // switch would add over a thousand
-    expect(elements1! - elements0!, `detached elements ${elements0} → ${elements1}`).toBeLessThanOrEqual(60);
+    // no closed panel's canvas stays: CodeMirror's module-level scratch Range keeps the last
+    // editor's own two elements (src/panels/shader/editor.ts), no longer the panel around it
+    expect(after.HTMLCanvasElement, 'the home page has no canvas, and no closed panel keeps one').toBe(0);
+    expect(after.WebGL2RenderingContext, 'no context outlives its panel').toBe(0);
+    // detached elements: within one home page's worth (≈ 45), which a collection sometimes still
+    // finds, from one measurement to the next; a section kept per switch would add over a thousand
+    expect(elements1! - elements0!, `elements ${elements0} → ${elements1}`).toBeLessThanOrEqual(60);
     await p.close();
   }, 5 * 60_000);
 });

@@ -8,12 +8,13 @@ import { basicSetup, EditorView } from 'codemirror';
 export class CodeEditor {
   readonly view: EditorView;
   private silent = false;
+  private readonly host: HTMLElement;
 
   constructor(parent: HTMLElement, label: string, onChange: (text: string) => void) {
     // In a shadow root of its own: CodeMirror's styles then go in as constructed stylesheets,
     // which a strict Content-Security-Policy (style-src 'self') allows; in the page's document
     // they would be <style> elements, which it refuses.
-    const host = document.createElement('div');
+    const host = (this.host = document.createElement('div'));
     host.className = 'task-editor-host';
     parent.append(host);
     const root = host.attachShadow({ mode: 'open' });
@@ -55,7 +56,14 @@ export class CodeEditor {
     this.silent = false;
   }
 
+  /**
+   * CodeMirror keeps a Range at module level (its scratch range for measuring text), which holds
+   * the last editor's text nodes after destroy(). Taking the editor's host out of the panel cuts
+   * the way from there to the panel: without it the closed #/shader (its section, its three
+   * canvases and their contexts) stayed in memory until the next editor was made.
+   */
   dispose(): void {
     this.view.destroy();
+    this.host.remove();
   }
 }
