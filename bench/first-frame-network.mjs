@@ -10,6 +10,8 @@
  * next animation frame (the frame that shows it). The lab's `ready` (its panel's data-ready, then
  * a frame: the equations typeset, every readout filled) is reported beside it.
  */
+import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { quantile } from './input-latency.mjs';
 
 /**
@@ -22,8 +24,12 @@ import { quantile } from './input-latency.mjs';
  */
 export const CAMPUS = { name: 'campus Wi-Fi / phone: 1.6 Mbit/s down, 750 kbit/s up, 150 ms round trip', latency: 150, downloadThroughput: 1.6e6 / 8, uploadThroughput: 0.75e6 / 8 };
 
-/** In every document, before its scripts: note the first draw call, then the frame after it. */
-function hookFirstDraw() {
+/**
+ * In every document, before its scripts: note the first draw call (window.__firstDraw), then the
+ * frame after it (__firstFrameShown), and the frame after the panel's data-ready (__ready).
+ * tests/browser/first-frame.test.ts uses it too.
+ */
+export function hookFirstDraw() {
   const proto = WebGL2RenderingContext.prototype;
   for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
     const orig = proto[name];
@@ -98,11 +104,10 @@ export async function firstFrameOverNetwork(browser, { siteUrl, threeUrl, route 
   };
 }
 
-if (process.argv[1] && import.meta.url.endsWith(process.argv[1].replace(/.*\//, '/'))) {
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   // node bench/first-frame-network.mjs [#/route] [--runs N]: the site and three-min built as the bench builds them
   const { mkdtempSync, rmSync } = await import('node:fs');
   const { tmpdir } = await import('node:os');
-  const { join } = await import('node:path');
   const { buildPages, launchBench, serve } = await import('./run.mjs');
   const argv = process.argv.slice(2);
   const route = argv.find((a) => a.startsWith('#/')) ?? '#/phong';

@@ -7,22 +7,21 @@
  */
 import type { HTTPRequest } from 'puppeteer';
 import { describe, expect, it } from 'vitest';
+import { hookFirstDraw } from '../../bench/first-frame-network.mjs';
 import { recordingPage, url, waitReady, type OpenPage } from './harness.ts';
 
 /**
  * A page whose responses for URLs matching `hold` wait until release() (or are failed, with
- * fail: true); `seen` lists every URL requested, in order.
+ * fail: true).
  */
-async function holdingPage(hold: RegExp, o: { fail?: boolean } = {}): Promise<OpenPage & { seen: string[]; held: () => Promise<void>; release: () => void }> {
+async function holdingPage(hold: RegExp, o: { fail?: boolean } = {}): Promise<OpenPage & { held: () => Promise<void>; release: () => void }> {
   const p = await recordingPage();
-  const seen: string[] = [];
   const waiting: HTTPRequest[] = [];
   let released = false;
   let onHeld = (): void => {};
   const held = new Promise<void>((resolve) => (onHeld = resolve));
   await p.page.setRequestInterception(true);
   p.page.on('request', (r) => {
-    seen.push(r.url());
     if (!hold.test(r.url())) return void r.continue();
     if (o.fail) return void r.abort('failed');
     if (released) return void r.continue();
@@ -31,7 +30,6 @@ async function holdingPage(hold: RegExp, o: { fail?: boolean } = {}): Promise<Op
   });
   return {
     ...p,
-    seen,
     held: () => held,
     release: () => {
       released = true;
@@ -40,25 +38,13 @@ async function holdingPage(hold: RegExp, o: { fail?: boolean } = {}): Promise<Op
   };
 }
 
-/** In the page, before its scripts: window.__drawn once any WebGL draw call has run. */
-function noteDraws(): void {
-  const proto = WebGL2RenderingContext.prototype;
-  for (const name of ['drawArrays', 'drawElements'] as const) {
-    const orig = proto[name] as (...a: unknown[]) => void;
-    (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...a: unknown[]) {
-      (window as unknown as { __drawn?: boolean }).__drawn = true;
-      return orig.apply(this, a);
-    };
-  }
-}
-
 describe('KaTeX arrives after the first frame', () => {
   it.each(['phong', 'lights'])('#/%s draws its views while KaTeX is held back; data-ready waits for the equation', async (id) => {
     const p = await holdingPage(/\/assets\/katex-render-[^/]+\.js$/);
-    await p.page.evaluateOnNewDocument(noteDraws);
+    await p.page.evaluateOnNewDocument(hookFirstDraw);
     await p.page.goto(url(`#/${id}`), { waitUntil: 'load' });
     await p.held();
-    await p.page.waitForFunction(() => (window as unknown as { __drawn?: boolean }).__drawn === true, { polling: 50, timeout: 30_000 });
+    await p.page.waitForFunction(() => (window as unknown as { __firstDraw?: number }).__firstDraw !== undefined, { polling: 50, timeout: 30_000 });
     expect(await p.page.$eval('[data-equation-figure]', (e) => e.getAttribute('aria-busy'))).toBe('true');
     expect(await p.page.$('[data-panel][data-ready]'), 'not ready before the equation is typeset').toBeNull();
     p.release();
