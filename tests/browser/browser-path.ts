@@ -34,10 +34,12 @@ export const NO_BROWSER =
  * composited by SwiftShader too, it cost the software GPU a quarter of its time: six fresh pages
  * with ten changes each took 23.6 s, against 17.0–18.6 s with software compositing (a throwaway
  * script, alternating runs; the browser files as a whole: 216 → 180 s for five of them). The
- * bench (bench/run.mjs) keeps Chromium's default, as users have it.
+ * bench (bench/run.mjs) keeps Chromium's default, as users have it. No back/forward cache: a
+ * page a test closes is handed to the next test on about:blank (harness.ts, freshPage), and
+ * the lab page it leaves must be gone, not kept frozen with its WebGL contexts.
  */
 export function chromiumArgs(extra: string[] = []): string[] {
-  const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-features=Translate,MediaRouter', '--hide-scrollbars', '--force-color-profile=srgb', ...extra];
+  const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-features=Translate,MediaRouter,BackForwardCache', '--hide-scrollbars', '--force-color-profile=srgb', ...extra];
   if (process.getuid?.() === 0) args.push('--no-sandbox');
   return args;
 }

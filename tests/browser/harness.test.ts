@@ -78,4 +78,33 @@ describe('fresh pages', () => {
     await a.close();
     await b.close();
   });
+
+  it('a page handed to the next test keeps none of the last test’s listeners, errors or init scripts', async () => {
+    const a = await openPage('#/');
+    const seen: string[] = [];
+    a.page.on('console', (m) => void seen.push(m.text()));
+    await a.close();
+    const b = await openPage('#/');
+    // the same tab, handed on (a new tab costs ~150 ms), at the new address, not "closed"
+    expect(b.page).toBe(a.page);
+    expect(b.page.isClosed()).toBe(false);
+    await b.page.evaluate(() => console.log('for b only'));
+    await b.page.evaluate(() => console.error('an error of b’s'));
+    expect(seen).toEqual([]);
+    expect(a.errors).toEqual([]);
+    expect(b.errors).toEqual(['console.error: an error of b’s']);
+    b.expectErrors();
+    await b.close();
+  });
+
+  it('a page given an init script is closed, never handed on', async () => {
+    const a = await openPage('#/');
+    await a.page.evaluateOnNewDocument(() => ((window as unknown as { mark: number }).mark = 1));
+    await a.close();
+    expect(a.page.isClosed()).toBe(true);
+    const b = await openPage('#/');
+    expect(b.page).not.toBe(a.page);
+    expect(await b.page.evaluate(() => 'mark' in window)).toBe(false);
+    await b.close();
+  });
 });

@@ -29,6 +29,8 @@ export interface OpenPage {
 
 interface Tracked {
   open: OpenPage;
+  /** the page was closed (or handed back for the next test), last at this address */
+  closedAt: string | null;
   /** errors[0..checked) were seen by an earlier check */
   checked: number;
   expected: boolean;
@@ -46,12 +48,8 @@ const tracked: Tracked[] = [];
  */
 export async function recordingPage(o: { width?: number; height?: number; browser?: Browser; serviceWorker?: boolean } = {}): Promise<OpenPage> {
   const b = o.browser ?? (await connect());
-  const page = await freshPage(b);
-  // The lab registers its service worker 3 s after the first frame, which then fetches and
-  // caches the whole site (src/shell/offline.ts): on every page that stays open that long, and
-  // again after each storage clear. Only tests of the offline cache want that (serviceWorker:
-  // true); elsewhere the page has no navigator.serviceWorker, as in a browser without one.
-  if (!o.serviceWorker) await page.evaluateOnNewDocument(() => void delete (Navigator.prototype as unknown as { serviceWorker?: unknown }).serviceWorker);
+  // no service worker unless asked for (noServiceWorker, below)
+  const page = await freshPage(b, { serviceWorker: o.serviceWorker });
   await page.setViewport({ width: o.width ?? 1280, height: o.height ?? 900, deviceScaleFactor: 1 });
   const errors: string[] = [];
   const requests: string[] = [];
@@ -62,8 +60,15 @@ export async function recordingPage(o: { width?: number; height?: number; browse
   page.on('request', (r) => requests.push(r.url()));
   const t: Tracked = {
     open: { page, errors, requests, expectErrors: () => void (t.expected = true), close: () => page.close() },
+    closedAt: null,
     checked: 0,
     expected: false,
+  };
+  // a closed page may be handed to the next test (freshPage): remember where this one left it
+  const handBack = page.close.bind(page);
+  page.close = async (options?: { runBeforeUnload?: boolean }) => {
+    t.closedAt ??= page.url();
+    await handBack(options);
   };
   tracked.push(t);
   return t.open;
@@ -79,15 +84,69 @@ export function assertNoPageErrors(): void {
   for (const t of [...tracked]) {
     const fresh = t.open.errors.slice(t.checked);
     t.checked = t.open.errors.length;
-    if (!t.expected) for (const e of fresh) found.push(`${t.open.page.isClosed() ? '(closed page) ' : ''}${t.open.page.url()}: ${e}`);
+    const closed = t.closedAt !== null || t.open.page.isClosed();
+    if (!t.expected) for (const e of fresh) found.push(`${closed ? '(closed page) ' : ''}${t.closedAt ?? t.open.page.url()}: ${e}`);
     t.expected = false;
-    if (t.open.page.isClosed()) tracked.splice(tracked.indexOf(t), 1);
+    if (closed) tracked.splice(tracked.indexOf(t), 1);
   }
   if (found.length) throw new Error(`the page recorded ${found.length} console error(s) or uncaught exception(s):\n${found.join('\n')}`);
 }
 
+/**
+ * Called after each browser test file (tests/browser/setup.ts): closes the harness pages the file
+ * left open and returns where they were. A page left open in the default context would send
+ * every later file's pages to contexts of their own (freshPage), at about twice the cost.
+ */
+export async function closeLeftoverPages(): Promise<string[]> {
+  const left = tracked.filter((t) => t.closedAt === null && !t.open.page.isClosed());
+  const where = left.map((t) => t.open.page.url());
+  for (const t of left) await t.open.close();
+  return where;
+}
+
 /** Pages freshPage() opened in a browser's default context and that are not closed yet. */
 const inDefault = new WeakMap<Browser, Set<Page>>();
+
+/**
+ * Pages a test closed in a browser's default context, kept for the next test: on about:blank,
+ * their storage cleared, the test's listeners removed. A new tab cost about 150 ms here
+ * (`newPage`, median of 8) and its close 55 ms, on every test that opens a page.
+ */
+const spare = new WeakMap<Browser, Page[]>();
+
+/**
+ * Page methods after which a page is not handed to another test (it is really closed): they
+ * leave state that survives a navigation (init scripts, interception, emulation, a CDP session
+ * that could have changed anything).
+ */
+const LASTING = ['evaluateOnNewDocument', 'setRequestInterception', 'emulate', 'emulateMediaFeatures', 'emulateMediaType', 'emulateCPUThrottling', 'emulateNetworkConditions', 'emulateTimezone', 'emulateVisionDeficiency', 'emulateIdleState', 'setOfflineMode', 'setJavaScriptEnabled', 'setCacheEnabled', 'setBypassCSP', 'setUserAgent', 'setExtraHTTPHeaders', 'createCDPSession', 'exposeFunction', 'setGeolocation', 'authenticate', 'setCookie', 'setDefaultTimeout', 'setDefaultNavigationTimeout'] as const;
+
+interface Reuse {
+  /** a method in LASTING was called since the page was handed out */
+  lasting: boolean;
+  /** listeners a test added since the page was handed out */
+  listeners: Array<[string, (...a: never[]) => unknown]>;
+  /** the page's own createCDPSession (for the harness's storage clearing) and close */
+  cdp: () => Promise<import('puppeteer').CDPSession>;
+  close: (options?: { runBeforeUnload?: boolean }) => Promise<void>;
+}
+const reuse = new WeakMap<Page, Reuse>();
+
+/** Watch a new default-context page: which lasting calls and listeners a test makes on it. */
+function watch(page: Page): Reuse {
+  const r: Reuse = { lasting: false, listeners: [], cdp: page.createCDPSession.bind(page), close: page.close.bind(page) };
+  const p = page as unknown as Record<string, (...a: unknown[]) => unknown>;
+  for (const m of LASTING) {
+    const f = p[m]!.bind(page);
+    p[m] = (...a: unknown[]) => ((r.lasting = true), f(...a));
+  }
+  for (const m of ['on', 'once'] as const) {
+    const f = p[m]!.bind(page);
+    p[m] = (type: unknown, handler: unknown) => (r.listeners.push([type as string, handler as never]), f(type, handler));
+  }
+  reuse.set(page, r);
+  return r;
+}
 
 /**
  * A page whose storage starts empty (the lab remembers the theme and layout on this browser,
@@ -104,17 +163,25 @@ const inDefault = new WeakMap<Browser, Set<Page>>();
  * this way; a11y + robust: 260 s against 201 s (the robust file's long-lived pages no slower). While
  * another page is open there (a test that keeps two pages), the new page gets a context of its
  * own, as before, so that two open pages never share storage; so does every Firefox page.
+ *
+ * A default-context page a test closes is kept for the next one (see `spare`) unless the test
+ * changed something a navigation keeps (LASTING) or asked for a service worker: the next test
+ * gets it on about:blank, storage cleared, with no listener but its own. Chromium runs with no
+ * back/forward cache (browser-path.ts), so the page left behind is gone, not frozen.
  */
-export async function freshPage(b: Browser): Promise<Page> {
+export async function freshPage(b: Browser, o: { serviceWorker?: boolean } = {}): Promise<Page> {
   const mine = inDefault.get(b) ?? new Set<Page>();
   inDefault.set(b, mine);
   for (const p of mine) if (p.isClosed()) mine.delete(p);
-  // puppeteer's first tab stays on about:blank; any other page there is a test's
+  const kept = spare.get(b) ?? [];
+  spare.set(b, kept);
+  // puppeteer's first tab stays on about:blank, and so do kept pages; any other page there is a test's
   const others = (await b.defaultBrowserContext().pages()).filter((p) => !p.isClosed() && (mine.has(p) || p.url() !== 'about:blank'));
   // clearing storage takes Chromium's protocol (Firefox speaks WebDriver BiDi here)
   if (others.length > 0 || /firefox/i.test(await b.version())) {
     const context = await b.createBrowserContext();
     const page = await context.newPage();
+    if (!o.serviceWorker) await noServiceWorker(page);
     const close = page.close.bind(page);
     page.close = async (options?: { runBeforeUnload?: boolean }) => {
       await close(options);
@@ -122,28 +189,59 @@ export async function freshPage(b: Browser): Promise<Page> {
     };
     return page;
   }
-  const page = await b.newPage();
-  mine.add(page);
+  let page = o.serviceWorker ? undefined : kept.pop();
+  while (page?.isClosed()) page = kept.pop();
+  let r: Reuse;
+  if (page) r = reuse.get(page)!;
+  else {
+    page = await b.newPage();
+    if (!o.serviceWorker) await noServiceWorker(page);
+    r = watch(page);
+    if (o.serviceWorker) r.lasting = true; // its worker outlives the navigation: never kept
+  }
+  const it = page;
+  mine.add(it);
   const origins = new Set<string>([new URL(inject('baseUrl')).origin]);
   // (the lab writes nothing while a page closes: no unload or pagehide handler)
   const clear = async (): Promise<void> => {
-    const cdp = await page.createCDPSession();
+    const cdp = await r.cdp();
     for (const origin of origins) await cdp.send('Storage.clearDataForOrigin', { origin, storageTypes: 'all' });
     await cdp.detach();
   };
   await clear();
-  page.on('framenavigated', (f) => {
+  const onNavigated = (f: import('puppeteer').Frame): void => {
     const u = f.url();
     if (/^https?:/.test(u)) origins.add(new URL(u).origin);
-  });
-  const close = page.close.bind(page);
-  page.close = async (options?: { runBeforeUnload?: boolean }) => {
-    if (page.isClosed()) return;
-    await clear();
-    await close(options);
-    mine.delete(page);
   };
-  return page;
+  it.on('framenavigated', onNavigated);
+  r.listeners.length = 0; // the harness's own listener is removed below, as the test's are
+  r.listeners.push(['framenavigated', onNavigated as never]);
+  const close = r.close;
+  let done = false;
+  it.close = async (options?: { runBeforeUnload?: boolean }) => {
+    if (done || it.isClosed()) return;
+    done = true;
+    await clear();
+    mine.delete(it);
+    if (r.lasting || options?.runBeforeUnload) {
+      await close(options);
+      return;
+    }
+    for (const [type, handler] of r.listeners.splice(0)) it.off(type as never, handler as never);
+    await it.goto('about:blank');
+    kept.push(it);
+  };
+  return it;
+}
+
+/**
+ * The lab registers its service worker 3 s after the first frame, which then fetches and caches
+ * the whole site (src/shell/offline.ts): on every page that stays open that long, and again
+ * after each storage clear. Only tests of the offline cache want that (serviceWorker: true);
+ * elsewhere the page has no navigator.serviceWorker, as in a browser without one.
+ */
+async function noServiceWorker(page: Page): Promise<void> {
+  await page.evaluateOnNewDocument(() => void delete (Navigator.prototype as unknown as { serviceWorker?: unknown }).serviceWorker);
 }
 
 export async function openPage(route: string, o: { width?: number; height?: number; waitReady?: boolean } = {}): Promise<OpenPage> {
