@@ -11,6 +11,15 @@ export interface BenchRow {
   maxerr: number | null;
 }
 
+export interface InputToFrame {
+  width: number;
+  height: number;
+  changes: number;
+  compositing: string;
+  goal?: string;
+  rows: Array<{ panel: string; control: string | null; changes: number; open_ms: number; median_ms: number | null; p95_ms: number | null }>;
+}
+
 export interface BenchResults {
   device: string;
   mode: 'smoke' | 'quick' | 'full';
@@ -19,7 +28,9 @@ export interface BenchResults {
   first_frame_ms: { lab: number; 'three.js': number; width: number; height: number; runs: number };
   js_gzip_bytes: { lab_panel: number; lab_bench_page: number; three_minimal_scene: number };
   /** input to frame on the lab's site: a real input event on each panel's first slider to the next frame with data-ready */
-  input_to_frame: { width: number; height: number; changes: number; goal: string; rows: Array<{ panel: string; control: string | null; changes: number; open_ms: number; median_ms: number | null; p95_ms: number | null }> };
+  input_to_frame: InputToFrame;
+  /** the same with the page composited by SwiftShader too; null when run in the test suite's browser */
+  input_to_frame_swiftshader_compositing: InputToFrame | null;
   [k: string]: unknown;
 }
 

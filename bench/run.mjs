@@ -29,11 +29,18 @@ export function parseArgs(argv) {
 }
 
 /** A headless Chromium with the bench's flags (Chromium's default compositing, as users have it). */
-export async function launchBench() {
+/**
+ * Chromium for the bench. `softwareCompositing`: the page is composited on the CPU, as Chromium
+ * does on a machine whose GPU it cannot use (WebGL still from SwiftShader); without it the page
+ * is composited through SwiftShader too, a set-up Chromium keeps for testing its rasteriser
+ * (`--use-angle=swiftshader`), which no student's browser uses.
+ */
+export async function launchBench({ softwareCompositing = false } = {}) {
   const executablePath = findBrowser();
   if (!executablePath) throw new Error('No Chromium found: set PUPPETEER_EXECUTABLE_PATH or install chromium.');
   const puppeteer = (await import('puppeteer')).default;
-  return puppeteer.launch({ executablePath, headless: true, args: process.getuid?.() === 0 ? [...ARGS, '--no-sandbox'] : ARGS });
+  const args = [...ARGS, ...(softwareCompositing ? ['--disable-gpu-compositing'] : []), ...(process.getuid?.() === 0 ? ['--no-sandbox'] : [])];
+  return puppeteer.launch({ executablePath, headless: true, args });
 }
 
 function findBrowser() {
@@ -57,6 +64,19 @@ const ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disab
  * as a single-entry build, so that no page's chunks are split or shared for another's sake.
  */
 export async function buildPages(outDir) {
+  // as shipped even when run inside vitest, which sets NODE_ENV=test: Vite then keeps
+  // import.meta.env.DEV code (src/gl/program.ts's uniform-name check, 238 B gzip on #/accuracy)
+  const nodeEnv = process.env.NODE_ENV;
+  process.env.NODE_ENV = 'production';
+  try {
+    await buildEach(outDir);
+  } finally {
+    if (nodeEnv === undefined) delete process.env.NODE_ENV;
+    else process.env.NODE_ENV = nodeEnv;
+  }
+}
+
+async function buildEach(outDir) {
   const { build, loadConfigFromFile } = await import('vite');
   const loaded = await loadConfigFromFile({ command: 'build', mode: 'production' }, resolve(ROOT, 'vite.config.ts'), ROOT, 'silent');
   // the plugin that serves the GLSL records (virtual:glsl/…), comments stripped as they ship
@@ -219,7 +239,8 @@ export async function runBench(opts = {}) {
     // time from navigation to the first frame: lab and three.js alternately, one page at a time
     const [W, H] = sizes[sizes.length - 1];
     const firstFrames = { lab: [], 'three.js': [] };
-    for (let k = -1; k < firstRuns; k++) {
+    // (the smoke run, which only checks that the figures are there, has no warm-up visits)
+    for (let k = o.smoke ? 0 : -1; k < firstRuns; k++) {
       for (const c of [{ page: 'lab', renderer: 'lab' }, { page: 'three', renderer: 'three.js' }]) {
         const p = await open({ ...c, scene: 'specular', method: 'phong', w: W, h: H });
         if (k >= 0) firstFrames[c.renderer].push(p.first); // k = −1: an untimed warm-up of each
@@ -250,11 +271,31 @@ export async function runBench(opts = {}) {
       }
     }
 
-    // input to frame on the lab's own site, every panel (bench/input-latency.mjs)
+    // input to frame on the lab's own site, every panel (bench/input-latency.mjs). Composited
+    // as Chromium composites where it has no GPU to use: on the CPU, WebGL still from SwiftShader.
+    // The test suite's browser (browserWSEndpoint) composites so already; on its own the bench
+    // starts one that does, and measures again in its main browser, where SwiftShader composites
+    // the page too: there every presented frame waited 35-50 ms for SwiftShader's swap
+    // (SkiaOutputSurfaceImplOnGpu::SwapBuffers in a trace of 15 #/raster changes), whatever
+    // the panel drew.
     const { inputToFrame } = await import('./input-latency.mjs');
     const changes = o.smoke ? 3 : o.quick ? 10 : 30;
-    const itf = await inputToFrame(browser, `${server.url}/site/index.html`, { changes, width: o.smoke ? 640 : 1280, height: o.smoke ? 360 : 720 });
-    for (const r of itf.rows) log(`  input to frame #/${r.panel} (${r.control ?? 'no slider'}): median ${r.median_ms?.toFixed(1) ?? '—'} ms, p95 ${r.p95_ms?.toFixed(1) ?? '—'} ms, open ${r.open_ms.toFixed(0)} ms`);
+    const itfAt = { changes, width: o.smoke ? 640 : 1280, height: o.smoke ? 360 : 720 };
+    const logItf = (how, itf) => {
+      for (const r of itf.rows) log(`  input to frame #/${r.panel} (${r.control ?? 'no slider'}, ${how}): median ${r.median_ms?.toFixed(1) ?? '—'} ms, p95 ${r.p95_ms?.toFixed(1) ?? '—'} ms, open ${r.open_ms.toFixed(0)} ms`);
+    };
+    let itf, itfSwift = null;
+    if (ownBrowser) {
+      const soft = await launchBench({ softwareCompositing: true });
+      try {
+        itf = await inputToFrame(soft, `${server.url}/site/index.html`, itfAt);
+      } finally {
+        await soft.close();
+      }
+      itfSwift = await inputToFrame(browser, `${server.url}/site/index.html`, itfAt);
+    } else itf = await inputToFrame(browser, `${server.url}/site/index.html`, itfAt);
+    logItf('composited on the CPU', itf);
+    if (itfSwift) logItf('composited by SwiftShader', itfSwift);
 
     // first frame over a throttled network (bench/first-frame-network.mjs): #/phong on the lab's
     // site against three.js's minimal scene, each a fresh first visit, the files served as they
@@ -298,7 +339,10 @@ export async function runBench(opts = {}) {
       // lab's per-pixel time once its guards and its RGB arithmetic are taken away
       shader_floors: { bare_vs_three: at('bare-shader', 'phong-specular').ms_median / threePhong.ms_median, guarded_vs_three: at('guarded-shader', 'phong-specular').ms_median / threePhong.ms_median },
       // a real input event on each panel's first slider to the next frame with data-ready
-      input_to_frame: { ...itf, changes, goal: 'p95 ≤ 50 ms per panel (issue 19)' },
+      input_to_frame: { ...itf, changes, compositing: 'software (--disable-gpu-compositing), as Chromium composites without a usable GPU; WebGL from SwiftShader', goal: 'p95 ≤ 50 ms per panel (issue 19)' },
+      // the same, with the page composited by SwiftShader as well (Chromium's testing set-up); null
+      // when the bench ran in the test suite's browser
+      input_to_frame_swiftshader_compositing: itfSwift && { ...itfSwift, changes, compositing: 'SwiftShader (--use-angle=swiftshader, GPU compositing)' },
       first_frame_network: network,
       // where the interior's error sits: the largest error among pixels at least d px (d = 1..20)
       // from the interior's edge; d = 1 is maxerr itself

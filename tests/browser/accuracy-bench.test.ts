@@ -61,6 +61,10 @@ describe('npm run bench -- --smoke', () => {
       // input to frame: one row per panel of the home page, each opened and its first slider
       // moved (the shader panel has no slider: no times); only the shape is checked, never a time
       const itf = saved.input_to_frame;
+      // measured in the suite's browser, which composites on the CPU: the SwiftShader-composited
+      // figure needs a browser of the bench's own (`npm run bench`), so it is null here
+      expect(itf.compositing).toMatch(/^software/);
+      expect(saved.input_to_frame_swiftshader_compositing).toBeNull();
       expect(itf.rows.map((x: { panel: string }) => x.panel).sort()).toEqual(PANEL_INFO.map((p) => p.meta.id).sort());
       for (const x of itf.rows) {
         expect(x.open_ms, x.panel).toBeGreaterThan(0);

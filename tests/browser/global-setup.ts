@@ -23,7 +23,16 @@ declare module 'vitest' {
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   const browserPath = await findBrowser();
   if (!browserPath) throw new Error(NO_BROWSER);
-  await build({ root: resolve(import.meta.dirname, '../..'), logLevel: 'warn', build: { outDir: DIST, emptyOutDir: true } });
+  // as `npm run build` makes it: vitest sets NODE_ENV=test, with which Vite would keep the
+  // import.meta.env.DEV code (src/gl/program.ts's uniform-name check) in the bundle
+  const nodeEnv = process.env.NODE_ENV;
+  process.env.NODE_ENV = 'production';
+  try {
+    await build({ root: resolve(import.meta.dirname, '../..'), logLevel: 'warn', build: { outDir: DIST, emptyOutDir: true } });
+  } finally {
+    if (nodeEnv === undefined) delete process.env.NODE_ENV;
+    else process.env.NODE_ENV = nodeEnv;
+  }
   const server: StaticServer = await serveStatic(DIST);
   const browser: Browser = await puppeteer.launch({ executablePath: browserPath, headless: true, args: chromiumArgs() });
   project.provide('wsEndpoint', browser.wsEndpoint());

@@ -5,6 +5,10 @@
 // Usage: npm run build && node tests/tools/input-latency.mjs [--changes 30] [--profile panel]
 //   --profile <id>  also records a CPU profile of that panel's changes and prints the heaviest
 //                   functions (self time), to see where the time goes
+//   --swiftshader-compositing  composite the page through SwiftShader too, as the bench's main
+//                   browser does (by default on the CPU, as bench/results.json's input_to_frame)
+//   --dist <dir>    the built site to serve (default dist/; `vite build --minify false` for
+//                   readable profiles)
 import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -12,13 +16,13 @@ import puppeteer from 'puppeteer';
 import { inputToFrame } from '../../bench/input-latency.mjs';
 import { serve } from '../../bench/run.mjs';
 
-const { values: opt } = parseArgs({ options: { changes: { type: 'string', default: '30' }, profile: { type: 'string' }, only: { type: 'string' } } });
+const { values: opt } = parseArgs({ options: { changes: { type: 'string', default: '30' }, profile: { type: 'string' }, only: { type: 'string' }, 'swiftshader-compositing': { type: 'boolean' }, dist: { type: 'string' } } });
 const N = Number(opt.changes);
 // the built site, served as the bench serves it
-const server = await serve(resolve(import.meta.dirname, '../../dist'));
+const server = await serve(resolve(opt.dist ?? resolve(import.meta.dirname, '../../dist')));
 const base = server.url;
 const exe = process.env.PUPPETEER_EXECUTABLE_PATH ?? ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => { try { statSync(p); return true; } catch { return false; } });
-const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars'];
+const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars', ...(opt['swiftshader-compositing'] ? [] : ['--disable-gpu-compositing'])];
 if (process.getuid?.() === 0) args.push('--no-sandbox');
 const browser = await puppeteer.launch({ headless: true, executablePath: exe, args });
 const onPanel = async (page, id) => {
