@@ -138,6 +138,17 @@ describe('accuracy: error statistics', () => {
     expect(percentile([1, 2, 3, 4, 5, 6, 7, 8, 9, 10], 0.99)).toBe(10);
     expect(percentile([1, 2, 3, 4, 5, 6, 7, 8, 9, 10], 0.5)).toBe(5);
     expect(percentile([], 0.99)).toBe(0);
+    // selection, not sorting: the same rank as a sorted copy, with ties, zeros and NaN (last)
+    let seed = 7;
+    const r = (): number => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    for (const [n, zeros, nan] of [[1, 0, 0], [2, 1, 0], [1000, 0.6, 0], [4097, 0.2, 0.005], [300, 0, 0.5], [50, 1, 0]] as const) {
+      const xs = Array.from({ length: n }, () => (r() < nan ? NaN : r() < zeros ? 0 : Math.round(r() * 50) / 7));
+      const sorted = Float64Array.from(xs).sort();
+      for (const p of [0, 0.01, 0.5, 0.9, 0.99, 1]) {
+        const want = sorted[Math.min(n - 1, Math.max(0, Math.ceil(p * n) - 1))]!;
+        expect(percentile(xs, p), `n=${n} p=${p}`).toBe(want);
+      }
+    }
     const pts = [{ ms: 1, err: 0.1 }, { ms: 2, err: 0.2 }, { ms: 3, err: 0.01 }, { ms: 0.5, err: 0.5 }, { ms: 3, err: 0.01 }];
     expect(paretoFront(pts)).toEqual([3, 0, 2, 4]);
   });

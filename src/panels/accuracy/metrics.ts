@@ -22,8 +22,8 @@ export interface ErrorStats {
 export function compareImages(mesh: Float32Array, ref: Float32Array, width: number, height: number, highlight: Uint8Array | null): ErrorStats {
   const n = width * height;
   const image = new Float32Array(n).fill(NaN);
-  const errs: number[] = [];
-  let sum2 = 0, maxerr = 0, highlightMax = 0, silhouette = 0;
+  const errs = new Float64Array(n);
+  let count = 0, sum2 = 0, maxerr = 0, highlightMax = 0, silhouette = 0;
   for (let k = 0; k < n; k++) {
     const a = mesh[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
     if (a !== b) silhouette++;
@@ -31,19 +31,46 @@ export function compareImages(mesh: Float32Array, ref: Float32Array, width: numb
     let e = 0;
     for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(mesh[4 * k + c]! - ref[4 * k + c]!));
     image[k] = e;
-    errs.push(e);
+    errs[count++] = e;
     sum2 += e * e;
     if (e > maxerr) maxerr = e;
     if (highlight && highlight[k] && e > highlightMax) highlightMax = e;
   }
-  return { interior: errs.length, rmse: errs.length ? Math.sqrt(sum2 / errs.length) : 0, maxerr, p99: percentile(errs, 0.99), highlightMax, silhouette, image };
+  return { interior: count, rmse: count ? Math.sqrt(sum2 / count) : 0, maxerr, p99: percentile(errs.subarray(0, count), 0.99), highlightMax, silhouette, image };
 }
 
-/** The p-quantile (nearest rank) of the values; 0 for none. */
-export function percentile(values: readonly number[], p: number): number {
-  if (!values.length) return 0;
-  const s = Float64Array.from(values).sort();
-  return s[Math.min(s.length - 1, Math.max(0, Math.ceil(p * s.length) - 1))]!;
+/**
+ * The p-quantile (nearest rank) of the values; 0 for none. NaN ranks above every number, as in
+ * a sorted Float64Array. Found by quickselect (three-way partition, so that runs of equal values,
+ * an image's many exact zeros, stay linear), not by sorting: sorting the 100,000-odd interior
+ * errors took 10 ms of each change of #/accuracy (a CPU profile of 20 changes of n), this 2.3 ms.
+ */
+export function percentile(values: ArrayLike<number>, p: number): number {
+  const n = values.length;
+  if (!n) return 0;
+  const k = Math.min(n - 1, Math.max(0, Math.ceil(p * n) - 1));
+  const a = Float64Array.from(values).filter((v) => v === v);
+  if (k >= a.length) return NaN;
+  let lo = 0, hi = a.length - 1;
+  while (lo < hi) {
+    // a[lo..lt) < pivot, a[lt..i) = pivot, a(gt..hi] > pivot
+    const pivot = a[(lo + hi) >> 1]!;
+    let lt = lo, i = lo, gt = hi;
+    while (i <= gt) {
+      const v = a[i]!;
+      if (v < pivot) {
+        a[i++] = a[lt]!;
+        a[lt++] = v;
+      } else if (v > pivot) {
+        a[i] = a[gt]!;
+        a[gt--] = v;
+      } else i++;
+    }
+    if (k < lt) hi = lt - 1;
+    else if (k > gt) lo = gt + 1;
+    else return pivot;
+  }
+  return a[k]!;
 }
 
 export interface ParetoPoint {
