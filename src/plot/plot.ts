@@ -4,6 +4,9 @@ import { formatNumber } from '../ui/format.ts';
 import { DEFAULT_SIZES, FigureText, textSizes, type TextSizes } from './figure-text.ts';
 import { linearScale, logScale, niceTicks, type Scale } from './scale.ts';
 
+/** Tick label widths measured so far (Plot.textWidth), by theme, size and text. */
+const measured = new Map<string, number>();
+
 export interface AxisOptions {
   domain: readonly [number, number];
   label: string;
@@ -34,6 +37,8 @@ type Attrs = Record<string, string | number>;
 
 interface Layer {
   el: SVGElement;
+  /** the arguments it was last drawn from, as JSON ('' draws again whatever comes) */
+  args: string;
   /** draws the layer from its stored arguments at the current scales */
   draw(): void;
 }
@@ -127,16 +132,28 @@ export class Plot {
     return t.map((v) => [v, f(v)]);
   }
 
-  /** Rendered width of a string: measured once laid out, estimated (0.6 em a character) before. */
+  /**
+   * Rendered width of a string: measured once laid out, estimated (0.6 em a character) before.
+   * Measured widths are kept per theme and size (the projector theme's ticks are bold): each
+   * measurement lays the page out again, and a slider moved across #/accuracy's plot measured
+   * the same tick labels on every change (3.6 ms of its input to frame, a CPU profile).
+   */
   private textWidth(s: string, size: number): number {
     if (!s) return 0;
     if (this.element.isConnected) {
+      const key = `${this.element.closest('[data-theme]')?.getAttribute('data-theme') ?? ''}|${size}|${s}`;
+      const known = measured.get(key);
+      if (known !== undefined) return known;
       const probe = svg('text', { 'data-text': 'tick' }, s);
       probe.style.fontSize = `${size}px`;
       this.axes.append(probe);
       const w = probe.getComputedTextLength();
       probe.remove();
-      if (w > 0) return w;
+      if (w > 0) {
+        if (measured.size > 4000) measured.clear();
+        measured.set(key, w);
+        return w;
+      }
     }
     return 0.6 * size * s.length;
   }
@@ -166,16 +183,25 @@ export class Plot {
   }
 
   /** The layer's element (created, or replaced if its tag changed), drawn now and on relayout. */
-  private layer<K extends keyof SVGElementTagNameMap>(id: string, tag: K, draw: (e: SVGElementTagNameMap[K]) => void): void {
+  /**
+   * Draw layer `id` from `args`, or leave it as it is when it was last drawn from equal ones: a
+   * panel sets every layer on every change, and most of them (a falloff curve while the
+   * shininess moves) did not change; redrawing them cost DOM writes and a relabelling. Equal
+   * as JSON, where NaN and ±Infinity are all null: each draws the same (nothing, or a break).
+   */
+  private layer<K extends keyof SVGElementTagNameMap>(id: string, tag: K, args: readonly unknown[], draw: (e: SVGElementTagNameMap[K]) => void): void {
     let l = this.layers.get(id);
+    const key = JSON.stringify(args);
+    if (l && l.el.tagName === tag && l.args === key) return;
     if (!l || l.el.tagName !== tag) {
       l?.el.remove();
       const el = svg(tag, { 'data-layer': id });
       this.content.append(el);
-      l = { el, draw: () => {} };
+      l = { el, args: '', draw: () => {} };
       this.layers.set(id, l);
     }
     const el = l.el as SVGElementTagNameMap[K];
+    l.args = key;
     l.draw = () => draw(el);
     l.draw();
     this.text.refresh();
@@ -183,8 +209,8 @@ export class Plot {
 
   /** A polyline through data points (non-finite points break the line). */
   line(id: string, points: ReadonlyArray<readonly [number, number]>, attrs: Attrs = {}): void {
-    const pts = [...points]; // our own copy: the caller may reuse its array
-    this.layer(id, 'path', (p) => {
+    const pts = points.map(([a, b]) => [a, b] as const); // our own copy: the caller may reuse its arrays
+    this.layer(id, 'path', [pts, attrs], (p) => {
       let d = '';
       let pen = false;
       for (const [a, b] of pts) {
@@ -209,7 +235,7 @@ export class Plot {
    * layer's group (a title, listeners) survives a relayout.
    */
   point(id: string, x: number, y: number, label = '', attrs: Attrs = {}): void {
-    this.layer(id, 'g', (g) => {
+    this.layer(id, 'g', [x, y, label, attrs], (g) => {
       const cx = this.x(x), cy = this.y(y);
       const circle = part(g, 'circle');
       for (const [k, v] of Object.entries({ cx, cy, r: 4, fill: '#333', ...attrs })) circle.setAttribute(k, String(v));
@@ -231,7 +257,7 @@ export class Plot {
    * end caps `cap` px tall so that a bar shorter than its point's mark still shows where it ends.
    */
   xInterval(id: string, x0: number, x1: number, y: number, attrs: Attrs = {}, cap = 10): void {
-    this.layer(id, 'g', (g) => {
+    this.layer(id, 'g', [x0, x1, y, attrs, cap], (g) => {
       const a = this.x(x0), b = this.x(x1), py = this.y(y);
       const line = (part: string, xa: number, xb: number, h: number): SVGLineElement => svg('line', { stroke: '#333', 'stroke-width': 2, ...attrs, ...(h ? { 'stroke-dasharray': 'none' } : {}), x1: xa, x2: xb, y1: py - h, y2: py + h, 'data-part': part });
       g.replaceChildren(...([a, b, py].every(Number.isFinite) ? [line('bar', a, b, 0), line('cap', a, a, cap / 2), line('cap', b, b, cap / 2)] : []));
@@ -240,7 +266,7 @@ export class Plot {
 
   /** A vertical line at x with an optional label (beside the line, or on its other side). */
   vline(id: string, x: number, label = '', attrs: Attrs = {}): void {
-    this.layer(id, 'g', (g) => {
+    this.layer(id, 'g', [x, label, attrs], (g) => {
       const px = this.x(x);
       const top = this.y.range[1];
       g.replaceChildren(svg('line', { x1: px, x2: px, y1: this.y.range[0], y2: top, stroke: '#b35900', 'stroke-dasharray': '4 3', ...attrs }));
@@ -253,7 +279,7 @@ export class Plot {
 
   /** A horizontal line at y. */
   hline(id: string, y: number, attrs: Attrs = {}): void {
-    this.layer(id, 'line', (l) => {
+    this.layer(id, 'line', [y, attrs], (l) => {
       const py = this.y(y);
       for (const [k, v] of Object.entries({ x1: this.x.range[0], x2: this.x.range[1], y1: py, y2: py, stroke: '#8a8f99', ...attrs })) l.setAttribute(k, String(v));
     });

@@ -28,3 +28,18 @@ let idCounter = 0;
 export function uid(prefix: string): string {
   return `${prefix}-${++idCounter}`;
 }
+
+/** The markup each parent was last given by replaceIfChanged. */
+const lastMarkup = new WeakMap<Element, string>();
+
+/**
+ * `parent.replaceChildren(...nodes)` unless the nodes' markup equals what it was given last time:
+ * an overlay rebuilt on every change (the lights' gizmos while the shininess moves) then keeps its
+ * elements, and their labels keep their placement instead of being decluttered again.
+ */
+export function replaceIfChanged(parent: Element, ...nodes: Element[]): void {
+  const markup = nodes.map((n) => n.outerHTML).join('');
+  if (lastMarkup.get(parent) === markup && parent.childElementCount === nodes.length) return;
+  lastMarkup.set(parent, markup);
+  parent.replaceChildren(...nodes);
+}

@@ -397,3 +397,51 @@ describe('#/lights: a value that cannot be used with the others, from a control'
     await p.close();
   });
 });
+
+describe('#/lights redraws only what a change moves', () => {
+  it('the falloff curve stays untouched while the shininess moves, and is redrawn when k_q does', async () => {
+    const p = await openPage('#/lights?lights=1&type=point&kq=0.1');
+    // count the writes to the attenuation curve's path from here on
+    const curve = '[data-plot="attenuation"] [data-layer="curve"]';
+    const before = await p.page.$eval(curve, (e) => {
+      const w = window as unknown as { __writes: number };
+      w.__writes = 0;
+      new MutationObserver((m) => void (w.__writes += m.length)).observe(e, { attributes: true, childList: true, subtree: true });
+      return e.getAttribute('d');
+    });
+    const set = async (name: string, value: number): Promise<void> => {
+      await p.page.evaluate((name, value) => {
+        const el = document.querySelector<HTMLInputElement>(`form.controls input[type=range][name="${name}"]`)!;
+        el.value = String(value);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+      }, name, value);
+      await waitReady(p.page);
+    };
+    const writes = (): Promise<number> => p.page.evaluate(() => (window as unknown as { __writes: number }).__writes);
+    // the gizmo overlay's labels are the same elements after a change that does not move them
+    const gizmo = '[data-overlay="gizmos"] text';
+    await p.page.$eval(gizmo, (e) => void ((e as unknown as { __mark: number }).__mark = 1));
+    const marked = (): Promise<boolean> => p.page.$eval(gizmo, (e) => (e as unknown as { __mark?: number }).__mark === 1);
+    const specular: number[] = [];
+    for (const n of [10, 50, 90]) {
+      await set('shininess', n);
+      specular.push(await readout(p.page, 'specular_r'));
+    }
+    // the changes were drawn (the probe's specular term followed the exponent)
+    expect(new Set(specular).size, String(specular)).toBe(3);
+    expect(await writes(), 'writes to the curve while only the shininess changed').toBe(0);
+    expect(await marked(), 'the gizmo labels were rebuilt while only the shininess changed').toBe(true);
+    await set('kq', 0.5);
+    expect(await writes()).toBeGreaterThan(0);
+    expect(await p.page.$eval(curve, (e) => e.getAttribute('d'))).not.toBe(before);
+    // a new eye moves the camera's gizmo: the overlay is drawn again
+    await p.page.evaluate(() => {
+      const el = document.querySelector<HTMLInputElement>('form.controls input[name="eye"]')!;
+      el.value = '1,2,5';
+      el.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await waitReady(p.page);
+    expect(await marked()).toBe(false);
+    await p.close();
+  });
+});

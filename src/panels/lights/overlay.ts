@@ -1,5 +1,5 @@
 import { add, cross, dot, length, normalize, scale, sub, type Vec3 } from '../../model/vec.ts';
-import { svg } from '../../ui/dom.ts';
+import { replaceIfChanged, svg } from '../../ui/dom.ts';
 import { FOVY_DEG, invertRigid, lookAt, mainView, perspective, transformPoint, type LightsState, type Mat4, type PlacedLight } from './model.ts';
 
 /** Where a point of a camera's view space lands on a width × height view (null: behind it). */
@@ -92,7 +92,7 @@ export function drawOutside(layer: SVGSVGElement, s: LightsState, placed: readon
     }
     if (at) items.push(svg('circle', { cx: at[0].toFixed(1), cy: at[1].toFixed(1), r: 6, fill: col, stroke: '#000' }), label(at, `${name}: ${l.type}`, col));
   }
-  layer.replaceChildren(arrowDefs(), ...items.filter((x): x is SVGElement => x !== null));
+  replaceIfChanged(layer, arrowDefs(), ...items.filter((x): x is SVGElement => x !== null));
 }
 
 function arrowDefs(): SVGElement {
@@ -135,6 +135,6 @@ export function drawProbe(layer: SVGSVGElement, hit: { p: Vec3; n: Vec3; v: Vec3
     }
   }
   const defs = svg('defs', {}, svg('marker', { id: 'probe-arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse' }, svg('path', { d: 'M0,0 L10,5 L0,10 z', fill: 'context-stroke' })));
-  layer.replaceChildren(defs, ...items);
+  replaceIfChanged(layer, defs, ...items);
 }
 
