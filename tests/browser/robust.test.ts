@@ -116,7 +116,11 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
       for (let i = 0; i < n; i++) {
         const t0 = performance.now();
         let desc: string;
-        if (r() < 0.85) {
+        // 94 % control changes, 6 % route changes: a route change opens a panel, about 4× a
+        // change's cost (SwiftShader compiles each program on its first draw), and at 15 % the
+        // opens took 43 % of the run while each panel visit got fewer changes (1,000 actions,
+        // seed 20261220; three seeds: 73.6, 69.7, 73.6 s at 15 %, 63.7, 68.1, 49.8 s at 6 %)
+        if (r() < 0.94) {
           const controls = [...document.querySelectorAll<HTMLInputElement | HTMLSelectElement>('form.controls input[name], form.controls select[name]')];
           if (!controls.length) continue;
           const el = pick(controls);
@@ -154,7 +158,7 @@ async function inPageBatch(page: import('puppeteer').Page, seed: number, n: numb
         done.push(desc);
         if (!(await ready())) return { done, costs, error: 'data-ready never came back' };
         const bad = [...document.querySelectorAll('[data-readout]')].filter((e) => !e.closest('[hidden]') && !Number.isFinite(Number((e.getAttribute('data-value') ?? '').trim() || 'none')));
-        costs.push([shown(), performance.now() - t0]);
+        costs.push([`${shown()}${desc.startsWith('route') ? ' (opened)' : ''}`, performance.now() - t0]);
         if (bad.length) return { done, costs, error: `non-finite readouts: ${bad.map((e) => `${e.getAttribute('data-readout')}=${e.getAttribute('data-value')}`).join(', ')}` };
       }
       return { done, costs };
