@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { ParamSpec } from '../../src/params/schema.ts';
-import { formatValue } from '../../src/params/url.ts';
+import { defaults, formatValue } from '../../src/params/url.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 import { toByte } from '../../src/model/encode.ts';
 import { visitRoutes } from './in-page.ts';
@@ -36,6 +36,19 @@ function ends(p: ParamSpec): string[] {
  * or nothing drawn; then all lower ends and all upper ends together, where black can be right
  * (k_a = k_d = k_s = 0), so only errors, notices and readouts are checked.
  */
+/**
+ * A parameter its panel does not use at the defaults (`when` says so: a light that is off, a
+ * field its light's type has not) changed nothing on screen when tried alone. It is tried where
+ * it is used instead, with the other unused parameters of its group at the same end: one address
+ * per group and end, after `enable`. The lights panel is the one with such groups: light k's
+ * fields (light 0 unprefixed), on as a spot, which uses every field, with all eight lights on;
+ * the type of a light that is off is tried in each of its options with all lights on. (Tried
+ * alone, the fields of the six lights that are off were 150 of #/lights's 200 addresses.)
+ */
+const GROUPS: Record<string, { group(name: string): string; enable(group: string): string; switch: string }> = {
+  lights: { group: (name) => /^l\d_/.exec(name)?.[0] ?? '', enable: (g) => `lights=8&${g}type=spot`, switch: 'type' },
+};
+
 describe('every parameter at the ends of its range', () => {
   let p: OpenPage;
   beforeAll(async () => {
@@ -49,8 +62,23 @@ describe('every parameter at the ends of its range', () => {
     it(`#/${meta.id}`, async () => {
       const routes: string[] = [];
       const own = schema.filter((s) => s.name !== 'embed');
-      for (const s of own) for (const v of ends(s)) routes.push(`#/${meta.id}?${s.name}=${encodeURIComponent(v)}`);
+      const at = defaults(schema);
+      const groups = GROUPS[meta.id];
+      const unused = own.filter((s) => !!groups && 'when' in s && typeof s.when === 'function' && !s.when(at));
+      for (const s of own) if (!unused.includes(s)) for (const v of ends(s)) routes.push(`#/${meta.id}?${s.name}=${encodeURIComponent(v)}`);
       const single = routes.length;
+      if (groups) {
+        const byGroup = new Map<string, ParamSpec[]>();
+        for (const s of unused) byGroup.set(groups.group(s.name), [...(byGroup.get(groups.group(s.name)) ?? []), s]);
+        for (const [g, specs] of byGroup) {
+          for (const k of [0, 1]) {
+            const fields = specs.filter((s) => s.name !== `${g}${groups.switch}`);
+            routes.push(`#/${meta.id}?${groups.enable(g)}&${fields.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
+          }
+          const sw = specs.find((s) => s.name === `${g}${groups.switch}`);
+          if (sw) for (const v of ends(sw)) routes.push(`#/${meta.id}?${groups.enable(g).replace(`${g}${groups.switch}=spot`, `${sw.name}=${v}`)}`);
+        }
+      }
       for (const k of [0, 1]) routes.push(`#/${meta.id}?${own.map((s) => `${s.name}=${encodeURIComponent(ends(s)[k === 0 ? 0 : ends(s).length - 1]!)}`).join('&')}`);
       const problems: string[] = [];
       await p.page.$$eval('[role="alert"] .notice', (els) => els.forEach((e) => e.remove()));
