@@ -4,9 +4,6 @@ import { formatNumber } from '../ui/format.ts';
 import { DEFAULT_SIZES, FigureText, textSizes, type TextSizes } from './figure-text.ts';
 import { linearScale, logScale, niceTicks, type Scale } from './scale.ts';
 
-/** Tick label widths measured so far (Plot.textWidth), by theme, size and text. */
-const measured = new Map<string, number>();
-
 export interface AxisOptions {
   domain: readonly [number, number];
   label: string;
@@ -88,6 +85,9 @@ export class Plot {
 
   /** Change an axis (e.g. switch y to logarithmic) and redraw the axes and every layer. */
   setAxis(which: 'x' | 'y', a: AxisOptions): void {
+    // the same axis again (a panel sets its axes on every change) lays nothing out again
+    const old = this.o[which];
+    if (old.format === a.format && JSON.stringify(old) === JSON.stringify(a)) return;
     this.o = { ...this.o, [which]: a };
     this.layout();
   }
@@ -132,28 +132,16 @@ export class Plot {
     return t.map((v) => [v, f(v)]);
   }
 
-  /**
-   * Rendered width of a string: measured once laid out, estimated (0.6 em a character) before.
-   * Measured widths are kept per theme and size (the projector theme's ticks are bold): each
-   * measurement lays the page out again, and a slider moved across #/accuracy's plot measured
-   * the same tick labels on every change (3.6 ms of its input to frame, a CPU profile).
-   */
+  /** Rendered width of a string: measured once laid out, estimated (0.6 em a character) before. */
   private textWidth(s: string, size: number): number {
     if (!s) return 0;
     if (this.element.isConnected) {
-      const key = `${this.element.closest('[data-theme]')?.getAttribute('data-theme') ?? ''}|${size}|${s}`;
-      const known = measured.get(key);
-      if (known !== undefined) return known;
       const probe = svg('text', { 'data-text': 'tick' }, s);
       probe.style.fontSize = `${size}px`;
       this.axes.append(probe);
       const w = probe.getComputedTextLength();
       probe.remove();
-      if (w > 0) {
-        if (measured.size > 4000) measured.clear();
-        measured.set(key, w);
-        return w;
-      }
+      if (w > 0) return w;
     }
     return 0.6 * size * s.length;
   }

@@ -603,3 +603,30 @@ describe('#/mach with the loaded models (slides 102–104)', () => {
     await q.page.close();
   });
 });
+
+describe('#/mach redraws only what a change moves', () => {
+  it('the profile plot keeps its axis while the slices change, and lays it out again for a new width', async () => {
+    const p = await openPage('#/mach');
+    const tick = '[data-plot="profile"] .axis text';
+    const mark = (): Promise<void> => p.page.$eval(tick, (e) => void ((e as unknown as { __mark: number }).__mark = 1));
+    const marked = (): Promise<boolean> => p.page.$eval(tick, (e) => (e as unknown as { __mark?: number }).__mark === 1);
+    const curve = (): Promise<string | null> => p.page.$eval('[data-plot="profile"] [data-layer]', (e) => e.getAttribute('d') ?? e.innerHTML);
+    await mark();
+    const before = await curve();
+    for (const n of [5, 40]) {
+      await p.page.evaluate((n) => {
+        const el = document.querySelector<HTMLInputElement>('form.controls input[type=range][name="slices"]')!;
+        el.value = String(n);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+      }, n);
+      await waitReady(p.page);
+    }
+    expect(await curve(), 'the profile followed the slices').not.toBe(before);
+    expect(await marked(), 'the axis was rebuilt though its domain did not change').toBe(true);
+    await p.page.setViewport({ width: 900, height: 900, deviceScaleFactor: 1 });
+    await p.page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+    await waitReady(p.page);
+    expect(await marked(), 'a new width is a new axis').toBe(false);
+    await p.close();
+  });
+});
