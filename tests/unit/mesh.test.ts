@@ -105,6 +105,16 @@ describe('vertex normals averaged from facets (slides 87–88)', () => {
     }
   });
 
+  it('the crease-independent part kept per mesh and weighting gives what a fresh mesh gives, at every crease', () => {
+    const m = uvSphere(9, 6);
+    for (const w of ['area', 'uniform', 'angle'] as NormalWeighting[]) {
+      for (const crease of [10, 60, 180, 0, 60]) {
+        const fresh = structuredClone(m); // a new object: nothing kept for it yet
+        expect(withCreaseNormals(m, w, crease)).toEqual(withCreaseNormals(fresh, w, crease));
+      }
+    }
+  });
+
   it('a cylinder with crease 30° keeps flat caps and smooth sides; at 12 slices 30° neighbours still blend', () => {
     const m = cylinder(12, 1);
     const n = withCreaseNormals(m, 'angle', 45);
