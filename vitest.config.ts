@@ -1,10 +1,13 @@
 import { defineConfig } from 'vitest/config';
 import { glslClosure } from './scripts/glsl-closure.ts';
+import { SuiteSequencer } from './tests/sequencer.ts';
 
 export default defineConfig({
   // the panels' GLSL records (virtual:glsl/…), served as the files are on disk
   plugins: [glslClosure()],
   test: {
+    // the browser files in a fixed order, also without vitest's timing cache (tests/sequencer.ts)
+    sequence: { sequencer: SuiteSequencer },
     projects: [
       {
         extends: true,
