@@ -4,11 +4,12 @@ import { BaseSequencer, type TestSpecification } from 'vitest/node';
 /**
  * The browser files in a fixed order: the order vitest's own sequencer gives once it has timed a
  * run (failed first, then longest first). Without that cache, as in CI's fresh clone, it runs the
- * largest files first, and the suite took longer: on this machine, the same commit and fuzz seed,
- * 546 s in file-size order against 506 s in this one (working tree, cache removed, then restored);
- * fresh clones in file-size order took 519 and 521 s, working-tree runs in duration order 473 and
- * 479 s (another seed). Most files ran 5-50 % slower in file-size order, not one file; why is not
- * established. A file not listed runs after these, in vitest's order.
+ * largest files first. Measured on this machine, with this session's code: the working tree,
+ * same commit and seed, took 546 s in file-size order (cache removed) and 506 s in this order;
+ * fresh clones took 519 and 521 s in file-size order, then 471 and 523 s in this order. So this
+ * machine's drift (±10 %, a whole run slower or faster at once) is as large as any effect of the
+ * order, and the order's effect is not established. It is kept because a fixed order makes one
+ * run comparable with the next. A file not listed runs after these, in vitest's order.
  */
 export const BROWSER_ORDER = [
   'robust', 'layout', 'numerics-ranges', 'a11y', 'accuracy-bench', 'lights', 'mach', 'firefox', 'phong', 'accuracy',
