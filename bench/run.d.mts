@@ -45,3 +45,6 @@ export interface BenchOptions {
 export function runBench(o?: BenchOptions): Promise<BenchResults>;
 export function table(r: BenchResults): string;
 export function parseArgs(argv: string[]): Required<Pick<BenchOptions, 'quick' | 'smoke' | 'out'>>;
+
+/** Run Vite builds as `npm run build` makes them (NODE_ENV=production), restoring NODE_ENV after. */
+export function asShipped<T>(build: () => Promise<T>): Promise<T>;

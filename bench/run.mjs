@@ -64,12 +64,19 @@ const ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disab
  * as a single-entry build, so that no page's chunks are split or shared for another's sake.
  */
 export async function buildPages(outDir) {
-  // as shipped even when run inside vitest, which sets NODE_ENV=test: Vite then keeps
-  // import.meta.env.DEV code (src/gl/program.ts's uniform-name check, 238 B gzip on #/accuracy)
+  await asShipped(() => buildEach(outDir));
+}
+
+/**
+ * Run `build` (Vite builds) as `npm run build` makes them, even inside vitest, which sets
+ * NODE_ENV=test: Vite then keeps import.meta.env.DEV code (src/gl/program.ts's uniform-name
+ * check, 238 B gzip on #/accuracy). NODE_ENV is restored afterwards.
+ */
+export async function asShipped(build) {
   const nodeEnv = process.env.NODE_ENV;
   process.env.NODE_ENV = 'production';
   try {
-    await buildEach(outDir);
+    return await build();
   } finally {
     if (nodeEnv === undefined) delete process.env.NODE_ENV;
     else process.env.NODE_ENV = nodeEnv;

@@ -1,6 +1,7 @@
 import { resolve } from 'node:path';
 import puppeteer, { type Browser } from 'puppeteer';
 import { build } from 'vite';
+import { asShipped } from '../../bench/run.mjs';
 import type { TestProject } from 'vitest/node';
 import { chromiumArgs, findBrowser, NO_BROWSER } from './browser-path.ts';
 import { serveStatic, type StaticServer } from './server.ts';
@@ -23,16 +24,8 @@ declare module 'vitest' {
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   const browserPath = await findBrowser();
   if (!browserPath) throw new Error(NO_BROWSER);
-  // as `npm run build` makes it: vitest sets NODE_ENV=test, with which Vite would keep the
-  // import.meta.env.DEV code (src/gl/program.ts's uniform-name check) in the bundle
-  const nodeEnv = process.env.NODE_ENV;
-  process.env.NODE_ENV = 'production';
-  try {
-    await build({ root: resolve(import.meta.dirname, '../..'), logLevel: 'warn', build: { outDir: DIST, emptyOutDir: true } });
-  } finally {
-    if (nodeEnv === undefined) delete process.env.NODE_ENV;
-    else process.env.NODE_ENV = nodeEnv;
-  }
+  // as `npm run build` makes it (vitest's NODE_ENV=test would keep import.meta.env.DEV code)
+  await asShipped(() => build({ root: resolve(import.meta.dirname, '../..'), logLevel: 'warn', build: { outDir: DIST, emptyOutDir: true } }));
   const server: StaticServer = await serveStatic(DIST);
   const browser: Browser = await puppeteer.launch({ executablePath: browserPath, headless: true, args: chromiumArgs() });
   project.provide('wsEndpoint', browser.wsEndpoint());

@@ -213,9 +213,7 @@ export async function freshPage(b: Browser, o: { serviceWorker?: boolean } = {})
     const u = f.url();
     if (/^https?:/.test(u)) origins.add(new URL(u).origin);
   };
-  it.on('framenavigated', onNavigated);
-  r.listeners.length = 0; // the harness's own listener is removed below, as the test's are
-  r.listeners.push(['framenavigated', onNavigated as never]);
+  it.on('framenavigated', onNavigated); // recorded by watch(): removed on close, as the test's are
   const close = r.close;
   let done = false;
   it.close = async (options?: { runBeforeUnload?: boolean }) => {
