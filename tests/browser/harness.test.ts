@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
-import { assertNoPageErrors, navigate, openPage, readout, type OpenPage } from './harness.ts';
+import { assertNoPageErrors, navigate, openPage, readout, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
 
 /** The harness's own promises: each of these checks could fail if the harness regressed. */
 describe('the browser test harness', () => {
@@ -106,5 +106,28 @@ describe('fresh pages', () => {
     expect(b.page).not.toBe(a.page);
     expect(await b.page.evaluate(() => 'mark' in window)).toBe(false);
     await b.close();
+  });
+});
+
+describe('the suite’s server, as a web host serves a Vite build', () => {
+  it('sends the hashed assets once (the next page takes them from its cache) and the HTML every time', async () => {
+    const load = async (): Promise<Array<{ path: string; cached: boolean }>> => {
+      const p = await recordingPage();
+      const seen: Array<{ path: string; cached: boolean }> = [];
+      p.page.on('response', (r) => void seen.push({ path: new URL(r.url()).pathname, cached: r.fromCache() }));
+      await p.page.goto(url('#/lambert'), { waitUntil: 'load' });
+      await waitReady(p.page);
+      await p.close();
+      return seen;
+    };
+    await load();
+    const second = await load();
+    const chunks = second.filter((r) => /^\/assets\/panel-lambert-[\w-]+\.js$/.test(r.path));
+    expect(chunks.length, 'the panel’s chunk was asked for').toBe(1);
+    expect(chunks[0]!.cached, 'the panel’s chunk came from the cache').toBe(true);
+    const html = second.filter((r) => r.path === '/index.html');
+    expect(html).toEqual([{ path: '/index.html', cached: false }]);
+    // what a test changes in the built site must be seen: only content-hashed names are cached
+    expect(second.filter((r) => r.cached && !r.path.startsWith('/assets/'))).toEqual([]);
   });
 });

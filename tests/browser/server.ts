@@ -35,7 +35,14 @@ export async function serveStatic(root: string, headers: Record<string, string> 
       res.writeHead(404).end('not found');
       return;
     }
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store', ...headers });
+    // Vite names everything under assets/ by a hash of its content: a web host serves those to be
+    // kept for good, and the HTML, the boot script and the worker to be asked for each time. So
+    // does this server: a test sees a warm visit, as a student's second page does (the cold first
+    // visit is the bench's, bench/first-frame-network.mjs). Served no-store, every page load
+    // fetched and compiled the scripts and fonts again: 598 against 493 ms median from navigation
+    // to data-ready (a throwaway script, five panels, alternating, 25 loads each).
+    const immutable = /^\/assets\//.test(url.pathname);
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': immutable ? 'public, max-age=31536000, immutable' : 'no-store', ...headers });
     createReadStream(file).pipe(res);
   });
   await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
