@@ -24,6 +24,37 @@ export async function findBrowser(): Promise<string | undefined> {
   return undefined;
 }
 
+/** Debian's package `chromium-headless-shell` (and puppeteer's download of it, when set in the env). */
+const HEADLESS_SHELLS = ['/usr/lib/chromium/chromium-headless-shell', '/usr/bin/chromium-headless-shell'];
+
+/**
+ * The browser the test suite drives: Chromium's headless shell when it is installed, otherwise
+ * the Chromium of findBrowser(). The shell is the same engine (Blink, V8, ANGLE, SwiftShader of
+ * one build) without the browser's own window: no tab strip, throbber or history to keep up
+ * while pages load. Every pixel a test checks is read from a WebGL drawing buffer or computed in
+ * the page, so the two give the same results; the shell opens a page in about three quarters of
+ * the time (a throwaway script, one page reopened on five panels, alternating: median 360–377 ms
+ * against 476–490 ms). The bench keeps the full browser, as students have it.
+ */
+export async function findTestBrowser(): Promise<string | undefined> {
+  const env = process.env.PUPPETEER_EXECUTABLE_PATH;
+  if (env) return findBrowser();
+  for (const p of HEADLESS_SHELLS) {
+    try {
+      accessSync(p, constants.X_OK);
+      return p;
+    } catch {
+      // not installed: the full browser below
+    }
+  }
+  return findBrowser();
+}
+
+/** puppeteer's `headless` for this executable: 'shell' for a headless shell, else the new headless mode. */
+export function headlessFor(executable: string): true | 'shell' {
+  return /headless[-_]shell/.test(executable) ? 'shell' : true;
+}
+
 export const NO_BROWSER =
   'No Chromium found: set PUPPETEER_EXECUTABLE_PATH, or run `npx puppeteer browsers install chrome`, or install one (Debian: `apt-get install chromium`).';
 

@@ -3,7 +3,7 @@ import puppeteer, { type Browser } from 'puppeteer';
 import { build } from 'vite';
 import { asShipped } from '../../bench/run.mjs';
 import type { TestProject } from 'vitest/node';
-import { chromiumArgs, findBrowser, NO_BROWSER } from './browser-path.ts';
+import { chromiumArgs, findTestBrowser, headlessFor, NO_BROWSER } from './browser-path.ts';
 import { serveStatic, type StaticServer } from './server.ts';
 
 export const DIST = resolve(import.meta.dirname, '../.dist');
@@ -22,12 +22,14 @@ declare module 'vitest' {
  * see what a user's browser sees after `npm run build`.
  */
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
-  const browserPath = await findBrowser();
+  const browserPath = await findTestBrowser();
   if (!browserPath) throw new Error(NO_BROWSER);
   // as `npm run build` makes it (vitest's NODE_ENV=test would keep import.meta.env.DEV code)
   await asShipped(() => build({ root: resolve(import.meta.dirname, '../..'), logLevel: 'warn', build: { outDir: DIST, emptyOutDir: true } }));
   const server: StaticServer = await serveStatic(DIST);
-  const browser: Browser = await puppeteer.launch({ executablePath: browserPath, headless: true, args: chromiumArgs() });
+  const browser: Browser = await puppeteer.launch({ executablePath: browserPath, headless: headlessFor(browserPath), args: chromiumArgs() });
+  // said once, so that a run's log shows which browser its times are from (see findTestBrowser)
+  console.log(`browser tests: ${await browser.version()} (${browserPath})`);
   project.provide('wsEndpoint', browser.wsEndpoint());
   project.provide('baseUrl', server.url);
   project.provide('browserPath', browserPath);

@@ -2,7 +2,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import puppeteer from 'puppeteer';
 import { describe, expect, inject, it } from 'vitest';
-import { chromiumArgs } from './browser-path.ts';
+import { chromiumArgs, headlessFor } from './browser-path.ts';
 import { navigate, notices, openPage, readView, recordingPage, url, waitReady } from './harness.ts';
 import { visitRoutes } from './in-page.ts';
 import { afterNextFrame, badReadouts, fuzzSettings, JUNK, liveTotal, panelIds, pick, rng, SMALL, stats } from './robust-util.ts';
@@ -378,7 +378,7 @@ describe('strict Content-Security-Policy', () => {
 
 describe('no WebGL2 at all (Chromium with --disable-webgl)', () => {
   it('every panel opens, its plots and diagrams work, each view says it cannot draw here', async () => {
-    const browser = await puppeteer.launch({ executablePath: inject('browserPath'), headless: true, args: chromiumArgs(['--disable-webgl', '--disable-webgl2']) });
+    const browser = await puppeteer.launch({ executablePath: inject('browserPath'), headless: headlessFor(inject('browserPath')), args: chromiumArgs(['--disable-webgl', '--disable-webgl2']) });
     try {
       const { page } = await recordingPage({ browser });
       await page.goto(url('#/'));
