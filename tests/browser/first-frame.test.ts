@@ -16,6 +16,9 @@ import { recordingPage, url, waitReady, type OpenPage } from './harness.ts';
  */
 async function holdingPage(hold: RegExp, o: { fail?: boolean } = {}): Promise<OpenPage & { held: () => Promise<void>; release: () => void }> {
   const p = await recordingPage();
+  // a first visit: nothing from the caches (the suite's server lets hashed assets be cached, and a
+  // page handed on from an earlier test may hold KaTeX's chunk in its renderer's memory cache)
+  await p.page.setCacheEnabled(false);
   const waiting: HTTPRequest[] = [];
   let released = false;
   let onHeld = (): void => {};

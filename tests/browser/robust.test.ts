@@ -329,6 +329,8 @@ describe('a shader that fails to compile', () => {
     const broken = readFileSync(join(assets, file!), 'utf8').replace('return NoL > 0.0 ? NoL : 0.0;', 'return NoL > 0.0 ? NoL : notDeclared;');
     expect(broken, 'the test must actually break the chunk').toContain('notDeclared');
     const { page } = await recordingPage();
+    // no cache: the suite's server lets hashed assets be cached, and the chunk must be the broken one
+    await page.setCacheEnabled(false);
     await page.setRequestInterception(true);
     page.on('request', (req) => {
       if (req.url().endsWith(`/assets/${file}`)) void req.respond({ status: 200, contentType: 'text/javascript', body: broken });
