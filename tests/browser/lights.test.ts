@@ -348,8 +348,9 @@ describe('#/lights teardown', () => {
     type Stats = { live: Record<string, number> };
     const live = (): Promise<Record<string, number>> => p.page.evaluate(() => ((window as unknown as { __shadingLab: { stats: Stats } }).__shadingLab.stats.live));
     const open = await live();
+    // the sphere is drawn exactly: one program and one vertex array (no buffer) per view
     expect(open.program).toBeGreaterThan(0);
-    expect(open.buffer).toBeGreaterThan(0);
+    expect(open.vertexArray).toBeGreaterThan(0);
     await navigate(p.page, '#/');
     const closed = await live();
     expect(closed).toEqual(Object.fromEntries(Object.keys(closed).map((k) => [k, 0])));

@@ -1,15 +1,11 @@
 import { lightProduct } from '../../gl/light-products.ts';
-import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache, UniformValue } from '../../gl/program.ts';
 import type { ViewScene } from '../../gl/view.ts';
-import { icosphere } from '../../mesh/mesh.ts';
 import { spotCosCutoff, spotExponentUsed } from '../../model/lights.ts';
 import type { Light } from '../../model/lighting.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../shaderlib/features.ts';
-import { ambientSum, countLights, FAR, FOVY_DEG, modelLights, NEAR, normalMatrix, perspective, placeLights, usedTerms, type LightsState, type Mat4 } from './model.ts';
-
-/** Icosphere level of the sphere: 20·4⁵ = 20 480 triangles. */
-export const SPHERE_LEVEL = 5;
+import { ExactSphere } from '../surface-shaders.ts';
+import { ambientSum, countLights, FOVY_DEG, modelLights, placeLights, transformPoint, usedTerms, type LightsState, type Mat4 } from './model.ts';
 
 /** The features a state declares: the program is compiled for exactly these. */
 export function featuresOf(s: LightsState, gamma: boolean, saturation: boolean): SurfaceFeatures {
@@ -34,9 +30,16 @@ export function featuresOf(s: LightsState, gamma: boolean, saturation: boolean):
 /**
  * The lit sphere seen by a camera (the main camera, or the outside observer), per-pixel
  * lighting in that camera's view space. It records the uniforms it sets, for the code listing.
+ *
+ * The sphere is drawn exactly (programs/exact-sphere.frag with SPHERE_PERSPECTIVE): one
+ * triangle covers the view and each pixel casts the camera's ray at the true unit sphere, as
+ * the probe's shadePixel() does. It replaced an icosphere of level 5 (20,480 triangles) whose
+ * vertices and triangles were most of SwiftShader's work in each of the two views: input to
+ * frame on the first slider went from a median of 52 to 43 ms at 1280×720
+ * (`npm run build && node tests/tools/input-latency.mjs --changes 30 --only lights`).
  */
 export class LightsScene implements ViewScene {
-  private mesh: GpuMesh | null = null;
+  private sphere: ExactSphere | null = null;
   private programs: ProgramCache | null = null;
   state: LightsState | null = null;
   /** world → this camera's eye coordinates */
@@ -51,13 +54,13 @@ export class LightsScene implements ViewScene {
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.programs = programs;
-    this.mesh = new GpuMesh(gl, icosphere(SPHERE_LEVEL));
+    this.sphere = new ExactSphere(gl);
   }
 
   render(gl: WebGL2RenderingContext, width: number, height: number): void {
     const s = this.state, view = this.view;
-    if (!s || !view || !this.mesh || !this.programs) return;
-    const p = this.programs.get({ name: 'surface', vertex: 'programs/surface.vert', fragment: 'programs/surface.frag', defines: surfaceDefines(featuresOf(s, this.gamma, this.saturation)) });
+    if (!s || !view || !this.sphere || !this.programs) return;
+    const p = this.programs.get({ name: 'exact-sphere', vertex: 'programs/exact-sphere.vert', fragment: 'programs/exact-sphere.frag', defines: { ...surfaceDefines(featuresOf(s, this.gamma, this.saturation)), SPHERE_PERSPECTIVE: 1 } });
     this.program = p;
     this.uniforms = [];
     const set = (name: string, v: UniformValue): void => {
@@ -66,14 +69,8 @@ export class LightsScene implements ViewScene {
       p.set(name, v);
     };
     gl.clearColor(0.08, 0.08, 0.1, 1);
-    gl.clearDepth(1);
-    gl.enable(gl.DEPTH_TEST);
-    gl.enable(gl.CULL_FACE);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.clear(gl.COLOR_BUFFER_BIT);
     p.use();
-    set('u_projection', perspective(this.fovy, width / height, NEAR, FAR));
-    set('u_modelView', view);
-    set('u_normalMatrix', normalMatrix(view));
     const m = s.material;
     set('u_shininess', m.shininess);
     set('u_emission', m.emission);
@@ -97,11 +94,12 @@ export class LightsScene implements ViewScene {
         set(`${base}Exponent[${i}]`, spotExponentUsed(src.cutoff, src.exponent));
       }
     });
-    this.mesh.draw();
+    // the unit sphere sits at the world origin
+    this.sphere.drawPerspective(p, width, height, this.fovy, transformPoint(view, [0, 0, 0]), set);
   }
 
   dispose(): void {
-    this.mesh?.dispose();
-    this.mesh = null;
+    this.sphere?.dispose();
+    this.sphere = null;
   }
 }
