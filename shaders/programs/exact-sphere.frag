@@ -1,8 +1,7 @@
 // The reference: no triangles at all. Each pixel sends its view ray at the true unit sphere,
 // finds where it hits, and lights the exact normal there in highp. Whatever a tessellated
 // sphere shows that this does not is the error of flat, Gouraud or Phong shading.
-// Matches referenceShade() in src/panels/accuracy/model.ts (and shade() in src/model/lighting.ts);
-// with SPHERE_PERSPECTIVE (#/lights's cameras), shadePixel() in src/panels/lights/model.ts.
+// Matches referenceShade() in src/panels/accuracy/model.ts (and shade() in src/model/lighting.ts).
 #include <common>
 #include <lights>
 #include <encode>
@@ -10,28 +9,12 @@
 uniform vec2 u_viewport;     // drawing-buffer size in pixels
 uniform vec2 u_ndcToView;    // view-space units per NDC unit: the inverse of the projection's scale
 uniform vec2 u_viewCentre;   // the view-space point at the view's centre (a magnified view); 0 unset
-#if defined(SPHERE_PERSPECTIVE)
-uniform vec3 u_sphereCentre; // a perspective eye at the view-space origin: where the unit sphere's centre is
-#endif
 
 out vec4 o_colour;
 
 void main() {
-  vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
-#if defined(SPHERE_PERSPECTIVE)
-  // the ray from the eye through the pixel centre (u_ndcToView: its slope per NDC unit, tan(fovy/2)
-  // times the aspect and tan(fovy/2)) meets the unit sphere at C: |t d − C|² = 1, with b = d·C
-  vec3 dir = normalize(vec3(ndc * u_ndcToView, -1.0));
-  vec3 C = u_sphereCentre;
-  float b = dot(dir, C);
-  float disc = b * b - (dot(C, C) - 1.0);
-  if (disc < 0.0) discard;            // the ray misses: background
-  float t = b - sqrt(disc);           // the nearer hit
-  if (t <= 0.0) discard;              // the eye is inside the sphere or past it: nothing in front
-  vec3 P = t * dir;
-  vec3 N = normalize(P - C);
-#else
   // the pixel centre in view space; the orthographic ray starts in front of the sphere and runs along −z
+  vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
   vec3 origin = vec3(ndc * u_ndcToView + u_viewCentre, 2.0);
   vec3 dir = vec3(0.0, 0.0, -1.0);
   // |o + t d|² = 1, a quadratic in t: t² + 2 b t + c = 0 with b = o·d, c = o·o − 1 (|d| = 1)
@@ -42,6 +25,5 @@ void main() {
   float t = -b - sqrt(disc);          // the nearer of the two hits: the side facing the eye
   vec3 P = origin + t * dir;
   vec3 N = normalize(P);              // on the unit sphere centred at the origin, n is the point itself
-#endif
   o_colour = vec4(encodeColour(shadeSurface(N, P)), 1.0);
 }

@@ -62,20 +62,6 @@ export class ExactSphere {
     this.triangle?.draw();
   }
 
-  /**
-   * Draw with `p` (compiled with SPHERE_PERSPECTIVE) in use and its lighting uniforms set: an eye
-   * at the view-space origin looking along −z with a vertical field of view of `fovyDeg`, and the
-   * unit sphere centred at `centre` (view space). `set` sets a uniform (a scene that records
-   * what it sets passes its own).
-   */
-  drawPerspective(p: Program, width: number, height: number, fovyDeg: number, centre: readonly [number, number, number], set: (name: string, v: readonly number[]) => void = (n, v) => p.set(n, v)): void {
-    const t = Math.tan((fovyDeg * Math.PI) / 360);
-    set('u_viewport', [width, height]);
-    set('u_ndcToView', [t * (width / height), t]);
-    set('u_sphereCentre', centre);
-    this.triangle?.draw();
-  }
-
   dispose(): void {
     this.triangle?.dispose();
     this.triangle = null;

@@ -114,6 +114,28 @@ describe('#/lights', () => {
     '#/lights?lights=2&type=spot&cutoff=180&exponent=50&pos=0,0,3&dir=0,0,-1&probe=0.5,0.5',
   ];
 
+  it('a 16:9 slide export (renderAt 1920×1080) of the scene is the model’s picture at that size (≤ 1/255)', async () => {
+    // the on-screen view is square on most layouts: a wide drawing buffer is where the camera's
+    // aspect shows (a sphere squashed by a swapped aspect passed every test drawn square)
+    const route = '#/lights?probe=0.55,0.35';
+    await navigate(p.page, route);
+    const r = await p.page.evaluate(() => {
+      const lab = (window as unknown as { __shadingLab: { panel(): { views: Map<string, { canvas: HTMLCanvasElement; renderAt(w: number, h: number): { width: number; height: number; data: Uint8Array } | null }> } } }).__shadingLab;
+      const v = [...lab.panel().views.values()].find((x) => x.canvas.dataset.view === 'scene');
+      const px = v?.renderAt(1920, 1080);
+      if (!px) return null;
+      let bin = '';
+      for (let i = 0; i < px.data.length; i += 0x8000) bin += String.fromCharCode(...px.data.subarray(i, i + 0x8000));
+      return { width: px.width, height: px.height, base64: btoa(bin) };
+    });
+    expect(r, 'the scene view rendered at 1920×1080').not.toBeNull();
+    const f: Frame = { width: r!.width, height: r!.height, data: new Uint8Array(Buffer.from(r!.base64, 'base64')) };
+    expect([f.width, f.height]).toEqual([1920, 1080]);
+    const g = compareGrid(f, stateFor(route), clamp01);
+    expect(g.count).toBeGreaterThanOrEqual(100);
+    expect(g.maxErr, g.worst).toBeLessThanOrEqual(1 / 255);
+  });
+
   it('probe readouts equal the model at the probed pixel, and the pixel is the clamped total (≤ 1/255)', async () => {
     for (const route of probeRoutes) {
       await navigate(p.page, route);

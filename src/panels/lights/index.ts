@@ -1,5 +1,6 @@
 import { provideChunks } from '../../gl/sources.ts';
 import { SURFACE_SHADERS } from '../surface-shaders.ts';
+import SPHERE_SHADERS from 'virtual:glsl/programs/exact-sphere.vert,programs/sphere-perspective.frag';
 import { attenuation, spotFactor } from '../../model/lights.ts';
 import type { Light, ShadeResult } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
@@ -48,6 +49,7 @@ class DistanceReadout {
 /** Which parameters of a light of this type matter (the others' controls are hidden). */
 function mount(host: PanelHost<LightsValues>): PanelInstance<LightsValues> {
   provideChunks(SURFACE_SHADERS);
+  provideChunks(SPHERE_SHADERS); // the sphere in perspective: this panel's alone (scene.ts)
 
   // ---- the two views ----
   const view = host.view('scene', 'The lit sphere, seen by the camera', { primary: true });

@@ -4,7 +4,7 @@ import type { ViewScene } from '../../gl/view.ts';
 import { spotCosCutoff, spotExponentUsed } from '../../model/lights.ts';
 import type { Light } from '../../model/lighting.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../shaderlib/features.ts';
-import { ExactSphere } from '../surface-shaders.ts';
+import { VertexArray } from '../../gl/vertex-array.ts';
 import { ambientSum, countLights, FOVY_DEG, modelLights, placeLights, transformPoint, usedTerms, type LightsState, type Mat4 } from './model.ts';
 
 /** The features a state declares: the program is compiled for exactly these. */
@@ -31,15 +31,17 @@ export function featuresOf(s: LightsState, gamma: boolean, saturation: boolean):
  * The lit sphere seen by a camera (the main camera, or the outside observer), per-pixel
  * lighting in that camera's view space. It records the uniforms it sets, for the code listing.
  *
- * The sphere is drawn exactly (programs/exact-sphere.frag with SPHERE_PERSPECTIVE): one
- * triangle covers the view and each pixel casts the camera's ray at the true unit sphere, as
- * the probe's shadePixel() does. It replaced an icosphere of level 5 (20,480 triangles) whose
+ * The sphere is drawn exactly (programs/sphere-perspective.frag): one triangle covers the view
+ * (exact-sphere.vert) and each pixel casts the camera's ray at the true unit sphere, as the
+ * probe's shadePixel() does. A program of its own, not a branch of the orthographic
+ * exact-sphere.frag, which #/accuracy downloads too (143 B gzip over its JS bound). It replaced an icosphere of level 5 (20,480 triangles) whose
  * vertices and triangles were most of SwiftShader's work in each of the two views: input to
  * frame on the first slider went from a median of 52 to 43 ms at 1280×720
  * (`npm run build && node tests/tools/input-latency.mjs --changes 30 --only lights`).
  */
 export class LightsScene implements ViewScene {
-  private sphere: ExactSphere | null = null;
+  /** the view-covering triangle (no vertex buffer: gl_VertexID makes it) */
+  private triangle: VertexArray | null = null;
   private programs: ProgramCache | null = null;
   state: LightsState | null = null;
   /** world → this camera's eye coordinates */
@@ -54,13 +56,13 @@ export class LightsScene implements ViewScene {
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.programs = programs;
-    this.sphere = new ExactSphere(gl);
+    this.triangle = new VertexArray(gl, gl.TRIANGLES, [], 3);
   }
 
   render(gl: WebGL2RenderingContext, width: number, height: number): void {
     const s = this.state, view = this.view;
-    if (!s || !view || !this.sphere || !this.programs) return;
-    const p = this.programs.get({ name: 'exact-sphere', vertex: 'programs/exact-sphere.vert', fragment: 'programs/exact-sphere.frag', defines: { ...surfaceDefines(featuresOf(s, this.gamma, this.saturation)), SPHERE_PERSPECTIVE: 1 } });
+    if (!s || !view || !this.triangle || !this.programs) return;
+    const p = this.programs.get({ name: 'sphere-perspective', vertex: 'programs/exact-sphere.vert', fragment: 'programs/sphere-perspective.frag', defines: surfaceDefines(featuresOf(s, this.gamma, this.saturation)) });
     this.program = p;
     this.uniforms = [];
     const set = (name: string, v: UniformValue): void => {
@@ -94,12 +96,16 @@ export class LightsScene implements ViewScene {
         set(`${base}Exponent[${i}]`, spotExponentUsed(src.cutoff, src.exponent));
       }
     });
-    // the unit sphere sits at the world origin
-    this.sphere.drawPerspective(p, width, height, this.fovy, transformPoint(view, [0, 0, 0]), set);
+    // the eye at the view-space origin, the unit sphere at the world origin
+    const slope = Math.tan((this.fovy * Math.PI) / 360);
+    set('u_viewport', [width, height]);
+    set('u_ndcToView', [slope * (width / height), slope]);
+    set('u_sphereCentre', transformPoint(view, [0, 0, 0]));
+    this.triangle.draw();
   }
 
   dispose(): void {
-    this.sphere?.dispose();
-    this.sphere = null;
+    this.triangle?.dispose();
+    this.triangle = null;
   }
 }
