@@ -16,7 +16,10 @@ export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creas
   const outPos: number[] = [];
   const outNrm: number[] = [];
   const indices = new Uint32Array(m.indices.length);
-  const made = new Map<string, number>();
+  // per input vertex, the output vertices made for it: [qx, qy, qz, index, qx, …], q = the normal
+  // rounded to 1e-12 (a Map keyed by a string per corner was most of a crease change's time)
+  const made: number[][] = [];
+  const same = (a: number, b: number): boolean => a === b || (Number.isNaN(a) && Number.isNaN(b));
   for (let c = 0; c < m.indices.length; c++) {
     const t = Math.floor(c / 3);
     const i = m.indices[c]!;
@@ -39,12 +42,18 @@ export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creas
       x = ax; y = ay; z = az;
     }
     // one output vertex per (input vertex, normal): 1e-12 merges rounding-level differences
-    const q = (v: number): number => Math.round(v * 1e12);
-    const key = `${i}:${q(x)},${q(y)},${q(z)}`;
-    let o = made.get(key);
-    if (o === undefined) {
+    const qx = Math.round(x * 1e12), qy = Math.round(y * 1e12), qz = Math.round(z * 1e12);
+    const mine = (made[i] ??= []);
+    let o = -1;
+    for (let k = 0; k < mine.length; k += 4) {
+      if (same(mine[k]!, qx) && same(mine[k + 1]!, qy) && same(mine[k + 2]!, qz)) {
+        o = mine[k + 3]!;
+        break;
+      }
+    }
+    if (o < 0) {
       o = outPos.length / 3;
-      made.set(key, o);
+      mine.push(qx, qy, qz, o);
       outPos.push(p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
       outNrm.push(x, y, z);
     }

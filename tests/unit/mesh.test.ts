@@ -105,6 +105,23 @@ describe('vertex normals averaged from facets (slides 87–88)', () => {
     }
   });
 
+  it('a fold whose two sides differ only in z keeps a vertex per side on the fold below the crease angle', () => {
+    // two triangles on the edge (0,0,0)–(0,1,0), mirror images in z = 0: facet normals (1,0,∓1)/√2
+    const fold: MeshData = {
+      positions: new Float64Array([0, 0, 0, 0, 1, 0, 1, 0.5, 1, 1, 0.5, -1]),
+      normals: new Float64Array(12),
+      indices: new Uint32Array([0, 1, 2, 1, 0, 3]),
+    };
+    const hard = withCreaseNormals(fold, 'area', 30); // the sides meet at 90°: a crease
+    expect(vertexCount(hard)).toBe(6);
+    const r = Math.SQRT1_2;
+    const want = [[r, 0, -r], [r, 0, r]];
+    for (let cn = 0; cn < 6; cn++) for (let k = 0; k < 3; k++) expect(hard.normals[3 * hard.indices[cn]! + k], `corner ${cn}`).toBeCloseTo(want[Math.floor(cn / 3)]![k]!, 14);
+    const soft = withCreaseNormals(fold, 'area', 180); // smooth: the fold's vertices share (1,0,0)
+    expect(vertexCount(soft)).toBe(4);
+    for (const cn of [0, 1]) expect([...soft.normals.subarray(3 * soft.indices[cn]!, 3 * soft.indices[cn]! + 3)].map((x) => Math.round(x * 1e12) / 1e12)).toEqual([1, 0, 0]);
+  });
+
   it('the crease-independent part kept per mesh and weighting gives what a fresh mesh gives, at every crease', () => {
     const m = uvSphere(9, 6);
     for (const w of ['area', 'uniform', 'angle'] as NormalWeighting[]) {
