@@ -5,13 +5,23 @@ import { clamp } from './vec.ts';
  * with r the distance from the light to the shaded point in scene units.
  * OpenGL's names: k_q = a, k_l = b, k_c = c. Coefficients are ≥ 0 and not all zero (checked at
  * input). A denominator that reaches 0 (all zero, or r = 0 with c = 0) has no finite value; the
- * renderer then uses no attenuation (factor 1), and the panel says so.
+ * renderer then uses no attenuation (factor 1), and the panel says so. A denominator so small
+ * that 1/d overflows a double (below 2⁻¹⁰²⁴: a subnormal k_c with k_l = k_q = 0, as the 5,000-action
+ * fuzz typed, 5e-324) gives MAX_ATTENUATION instead of ∞, whose product with a zero colour
+ * channel was NaN in every readout.
  */
 export function attenuation(r: number, a: number, b: number, c: number): number {
   const d = a * r * r + b * r + c;
   if (!(d > 0) || !Number.isFinite(d)) return d === Infinity ? 0 : 1;
-  return 1 / d;
+  return Math.min(1 / d, MAX_ATTENUATION);
 }
+
+/**
+ * The largest attenuation factor: float32's largest value, the most the shader's 1/d can be
+ * before it is infinite (any factor near it saturates every lit channel anyway). Finite times
+ * every colour and coefficient, and summed over eight lights, it stays finite in a double.
+ */
+export const MAX_ATTENUATION = 3.4028234663852886e38;
 
 /**
  * Spot light factor (slide 41, OpenGL's GL_SPOT_CUTOFF and GL_SPOT_EXPONENT):

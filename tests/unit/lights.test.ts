@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { attenuation, spotCosCutoff, spotExponentUsed, spotFactor } from '../../src/model/lights.ts';
+import { attenuation, MAX_ATTENUATION, spotCosCutoff, spotExponentUsed, spotFactor } from '../../src/model/lights.ts';
 import { MATERIAL_PRESETS, saturationColour, selectTerms, shade } from '../../src/model/lighting.ts';
 import { length, sub, type Vec3 } from '../../src/model/vec.ts';
 import { validateSchema, withCommon } from '../../src/params/schema.ts';
@@ -37,6 +37,17 @@ describe('attenuation 1 / (k_c + k_l r + k_q r²)', () => {
   it('uses no attenuation (1) where the denominator is 0: a light on the surface with k_c = 0', () => {
     expect(attenuation(0, 1, 1, 0)).toBe(1);
     expect(attenuation(5, 0, 0, 0)).toBe(1);
+  });
+  it('stays finite where 1/d overflows a double: a subnormal k_c alone (found by the 5,000-action fuzz)', () => {
+    for (const kc of [5e-324, 1e-310]) expect(attenuation(3, 0, 0, kc)).toBe(MAX_ATTENUATION);
+    expect(attenuation(3, 0, 0, 1e-300)).toBe(MAX_ATTENUATION); // 1e300 is past float32's range too
+    expect(attenuation(3, 0, 0, 1e-30)).toBeCloseTo(1e30, -16); // inside float32's range: 1/d itself
+    // the fuzzer's address (seed 20261221, action 4248): every readout at the probe is finite
+    const { state: s } = state('lights=6&l3_kc=5e-324&l5_ambient=1&l5_diffuse=0&terms=specular');
+    const hit = shadePixel(s, 640, 640, 352, 224)!;
+    expect(hit).not.toBeNull();
+    for (const l of hit.result.lights) expect(Number.isFinite(l.attenuation), `light attenuation ${l.attenuation}`).toBe(true);
+    for (const v of [...hit.result.ambient, ...hit.result.diffuse, ...hit.result.specular, ...hit.result.total]) expect(Number.isFinite(v), String(v)).toBe(true);
   });
 });
 
