@@ -1,16 +1,18 @@
 import { accessSync, constants } from 'node:fs';
 
+/** A path to a file this process may run. */
+function ok(p: string | undefined): p is string {
+  if (!p) return false;
+  try {
+    accessSync(p, constants.X_OK);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 /** Where a Chromium is, in the order the README gives; undefined when there is none. */
 export async function findBrowser(): Promise<string | undefined> {
-  const ok = (p: string | undefined): p is string => {
-    if (!p) return false;
-    try {
-      accessSync(p, constants.X_OK);
-      return true;
-    } catch {
-      return false;
-    }
-  };
   const env = process.env.PUPPETEER_EXECUTABLE_PATH;
   if (ok(env)) return env;
   try {
@@ -24,7 +26,7 @@ export async function findBrowser(): Promise<string | undefined> {
   return undefined;
 }
 
-/** Debian's package `chromium-headless-shell` (and puppeteer's download of it, when set in the env). */
+/** Where Debian's package `chromium-headless-shell` puts it. */
 const HEADLESS_SHELLS = ['/usr/lib/chromium/chromium-headless-shell', '/usr/bin/chromium-headless-shell'];
 
 /**
@@ -37,17 +39,9 @@ const HEADLESS_SHELLS = ['/usr/lib/chromium/chromium-headless-shell', '/usr/bin/
  * against 476–490 ms). The bench keeps the full browser, as students have it.
  */
 export async function findTestBrowser(): Promise<string | undefined> {
-  const env = process.env.PUPPETEER_EXECUTABLE_PATH;
-  if (env) return findBrowser();
-  for (const p of HEADLESS_SHELLS) {
-    try {
-      accessSync(p, constants.X_OK);
-      return p;
-    } catch {
-      // not installed: the full browser below
-    }
-  }
-  return findBrowser();
+  // a browser named in the environment wins, as in findBrowser()
+  if (process.env.PUPPETEER_EXECUTABLE_PATH) return findBrowser();
+  return HEADLESS_SHELLS.find(ok) ?? findBrowser();
 }
 
 /** puppeteer's `headless` for this executable: 'shell' for a headless shell, else the new headless mode. */

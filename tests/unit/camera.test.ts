@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { identity, invert, lookAt, multiply, normalMatrix, orbit, orthographic, perspective, rotationX, rotationY, rotationZ, scaling, transform4, transformDir, transformNormal, transformPoint, translation } from '../../src/model/camera.ts';
 import * as mach from '../../src/panels/mach/mat.ts';
-import * as lights from '../../src/panels/lights/model.ts';
 import * as reflect from '../../src/panels/reflect/camera.ts';
 
 /** Column-major 4×4 from rows as written on paper. */
@@ -123,7 +122,8 @@ describe('camera: one normal-matrix rule', () => {
   it('every panel’s normalMatrix is this one (they disagreed on a singular matrix)', () => {
     const singular = affine([[1, 2, 0], [2, 4, 0], [0, 0, 1]]);
     const regular = affine([[2, 0, 1], [1, 3, 0], [0, 1, 1]]);
-    for (const f of [mach.normalMatrix, reflect.normalMatrix, lights.normalMatrix]) {
+    // (#/lights ray-casts its sphere and has no normal matrix)
+    for (const f of [mach.normalMatrix, reflect.normalMatrix]) {
       expect(f(singular)).toEqual(normalMatrix(singular));
       expect(f(regular)).toEqual(normalMatrix(regular));
     }

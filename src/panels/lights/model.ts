@@ -1,5 +1,5 @@
 import { MATERIAL_PRESETS, selectTerms, shade, type Light, type Material, type MaterialPresetName, type ShadeResult, type Terms } from '../../model/lighting.ts';
-import { invert, lookAt, multiply, normalMatrix, perspective, transformDir, transformPoint, type ReadonlyMat4 } from '../../model/camera.ts';
+import { invert, lookAt, multiply, perspective, transformDir, transformPoint, type ReadonlyMat4 } from '../../model/camera.ts';
 import { add, dot, length, normalize, scale, sub, type Vec3 } from '../../model/vec.ts';
 import type { PanelValues } from '../../params/schema.ts';
 import type { Notice } from '../../params/url.ts';
@@ -39,6 +39,7 @@ export interface LightsState {
 
 /** The main camera: looks from `eye` at the sphere's centre (the origin), y up. */
 export const FOVY_DEG = 35;
+/** the near and far planes of the overlays' projections (the sphere itself is ray-cast: no planes) */
 export const NEAR = 0.1;
 export const FAR = 100;
 /** The eye must stay outside the unit sphere: at least this far from its centre. */
@@ -144,7 +145,7 @@ export function matchesPreset(v: LightsValues, name: MaterialPresetName): boolea
  * The view is a lookAt, so invertRigid is the general inverse (never null for it).
  */
 export type Mat4 = ReadonlyMat4;
-export { lookAt, multiply as mulMat, normalMatrix, perspective, transformDir, transformPoint };
+export { lookAt, multiply as mulMat, perspective, transformDir, transformPoint };
 
 export function invertRigid(m: Mat4): Mat4 {
   return invert(m)!;

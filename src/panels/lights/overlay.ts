@@ -1,6 +1,6 @@
 import { add, cross, dot, length, normalize, scale, sub, type Vec3 } from '../../model/vec.ts';
 import { replaceIfChanged, svg } from '../../ui/dom.ts';
-import { FOVY_DEG, invertRigid, lookAt, mainView, perspective, transformPoint, type LightsState, type Mat4, type PlacedLight } from './model.ts';
+import { FAR, FOVY_DEG, invertRigid, lookAt, mainView, NEAR, perspective, transformPoint, type LightsState, type Mat4, type PlacedLight } from './model.ts';
 
 /** Where a point of a camera's view space lands on a width × height view (null: behind it). */
 export function toScreen(proj: Mat4, pView: Vec3, width: number, height: number): [number, number] | null {
@@ -40,7 +40,7 @@ function label(at: [number, number] | null, text: string, fill: string): SVGElem
  * origin; ambient: named in the corner).
  */
 export function drawOutside(layer: SVGSVGElement, s: LightsState, placed: readonly PlacedLight[], view: Mat4, width: number, height: number, labelSize = 12): void {
-  const proj = perspective(OUTSIDE_FOVY, width / height, 0.1, 100);
+  const proj = perspective(OUTSIDE_FOVY, width / height, NEAR, FAR);
   const P = (w: Vec3): [number, number] | null => toScreen(proj, transformPoint(view, w), width, height);
   const items: Array<SVGElement | null> = [];
   // the main camera: eye point and frustum out to just past the sphere
@@ -105,7 +105,7 @@ function arrowDefs(): SVGElement {
  */
 export function drawProbe(layer: SVGSVGElement, hit: { p: Vec3; n: Vec3; v: Vec3; l: Vec3 | null } | null, px: [number, number], width: number, height: number, lightsView: ReadonlyArray<{ index: number; position: Vec3 | null }> = []): void {
   const items: SVGElement[] = [svg('circle', { cx: px[0] + 0.5, cy: px[1] + 0.5, r: 6, fill: 'none', stroke: '#ff3b8d', 'stroke-width': 2 })];
-  const proj = perspective(FOVY_DEG, width / height, 0.1, 100);
+  const proj = perspective(FOVY_DEG, width / height, NEAR, FAR);
   for (const l of lightsView) {
     if (!l.position) continue;
     const at = toScreen(proj, l.position, width, height);

@@ -1,10 +1,10 @@
 import { lightProduct } from '../../gl/light-products.ts';
 import type { Program, ProgramCache, UniformValue } from '../../gl/program.ts';
+import { VertexArray } from '../../gl/vertex-array.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { spotCosCutoff, spotExponentUsed } from '../../model/lights.ts';
 import type { Light } from '../../model/lighting.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../shaderlib/features.ts';
-import { VertexArray } from '../../gl/vertex-array.ts';
 import { ambientSum, countLights, FOVY_DEG, modelLights, placeLights, transformPoint, usedTerms, type LightsState, type Mat4 } from './model.ts';
 
 /** The features a state declares: the program is compiled for exactly these. */
@@ -34,9 +34,10 @@ export function featuresOf(s: LightsState, gamma: boolean, saturation: boolean):
  * The sphere is drawn exactly (programs/sphere-perspective.frag): one triangle covers the view
  * (exact-sphere.vert) and each pixel casts the camera's ray at the true unit sphere, as the
  * probe's shadePixel() does. A program of its own, not a branch of the orthographic
- * exact-sphere.frag, which #/accuracy downloads too (143 B gzip over its JS bound). It replaced an icosphere of level 5 (20,480 triangles) whose
- * vertices and triangles were most of SwiftShader's work in each of the two views: input to
- * frame on the first slider went from a median of 52 to 43 ms at 1280×720
+ * exact-sphere.frag, which #/accuracy downloads too (the branch cost it 143 B gzip, over its JS
+ * bound). It replaced an icosphere of level 5 (20,480 triangles) whose vertices and triangles
+ * were most of SwiftShader's work in each of the two views: input to frame on the first slider
+ * went from a median of 52 to 43 ms at 1280×720
  * (`npm run build && node tests/tools/input-latency.mjs --changes 30 --only lights`).
  */
 export class LightsScene implements ViewScene {
