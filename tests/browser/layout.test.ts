@@ -32,6 +32,8 @@ interface Measure {
   /** the smallest rendered tick label (CSS px of its box's height) and which */
   smallestTick: number;
   smallestTickText: string;
+  /** controls and figures cut off at the right or left of their column (the column scrolls sideways) */
+  clipped: string[];
 }
 
 /** Measure the panel on screen (runs in the page). */
@@ -74,7 +76,23 @@ function measure(page: Page): Promise<Measure> {
         }
       }
     }
+    // a column of controls or figures that must be read whole: what its own scroller cuts off
+    // sideways is hidden from the hall (a wide table or code block scrolls inside its own box)
+    const clipped: string[] = [];
+    for (const col of document.querySelectorAll('[data-panel] :is(.panel-side, .figures)')) {
+      const c = col.getBoundingClientRect();
+      const right = c.left + col.clientWidth;
+      for (const e of col.querySelectorAll('input, select, button, output, label, p, figcaption, canvas, svg, table, pre')) {
+        if (!visible(e) || e.closest('svg') !== (e.tagName.toLowerCase() === 'svg' ? e : null)) continue;
+        let scroller = e.parentElement;
+        while (scroller && scroller !== col && getComputedStyle(scroller).overflowX === 'visible') scroller = scroller.parentElement;
+        if (scroller !== col) continue;
+        const b = e.getBoundingClientRect();
+        if (b.right > right + 0.5 || b.left < c.left - 0.5) clipped.push(`${e.tagName.toLowerCase()}${(e as HTMLElement).closest('[data-param]') ? ` [${(e as HTMLElement).closest<HTMLElement>('[data-param]')!.dataset.param}]` : ''} “${(e.textContent ?? '').trim().slice(0, 30)}” ${b.left.toFixed(0)}–${b.right.toFixed(0)} px in a column ${c.left.toFixed(0)}–${right.toFixed(0)}`);
+      }
+    }
     return {
+      clipped,
       primaries: primaries.length,
       primary: p ? `${p.tagName.toLowerCase()} ${p.getAttribute('data-view') ?? p.getAttribute('data-plot') ?? ''}` : 'none',
       share: r ? (Math.max(0, Math.min(r.right, vw) - Math.max(r.left, 0)) * Math.max(0, Math.min(r.bottom, vh) - Math.max(r.top, 0))) / (vw * vh) : 0,
@@ -108,6 +126,7 @@ function expectStage(m: Measure, what: string, [w, h]: readonly [number, number]
   expect(m.key.length, `${what}: two to four key controls shown`).toBeLessThanOrEqual(4);
   expect(m.key.filter((k) => !k.inside).map((k) => k.name), `${what}: key controls inside the viewport`).toEqual([]);
   expect(m.overlaps, `${what}: no two labels of a figure overlap`).toEqual([]);
+  expect(m.clipped, `${what}: nothing cut off at the side of its column`).toEqual([]);
   if (w === 1920 && Number.isFinite(m.smallestTick)) expect(m.smallestTick, `${what}: tick text ≥ 16 px (${m.smallestTickText})`).toBeGreaterThanOrEqual(15.5);
 }
 
