@@ -106,8 +106,9 @@ const loadKatex = (): Promise<Render> => (katexModule ??= import('./katex-render
  */
 export class LiveEquation {
   readonly element: HTMLElement;
-  private symbolic = h('div', { class: 'eq-line', 'data-equation': 'symbolic' });
-  private numbers = h('div', { class: 'eq-line', 'data-equation': 'numbers' });
+  // a line wider than its column scrolls sideways: focusable, so the keyboard can scroll it too
+  private symbolic = h('div', { class: 'eq-line', 'data-equation': 'symbolic', tabindex: 0, role: 'region', 'aria-label': 'The equation' });
+  private numbers = h('div', { class: 'eq-line', 'data-equation': 'numbers', tabindex: 0, role: 'region', 'aria-label': 'The equation, its numbers filled in' });
   private symbolicTex = '';
   private numbersTex = '';
   /** the LaTeX on the page now, per line ('' before KaTeX has typeset it) */

@@ -163,7 +163,7 @@ function mount(host: PanelHost<LightsValues>): PanelInstance<LightsValues> {
   termNames.forEach((t, i) => termTable.append(h('tr', {}, h('th', { text: t }), ...termReadouts[i]!.map((r) => h('td', {}, r.element)))));
   termTable.append(h('tr', { class: 'total-row' }, h('th', { text: 'total' }), ...total.map((r) => h('td', {}, r.element))));
   const clampNote = h('p', { class: 'note' });
-  host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll' }, probeTable), h('div', { class: 'table-scroll' }, termTable), clampNote), code.element);
+  host.figures.insertBefore(h('section', { class: 'probe-box', 'aria-label': 'The probe' }, h('h2', { text: 'The probe' }), h('p', {}, hit.element), h('div', { class: 'table-scroll', tabindex: 0, role: 'region', 'aria-label': 'At the probe, per light' }, probeTable), h('div', { class: 'table-scroll', tabindex: 0, role: 'region', 'aria-label': 'Each term at the probe' }, termTable), clampNote), code.element);
 
   // the full model of slide 73 at the probe, the numbers in (red channel: the slide's model is one channel)
   const equation = new LiveEquation('The full model of slide 73 at the probe point, red channel, with the numbers in: L0, L1, … are the lights; a number before a bracket is that light’s attenuation × spot factor. The first term is written k_s·I_ambient on slide 73; k_a·I_ambient is meant, and this lab uses k_a. A term shown alone (Show terms) is marked.');

@@ -30,7 +30,7 @@ function mount(host: PanelHost<NormalsValues>): PanelInstance<NormalsValues> {
   const code = h('pre', { class: 'gl-listing', 'aria-label': 'The OpenGL listing' });
   const gets = h('table', { class: 'lecture-table' });
   const listingCaption = h('figcaption');
-  host.figure(h('figure', { class: 'plot-figure' }, h('h2', { text: 'OpenGL uses the last normal specified (slide 111)' }), code, h('div', { class: 'table-scroll' }, gets), listingCaption));
+  host.figure(h('figure', { class: 'plot-figure' }, h('h2', { text: 'OpenGL uses the last normal specified (slide 111)' }), code, h('div', { class: 'table-scroll', tabindex: 0, role: 'region', 'aria-label': 'What each vertex gets' }, gets), listingCaption));
 
   // facet against averaged on a real model (slides 107–109)
   const facetView = host.view('facet', 'Facet normals: one per triangle');
