@@ -136,10 +136,10 @@ describe('the real shaders', () => {
 });
 
 describe('stripGlslComments (what a build ships)', () => {
-  it('removes line and block comments and keeps every line, so driver lines still map to the file', () => {
-    const src = 'float a; // one\n/* two\n   three */ float b;\n  // only a comment\nfloat c;   \n';
+  it('removes line and block comments and indentation, and keeps every line, so driver lines still map to the file', () => {
+    const src = 'float a; // one\n/* two\n   three */ float b;\n  // only a comment\nfloat c;   \n  \t#if X\n    return  c;\n';
     const out = stripGlslComments(src);
-    expect(out).toBe('float a;\n\n float b;\n\nfloat c;\n');
+    expect(out).toBe('float a;\n\nfloat b;\n\nfloat c;\n#if X\nreturn  c;\n');
     expect(out.split('\n').length).toBe(src.split('\n').length);
   });
 
@@ -157,7 +157,7 @@ describe('stripGlslComments (what a build ships)', () => {
         const code = (s: typeof a): string[] =>
           s.source
             .split('\n')
-            .map((l, i) => ({ at: `${s.origins[i]?.file}:${s.origins[i]?.line}`, text: l.replace(/\/\/.*$/, '').trimEnd() }))
+            .map((l, i) => ({ at: `${s.origins[i]?.file}:${s.origins[i]?.line}`, text: l.replace(/\/\/.*$/, '').trim() }))
             .filter((l) => l.text.trim() !== '')
             .map((l) => `${l.at} ${l.text}`);
         expect(code(b)).toEqual(code(a));
@@ -165,5 +165,10 @@ describe('stripGlslComments (what a build ships)', () => {
         expect(b.source.length).toBeLessThan(a.source.length * 0.8);
       }
     }
+  });
+
+  it('may drop indentation: no shader continues a line with a backslash (its next line’s blanks would be code)', () => {
+    const continued = [...real].filter(([, text]) => /\\[ \t]*$/m.test(text)).map(([name]) => name);
+    expect(continued).toEqual([]);
   });
 });
