@@ -7,6 +7,9 @@ import { h } from '../ui/dom.ts';
 import type { PanelMeta } from './panel.ts';
 import { withPresentation, type Presentation } from './presentation.ts';
 
+/** Every panel's one line, by folder (bundled with the home page, not with every route). */
+const summaries = import.meta.glob('../panels/*/summary.ts', { eager: true, import: 'summary' }) as Record<string, string>;
+
 export interface HomeOptions {
   panels: readonly PanelMeta[];
   /** the theme and layout chosen on this browser */
@@ -23,7 +26,7 @@ export interface HomeOptions {
 export function buildHome(o: HomeOptions): HTMLElement {
   const list = h('ul', { class: 'panel-list' });
   for (const p of o.panels) {
-    list.append(h('li', {}, h('a', { href: formatRoute(p.id, o.pq), text: p.title }), h('span', { class: 'panel-line', text: ` — ${p.summary}` })));
+    list.append(h('li', {}, h('a', { href: formatRoute(p.id, o.pq), text: p.title }), h('span', { class: 'panel-line', text: ` — ${summaries[`../panels/${p.id}/summary.ts`] ?? ''}` })));
   }
   const sequence = h('a', { href: `#/lecture?${withPresentation('step=1', o.chosen)}`, text: `The lecture’s sequence (${o.steps} states in slide order)` });
   const themeButton = h('button', { type: 'button', 'data-action': 'theme', 'aria-pressed': String(o.chosen.theme === 'projector'), text: 'Projector theme' });

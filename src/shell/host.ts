@@ -62,7 +62,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   const menuButton = h('button', { type: 'button', class: 'menu-button', 'data-action': 'menu', 'aria-expanded': 'false', 'aria-controls': drawerId, text: 'Menu' });
   const header = h('header', { class: 'panel-header' }, h(o.headingLevel === 1 ? 'h1' : 'h2', { id: `title-${meta.id}`, text: meta.title }), menuButton);
   const toolbarSlot = h('div', { class: 'toolbar-slot' });
-  const drawer = h('div', { class: 'panel-drawer', id: drawerId }, h('p', { class: 'panel-summary', text: meta.summary }), toolbarSlot);
+  const drawer = h('div', { class: 'panel-drawer', id: drawerId }, h('p', { class: 'panel-summary', text: mod.summary }), toolbarSlot);
   menuButton.addEventListener('click', () => {
     const open = !root.classList.contains('drawer-open');
     root.classList.toggle('drawer-open', open);

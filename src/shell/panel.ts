@@ -3,12 +3,13 @@ import type { PanelValues, ParamName, ParamValues, Schema } from '../params/sche
 import type { Notice } from '../params/url.ts';
 import type { Readout } from '../ui/readout.ts';
 
-/** What the home page knows of a panel without loading it. */
+/**
+ * What every route knows of a panel without loading it (src/panels/registry.ts). Its one-line
+ * summary is in its folder's summary.ts: the home page and the panel itself load it, no other route.
+ */
 export interface PanelMeta {
   id: string;
   title: string;
-  /** one line for the home page */
-  summary: string;
   /** position on the home page (lecture order) */
   order: number;
 }
@@ -87,6 +88,8 @@ export type Fixes<V> = { -readonly [K in keyof V]?: V[K] };
 
 export interface PanelModule<S extends Schema = Schema> {
   schema: S;
+  /** one line: what the panel teaches (its menu; the home page lists it too) */
+  summary: string;
   /**
    * The key group: the two to four controls the lesson turns on, shown beside the primary
    * figure in every layout (and alone in `compact`).

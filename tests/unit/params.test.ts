@@ -20,6 +20,10 @@ describe('every panel schema', () => {
     expect(PANEL_INFO.length).toBeGreaterThan(0);
     for (const { meta, schema: s } of PANEL_INFO) expect(validateSchema(withCommon(s)), meta.id).toEqual([]);
   });
+
+  it('comes with its one line for the home page and the menu (summary.ts): a sentence', () => {
+    for (const { meta, summary } of PANEL_INFO) expect(summary, meta.id).toMatch(/^[A-Z].{30,}[.)]$/);
+  });
 });
 
 describe('numbers in the address', () => {

@@ -18,8 +18,8 @@ function row(p: ParamSpec): string {
 /** The README's parameter section, generated from the schemas. */
 export function paramTable(): string {
   const out: string[] = [];
-  for (const { meta, schema } of PANEL_INFO) {
-    out.push(`### \`#/${meta.id}\`: ${meta.title}`, '', meta.summary, '', '| parameter | type | range | default | meaning |', '|---|---|---|---|---|');
+  for (const { meta, schema, summary } of PANEL_INFO) {
+    out.push(`### \`#/${meta.id}\`: ${meta.title}`, '', summary, '', '| parameter | type | range | default | meaning |', '|---|---|---|---|---|');
     for (const p of schema) out.push(row(p));
     out.push('');
   }

@@ -81,11 +81,12 @@ describe('a schema declared as const gives each panel typed values', () => {
     const mount = (): never => {
       throw new Error('not mounted in a type test');
     };
-    const ok: PanelModule<typeof lights> = { schema: lights, key: ['type', 'shininess'], mount };
+    const ok: PanelModule<typeof lights> = { schema: lights, summary: '', key: ['type', 'shininess'], mount };
     // @ts-expect-error: 'shinyness' is not a parameter of the lights panel
-    const typo: PanelModule<typeof lights> = { schema: lights, key: ['shinyness'], mount };
+    const typo: PanelModule<typeof lights> = { schema: lights, summary: '', key: ['shinyness'], mount };
     const fixes: PanelModule<typeof lights> = {
       schema: lights,
+      summary: '',
       key: [],
       mount,
       // @ts-expect-error: a fix must be a value of its parameter's type

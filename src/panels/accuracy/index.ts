@@ -13,6 +13,7 @@ import { MESH_IDS, METHODS, meshSpec, type AccuracyState, type Method } from './
 import { AccuracyScene, type Measurement, type Sweep } from './scene.ts';
 import { schema } from './schema.ts';
 import { ErrorImage } from './view.ts';
+import { summary } from './summary.ts';
 
 const COLOURS: Record<Method, string> = { flat: '#c0392b', gouraud: '#b35900', phong: '#0b5cad' };
 const METRIC_LABEL = { rmse: 'RMSE', max: 'max error', p99: '99th percentile error' } as const;
@@ -398,5 +399,5 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['model', 'method', 'mesh', 'metric'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['model', 'method', 'mesh', 'metric'], mount };
 export default panel;

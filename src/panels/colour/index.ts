@@ -13,6 +13,7 @@ import { MonitorScene } from './scene.ts';
 import { schema } from './schema.ts';
 /** The colour panel's programs, with the chunks they include (scripts/glsl-closure.ts). */
 import COLOUR_SHADERS from 'virtual:glsl/programs/fullscreen.vert,programs/monitor.frag';
+import { summary } from './summary.ts';
 
 const f3 = (x: number): string => formatNumber(x, 3);
 const css = (c: readonly number[]): string => `rgb(${c.map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255)).join(', ')})`;
@@ -140,5 +141,5 @@ function mount(host: PanelHost<ColourValues>): PanelInstance<ColourValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['rgb', 'monitor_gamma', 'a'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['rgb', 'monitor_gamma', 'a'], mount };
 export default panel;

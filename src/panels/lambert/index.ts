@@ -14,6 +14,7 @@ import { BeamDiagram } from './beam.ts';
 import { LECTURE_TABLE, readouts, type LambertState } from './model.ts';
 import { LambertScene } from './scene.ts';
 import { schema } from './schema.ts';
+import { summary } from './summary.ts';
 
 function mount(host: PanelHost<LambertState>): PanelInstance<LambertState> {
   provideChunks(SURFACE_SHADERS);
@@ -80,5 +81,5 @@ function mount(host: PanelHost<LambertState>): PanelInstance<LambertState> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'kd', 'clamp'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['theta', 'kd', 'clamp'], mount };
 export default panel;

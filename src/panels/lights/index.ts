@@ -18,6 +18,7 @@ import { LIGHT_PRESETS, mainView, modelLights, transformDir, placeLights, probeP
 import { drawOutside, drawProbe, outsideView, OUTSIDE_FOVY } from './overlay.ts';
 import { LightsScene } from './scene.ts';
 import { LIGHT_INDICES, lightPrefix, schema } from './schema.ts';
+import { summary } from './summary.ts';
 
 /**
  * The distance readout. A directional or ambient light has no position, so there is no distance
@@ -304,5 +305,5 @@ function spotAxisView(k: number, s: LightsState): Vec3 {
   return normalize(transformDir(mainView(s), placeLights(s)[k]!.dirWorld));
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['type', 'pos', 'shininess', 'terms'], reconcile, mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['type', 'pos', 'shininess', 'terms'], reconcile, mount };
 export default panel;

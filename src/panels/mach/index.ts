@@ -21,6 +21,7 @@ import type { ShadingFrequency } from './shaded.ts';
 import { analyseProfile, rowCrossings, rowPixel } from './profile.ts';
 import { meshCamera, meshLighting, MeshScene, meshTilt, PlaneScene, QuadScene, StimulusScene } from './scene.ts';
 import { schema } from './schema.ts';
+import { summary } from './summary.ts';
 
 const MESH_DEPS = ['compare', 'focus', 'shading', 'model', 'mesh', 'slices', 'stacks', 'subdiv', 'normals', 'crease', 'n', 'light', 'light_dist', 'camera', 'eye_dist', 'turn', 'row', 'wire', 'shownormals', 'gamma', 'size'];
 const MESH_NAMES: Record<string, string> = { uvsphere: 'UV sphere', icosphere: 'icosphere', cube: 'cube', cylinder: 'cylinder', teapot: 'teapot', bunny: 'bunny', tjunction: 'T-junction panel' };
@@ -488,5 +489,5 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['shading', 'mesh', 'slices', 'normals'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['shading', 'mesh', 'slices', 'normals'], mount };
 export default panel;

@@ -12,6 +12,7 @@ import { TriangleDiagram } from './diagram.ts';
 import { computed, listing, listingCamera, modelCamera, normalsOfListing, stateOf, type NormalsState, type NormalsValues } from './model.ts';
 import { MeshView } from './scene.ts';
 import { schema } from './schema.ts';
+import { summary } from './summary.ts';
 
 const num = (x: number): string => (Number.isInteger(x) ? String(x) : formatNumber(x, 3));
 const vec = (v: readonly number[]): string => v.map(num).join(',');
@@ -120,5 +121,5 @@ function mount(host: PanelHost<NormalsValues>): PanelInstance<NormalsValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['winding', 'spec', 'p0', 'crease'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['winding', 'spec', 'p0', 'crease'], mount };
 export default panel;

@@ -14,6 +14,7 @@ import { BACKGROUND, EDGE_COLOURS, NprScene } from './scene.ts';
 import { schema } from './schema.ts';
 /** The NPR panel's own programs (beyond the lit surface), with the chunks they include. */
 import NPR_SHADERS from 'virtual:glsl/programs/gooch.vert,programs/gooch.frag,programs/edges.vert,programs/edges.frag';
+import { summary } from './summary.ts';
 
 interface BuiltModel {
   name: ModelName;
@@ -202,5 +203,5 @@ function mount(host: PanelHost<NprValues>): PanelInstance<NprValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'style', 'model', 'crease_angle'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['theta', 'style', 'model', 'crease_angle'], mount };
 export default panel;

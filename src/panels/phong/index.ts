@@ -17,6 +17,7 @@ import { readouts, ROBUST_FROM, useRobust, viewerAbove, type PhongState } from '
 import { PhongScene, SPHERE_FILL } from './scene.ts';
 import './phong.css';
 import { COMPARED_N, MAIN_COMPARED_N, schema } from './schema.ts';
+import { summary } from './summary.ts';
 
 /** Three significant digits: an exponent people can read and type back. */
 const sig3 = (x: number): number => Number(x.toPrecision(3));
@@ -156,5 +157,5 @@ function mount(host: PanelHost<PhongState>): PanelInstance<PhongState> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['n', 'phi', 'theta', 'model'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['n', 'phi', 'theta', 'model'], mount };
 export default panel;

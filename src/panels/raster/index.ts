@@ -7,6 +7,7 @@ import { RasterDiagram } from './diagram.ts';
 import { compute, degenerateNotice, stateOf, type RasterResult, type RasterState, type RasterValues } from './model.ts';
 import './raster.css';
 import { schema } from './schema.ts';
+import { summary } from './summary.ts';
 
 const f4 = (x: number): string => formatNumber(x, 4);
 
@@ -135,5 +136,5 @@ function mount(host: PanelHost<RasterValues>): PanelInstance<RasterValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['p', 'fill', 'w2'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['p', 'fill', 'w2'], mount };
 export default panel;

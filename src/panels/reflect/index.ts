@@ -12,6 +12,7 @@ import { ReflectScene } from './scene.ts';
 import { schema } from './schema.ts';
 /** The reflection panel's programs, with the chunks they include. */
 import REFLECT_SHADERS from 'virtual:glsl/programs/reflect.vert,programs/reflect.frag,programs/reflect-arrow.frag,programs/reflect-probe.vert';
+import { summary } from './summary.ts';
 
 function mount(host: PanelHost<ReflectValues>): PanelInstance<ReflectValues> {
   provideChunks(REFLECT_SHADERS);
@@ -203,5 +204,5 @@ function mount(host: PanelHost<ReflectValues>): PanelInstance<ReflectValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['theta', 'ntilt', 'nlen', 'step'], mount };
 export default panel;

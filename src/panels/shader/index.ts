@@ -18,6 +18,7 @@ import { DiffScene, TaskScene } from './scene.ts';
 import { schema } from './schema.ts';
 import { taskOf, type Task } from './tasks.ts';
 import './shader.css';
+import { summary } from './summary.ts';
 
 /** ms after the last keystroke before the code is compiled (and written to the address) */
 const DEBOUNCE_MS = 300;
@@ -136,5 +137,5 @@ function mount(host: PanelHost<ShaderValues>): PanelInstance<ShaderValues> {
   };
 }
 
-const panel: PanelModule<typeof schema> = { schema, key: ['task'], mount };
+const panel: PanelModule<typeof schema> = { schema, summary, key: ['task'], mount };
 export default panel;

@@ -1,0 +1,2 @@
+/** The panel's one line for the home page and its menu (apart from meta.ts: every route loads the metas, only its own panel's line). */
+export const summary = 'Where lighting is computed (per polygon, per vertex, per pixel) shows in the picture: facets, Mach bands, lost highlights, swimming colours; a near light or eye that flat shading gets wrong, a T-junction’s crack, and the teapot and the bunny.';
