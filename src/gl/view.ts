@@ -52,6 +52,8 @@ export class GLView {
   private lost = false;
   private failed = false;
   private lastSize = '';
+  /** the size key at the canvas's last layout, from the resize observer (see sizeKey) */
+  private observedSize: [dpr: number, key: string] | null = null;
   private resizeObserver: ResizeObserver | null = null;
   private disposed = false;
   private loseExt: WEBGL_lose_context | null = null;
@@ -94,7 +96,11 @@ export class GLView {
     this.canvas.addEventListener('webglcontextlost', this.onLost);
     this.canvas.addEventListener('webglcontextrestored', this.onRestored);
     this.resizeObserver = new ResizeObserver(() => {
-      if (this.sizeKey() !== this.lastSize) this.events.invalidate();
+      // layout is clean here: reading the canvas's size costs nothing
+      this.observedSize = null;
+      const key = this.sizeKey();
+      this.observedSize = [window.devicePixelRatio || 1, key];
+      if (key !== this.lastSize) this.events.invalidate();
     });
     this.resizeObserver.observe(this.canvas);
   }
@@ -141,8 +147,15 @@ export class GLView {
     this.events.invalidate();
   };
 
+  /**
+   * The drawing-buffer size the canvas asks for, as "WxH". The observer's value where it has
+   * one: reading clientWidth in draw() would force a layout after every DOM change of the
+   * frame (a panel writes its readouts between the draws of its views). A size changed since
+   * then is observed after this frame's layout, and the observer asks for a new frame.
+   */
   private sizeKey(): string {
     const dpr = window.devicePixelRatio || 1;
+    if (this.observedSize?.[0] === dpr) return this.observedSize[1];
     const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
     return `${w}x${h}`;

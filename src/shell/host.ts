@@ -145,7 +145,9 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     root.classList.toggle('embedded', values.embed);
     root.dataset.theme = values.theme;
     if (currentLayout() !== layout || changed.has('layout')) relayout();
-    laidOutFor = boxKey(); // the box this frame is drawn for
+    // the box this frame is drawn for: the last layout's (relayout() and the observer keep it
+    // current; reading it here would force a layout after the input handler's DOM changes)
+    laidOutFor ||= boxKey();
     try {
       await instance.update(values, changed);
     } catch (e) {

@@ -199,6 +199,29 @@ describe('layout=stage: one projected screen, the picture largest', () => {
     await p.close();
   });
 
+  it('a new window size: every view’s drawing buffer is redrawn at its new size, growing and shrinking', async () => {
+    const p = await openPage('#/lambert?layout=stage', { width: 1280, height: 720 });
+    const buffers = (): Promise<string[]> =>
+      p.page.$$eval('[data-panel] canvas[data-view]', (cs) =>
+        (cs as HTMLCanvasElement[]).filter((c) => c.clientWidth > 0).map((c) => `${c.dataset.view}: ${c.width}x${c.height} for ${Math.round(c.clientWidth * devicePixelRatio)}x${Math.round(c.clientHeight * devicePixelRatio)}`),
+      );
+    const sizes: string[] = [];
+    for (const [w, h] of [[1920, 1080], [1280, 720], [1600, 900]] as const) {
+      await p.page.setViewport({ width: w, height: h, deviceScaleFactor: 1 });
+      await p.page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+      await waitReady(p.page);
+      const b = await buffers();
+      expect(b.length, `${w}×${h}: views on screen`).toBeGreaterThan(0);
+      for (const line of b) {
+        const [, got, want] = /: (\S+) for (\S+)$/.exec(line)!;
+        expect(got, `${w}×${h}: ${line}`).toBe(want);
+      }
+      sizes.push(b[0]!);
+    }
+    expect(new Set(sizes).size, 'the primary view changed size with the window').toBe(3);
+    await p.close();
+  });
+
   it('a phone in portrait: the key controls below the picture, and still no scroll', async () => {
     const p = await openPage('#/phong?layout=stage', { width: 390, height: 844 });
     const m = await measure(p.page);
