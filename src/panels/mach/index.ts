@@ -77,7 +77,7 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
         if (c.shading === MAIN_COMPARED) continue;
         const view = host.view(`mesh-${c.shading}`, `Shaded mesh, ${c.shading} shading`, { parent: meshRow });
         view.element.append(h('figcaption', { class: 'mach-compare-label', text: c.caption }));
-        const scene = new MeshScene();
+        const scene = new MeshScene(false);
         view.setScene(scene);
         compared.set(c.shading, { view, scene });
       }
@@ -315,8 +315,8 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
     rowHandle.setAttribute('aria-valuenow', String(s.row));
     rowHandle.setAttribute('aria-valuetext', `pixel row ${y} from the top`);
     // grey material: red = green = blue; levels 0..255, unrounded where float targets exist
-    const pf = meshScene.profileFloat, pb = meshScene.profile!;
-    const values = Array.from({ length: W }, (_, i) => (pf ? pf[4 * i]! * 255 : pb[4 * i]!));
+    const pf = meshScene.profileFloat, pb = meshScene.profile;
+    const values = Array.from({ length: W }, (_, i) => (pf ? pf[4 * i]! * 255 : (pb?.[4 * i] ?? NaN)));
     const cam = meshCamera(W, H, s.turn, meshTilt(s.mesh), eyeDist);
     const cross = rowCrossings(built, cam.mvp, W, H, y);
     const a = analyseProfile(values, cross.spans);

@@ -107,7 +107,9 @@ export interface MeshSceneState {
 /** The lit mesh, its overlays, and the read-back profile row. */
 export class MeshScene implements ViewScene {
   state: MeshSceneState | null = null;
-  /** the profile row as displayed (RGBA bytes), read back before the overlays */
+  /** false for the compared row's other views: the profile is read from the main view only */
+  constructor(readonly readsProfile = true) {}
+  /** the profile row as displayed (RGBA bytes), read back before the overlays; null when the float row was read */
   profile: Uint8Array | null = null;
   /** the same row drawn into a float target (RGBA, 0..1), or null without float targets */
   profileFloat: Float32Array | null = null;
@@ -131,11 +133,15 @@ export class MeshScene implements ViewScene {
     if (this.shadedKey !== s.key || !this.shaded) {
       this.shaded?.dispose();
       this.wire?.dispose();
+      this.wire = null;
       this.shaded = new ShadedMesh(gl, s.mesh);
-      const w = wireframe(s.mesh);
-      this.wire = new GpuArrays(gl, [{ location: 0, size: 3, data: w }], gl.LINES, w.length / 3);
       this.shadedKey = s.key;
       this.normalKey = '';
+    }
+    // the wireframe's edges only while it is shown (a new mesh on every slices change)
+    if (s.wire && !this.wire) {
+      const w = wireframe(s.mesh);
+      this.wire = new GpuArrays(gl, [{ location: 0, size: 3, data: w }], gl.LINES, w.length / 3);
     }
     const nk = `${s.key}|${s.normals}`;
     if (this.normalKey !== nk) {
@@ -180,15 +186,21 @@ export class MeshScene implements ViewScene {
       this.target?.dispose();
       this.target = new FloatTarget(gl, width, height);
     }
-    if (this.target.ok) {
+    if (this.readsProfile && this.target.ok) {
+      // only the profile row is read: the scissor keeps the rasteriser to it (the same
+      // triangles, depth test and shading, so the row is what the full frame would hold)
       this.target.bind();
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, height - 1 - s.rowY, width, 1);
       surface();
+      gl.disable(gl.SCISSOR_TEST);
       this.profileFloat = this.target.readRow(s.rowY);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     } else this.profileFloat = null;
     surface();
-    // the profile is what the shading drew: read before any overlay
-    this.profile = readRow(gl, s.rowY, width, height);
+    // the profile is what the shading drew: read before any overlay (from the screen only
+    // without a float row: a second synchronous read-back would wait for this whole frame)
+    this.profile = this.readsProfile && !this.profileFloat ? readRow(gl, s.rowY, width, height) : null;
     this.profileSize = { width, height };
     if (s.wire || s.normals !== 'none') {
       const p = this.programs.get({ name: 'lines', vertex: 'programs/lines.vert', fragment: 'programs/lines.frag', defines: {} });
