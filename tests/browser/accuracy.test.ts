@@ -67,9 +67,10 @@ describe('#/accuracy', () => {
     expect(await p.page.$eval('tr.selected', (r) => `${r.getAttribute('data-method')}:${r.getAttribute('data-mesh')}`)).toBe('phong:uv64');
   });
 
-  it('computes the readouts from the float readbacks (RMSE and max over the interior)', async () => {
+  /** RMSE, max and silhouette of a point, from fresh float readbacks of it and of the reference */
+  async function errorsOf(method: string, mesh: string): Promise<{ rmse: number; max: number; silhouette: number }> {
     const ref = await readFloat(p, SIZE, 'reference');
-    const img = await readFloat(p, SIZE, { method: 'gouraud', mesh: 'uv16' });
+    const img = await readFloat(p, SIZE, { method, mesh });
     let n = 0, s2 = 0, mx = 0, sil = 0;
     for (let k = 0; k < SIZE * SIZE; k++) {
       const a = img[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
@@ -81,11 +82,29 @@ describe('#/accuracy', () => {
       s2 += e * e;
       mx = Math.max(mx, e);
     }
+    return { rmse: Math.sqrt(s2 / n), max: mx, silhouette: sil };
+  }
+
+  it('computes the readouts from the float readbacks (RMSE and max over the interior)', async () => {
+    const e = await errorsOf('gouraud', 'uv16');
     await navigate(p.page, `#/accuracy?size=${SIZE}&method=gouraud&mesh=uv16`);
-    expect(await readout(p.page, 'rmse')).toBeCloseTo(Math.sqrt(s2 / n), 6);
-    expect(await readout(p.page, 'maxerr')).toBeCloseTo(mx, 6);
-    expect(await readout(p.page, 'silhouette')).toBe(sil);
-    expect(sil).toBeGreaterThan(0); // 16 segments: the polygonal silhouette shows
+    expect(await readout(p.page, 'rmse')).toBeCloseTo(e.rmse, 6);
+    expect(await readout(p.page, 'maxerr')).toBeCloseTo(e.max, 6);
+    expect(await readout(p.page, 'silhouette')).toBe(e.silhouette);
+    expect(e.silhouette).toBeGreaterThan(0); // 16 segments: the polygonal silhouette shows
+  });
+
+  it('measures each state against its own reference: n or the light changed, the errors are new', async () => {
+    // the panel keeps the last reference for the points of a sweep: a change must not reuse it
+    const seen: number[] = [];
+    for (const q of ['n=32&light=30', 'n=4&light=30', 'n=4&light=-40', 'n=32&light=30']) {
+      await navigate(p.page, `#/accuracy?size=${SIZE}&model=phong&${q}&method=gouraud&mesh=uv16`);
+      const e = await errorsOf('gouraud', 'uv16');
+      expect(await readout(p.page, 'rmse'), q).toBeCloseTo(e.rmse, 6);
+      expect(await readout(p.page, 'maxerr'), q).toBeCloseTo(e.max, 6);
+      seen.push(e.rmse);
+    }
+    expect(new Set(seen.slice(0, 3).map((x) => x.toFixed(6))).size).toBe(3); // three different pictures
   });
 
   it('orders the methods as the lecture says: flat worst, Phong best, and finer meshes help', async () => {

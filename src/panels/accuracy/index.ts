@@ -82,8 +82,10 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
   const errorImage = new ErrorImage();
   host.figure(errorImage.element);
 
-  const rmse = host.readout('rmse', 'RMSE of the selected point', (x) => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`);
-  const maxerr = host.readout('maxerr', 'Largest interior error of the selected point', (x) => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`);
+  /** an error, and the same in 8-bit levels */
+  const levels = (x: number): string => `${formatNumber(x)} (${formatNumber(x * 255, 3)}/255)`;
+  const rmse = host.readout('rmse', 'RMSE of the selected point', levels);
+  const maxerr = host.readout('maxerr', 'Largest interior error of the selected point', levels);
   const ms = host.readout('ms', 'Median draw time of the selected point', (x) => `${formatNumber(x)} ms`);
   const tris = host.readout('triangles', 'Triangles of the selected point', (x) => String(x));
   const p99 = host.readout('p99', '99th percentile error', (x) => formatNumber(x));
@@ -244,7 +246,12 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
 
   /** each point's timing, by size, model, method and mesh (n and the light change the picture, not the work) */
   const spreads = new Map<string, Spread>();
-  const live = (gen: number): boolean => gen === generation && view.available;
+  /**
+   * Work for `gen` is still wanted. A background point is also dropped as soon as the controls
+   * ask for another state (not at the next frame's update, which bumps the generation), so a
+   * change's own first point never waits behind the old state's points.
+   */
+  const live = (gen: number): boolean => gen === generation && view.available && (!partial || partial.key === keyOf(host.values()));
   /** rounds of REPEATS samples until narrow or ROUNDS rounds; the page breathes between rounds */
   const timeSpread = (s: AccuracyState, method: Method, mesh: string, gen: number): Promise<Spread | null> =>
     timeUntilNarrow(
@@ -269,7 +276,7 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
         spreads.set(key, (sp = t));
         times.set(key, { median: t.median, iqr: t.q3 - t.q1, min: t.min, max: t.max });
       }
-      const r = await scene.measure(s.size, [mesh], [method], { repeats: REPEATS, batch: BATCH, times, onProgress: () => gen === generation });
+      const r = await scene.measure(s.size, [mesh], [method], { repeats: REPEATS, batch: BATCH, times, onProgress: () => live(gen) });
       if (!r || gen !== generation) return null;
       const spread = sp;
       // the spread is the panel's, whatever the scene's cache held
@@ -332,6 +339,7 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     }
   }
 
+  // (update() has drawn the view for this state; the measurements draw offscreen only)
   function show(part: TimedSweep, s: AccuracyState): void {
     const total = MESH_IDS.length * METHODS.length;
     const complete = part.points.length >= total;
@@ -367,7 +375,6 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     drawTable(sw, s);
     drawPlot(sw, s);
     if (!complete) lesson.textContent = 'Who wins where is said once every point is measured.';
-    view.draw();
   }
 
   // inspection hook for tests and the curious: float readbacks of the reference and of a point

@@ -65,6 +65,8 @@ export class AccuracyScene implements ViewScene {
   private target: Target | null = null;
   /** no attributes: the exact sphere's vertex shader makes its triangle from gl_VertexID */
   private sphere: ExactSphere | null = null;
+  /** measure()'s last reference: its key (size, model, n, light), the GPU's image and the CPU's */
+  private reference: [string, Float32Array, ReturnType<typeof referenceImage>] | null = null;
   state: SceneState = { model: 'phong', n: 32, light: 30 };
   selected: { method: Method; mesh: string } = { method: 'phong', mesh: 'uv64' };
 
@@ -73,6 +75,7 @@ export class AccuracyScene implements ViewScene {
 
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.closed = false;
+    this.reference = null;
     this.gl = gl;
     this.programs = programs;
     // Chromium now gives the real name as RENDERER; others mask it and need the debug extension
@@ -175,27 +178,27 @@ export class AccuracyScene implements ViewScene {
   }
 
   /**
-   * Every method at every tessellation: error against the exact sphere, and draw time.
-   * `onProgress` may return false to abandon the sweep (the state changed meanwhile).
-   */
-  /**
    * Errors of every point against the reference, and their draw times. `times` caches timings
    * by size, model, method and mesh: n and the light change the picture, not the work, so a
-   * change of either re-measures errors only.
+   * change of either re-measures errors only. `onProgress` may return false to abandon the
+   * sweep (the state changed meanwhile).
    */
   async measure(size: number, meshes: readonly string[], methods: readonly Method[], o: { repeats: number; batch: number; onProgress?: (done: number, total: number) => boolean; times?: Map<string, ReturnType<typeof summarize>> }): Promise<Sweep | null> {
     const gl = this.gl!;
-    const ref = this.readFloat(size, size, 'reference');
-    const cpuRef = referenceImage(size, size, { model: this.state.model, n: this.state.n, l: lightDirView(this.state.light) });
+    // the exact sphere read back, and shaded in double precision on the CPU: kept for the next
+    // call, since every point of a sweep (one call each) compares with the same reference
+    const s = this.state, refKey = `${size}|${s.model}|${s.n}|${s.light}`;
+    if (this.reference?.[0] !== refKey) this.reference = [refKey, this.readFloat(size, size, 'reference'), referenceImage(size, size, { model: s.model, n: s.n, l: lightDirView(s.light) })];
+    const [, ref, cpuRef] = this.reference;
     const timer = new DrawTimer(gl);
     const t = this.targetOf(size, size);
     const points: Measurement[] = [];
     const total = meshes.length * methods.length;
     for (const mesh of meshes) {
       for (const method of methods) {
-        if (o.onProgress && !o.onProgress(points.length, total)) return null;
         await new Promise((r) => setTimeout(r, 0)); // let the page breathe between points
-        if (gl.isContextLost()) return null;
+        // asked after the breath: a change that arrived meanwhile stops it here
+        if (gl.isContextLost() || (o.onProgress && !o.onProgress(points.length, total))) return null;
         const img = this.readFloat(size, size, { method, mesh });
         const e = compareImages(img, ref, size, size, cpuRef.highlight);
         const key = `${size}|${this.state.model}|${method}|${mesh}`;
