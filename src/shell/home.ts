@@ -7,8 +7,12 @@ import { h } from '../ui/dom.ts';
 import type { PanelMeta } from './panel.ts';
 import { withPresentation, type Presentation } from './presentation.ts';
 
-/** Every panel's one line, by folder (bundled with the home page, not with every route). */
-const summaries = import.meta.glob('../panels/*/summary.ts', { eager: true, import: 'summary' }) as Record<string, string>;
+/**
+ * Every panel's one line, by folder, bundled with the home page. The query makes these modules
+ * the home page's own copies: shared with the panels, each line would be a chunk of its own,
+ * one more request before every panel's first frame.
+ */
+const summaries = import.meta.glob('../panels/*/summary.ts', { eager: true, import: 'summary', query: '?home' }) as Record<string, string>;
 
 export interface HomeOptions {
   panels: readonly PanelMeta[];

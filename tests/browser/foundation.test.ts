@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { assembleStage } from '../../src/shaderlib/assemble.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
 import { navigate, notices, openPage, readout, recordingPage, url, waitReady } from './harness.ts';
+import { PANEL_INFO } from '../unit/panels.ts';
 
 const SHADERS = resolve(import.meta.dirname, '../../shaders');
 function walk(dir: string): string[] {
@@ -66,8 +67,11 @@ describe('the shell', () => {
   it('lists every panel on the home page, with a line each', async () => {
     const p = await openPage('#/');
     const items = await p.page.$$eval('.panel-list li', (els) => els.map((e) => e.textContent ?? ''));
-    expect(items.length).toBeGreaterThanOrEqual(1);
-    expect(items.some((t) => t.includes('Lambert'))).toBe(true);
+    // each panel's title and its own sentence (summary.ts, bundled with the home page)
+    expect(items).toEqual(PANEL_INFO.map((i) => `${i.meta.title} — ${i.summary}`));
+    // and the same sentence in the panel's menu, from the panel's own chunk
+    await navigate(p.page, '#/lambert');
+    expect(await p.page.$eval('.panel-summary', (e) => e.textContent)).toBe(PANEL_INFO.find((i) => i.meta.id === 'lambert')!.summary);
     await p.close();
   });
 
