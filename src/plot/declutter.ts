@@ -21,6 +21,8 @@ export interface LabelSpec {
   /** where it may go, best first; the first is where it was drawn */
   candidates: readonly Box[];
   priority: number;
+  /** it has places of its own beyond where it was drawn (default: more than one candidate) */
+  movable?: boolean;
 }
 
 /** Interiors overlap (touching edges do not count); a box with no area overlaps nothing. */
@@ -47,7 +49,7 @@ export function placeLabels(labels: readonly LabelSpec[], obstacles: readonly Bo
   for (const i of order) {
     const cands = labels[i]!.candidates;
     // a label with nowhere else to go (a tick) is not hidden for a mark drawn over it
-    const movable = cands.length > 1;
+    const movable = labels[i]!.movable ?? cands.length > 1;
     const free = (c: Box): boolean => Number.isFinite(c.x + c.y + c.w + c.h) && !placed.some((p) => intersects(c, p)) && !(movable && blocks.some((p) => intersects(c, p)));
     let k = bounds ? cands.findIndex((c) => inside(c, bounds) && free(c)) : -1;
     if (k < 0) k = cands.findIndex(free);
@@ -88,6 +90,18 @@ export function candidatesOf(box: Box, places: readonly Place[], anchor?: readon
   return out;
 }
 
+/**
+ * The box moved the least distance that brings it inside `bounds`, on each axis where it fits;
+ * null when it is inside already (or fits on neither axis). A label drawn past its figure's edge
+ * (an axis title wider than the plot, a mark's label near the side) is cut off by the column
+ * that scrolls around the figure: this is where it can go instead.
+ */
+export function clampInto(box: Box, bounds: Box): Box | null {
+  const along = (x: number, w: number, lo: number, size: number): number => (w <= size ? Math.min(Math.max(x, lo), lo + size - w) : x);
+  const x = along(box.x, box.w, bounds.x, bounds.w), y = along(box.y, box.h, bounds.y, bounds.h);
+  return x === box.x && y === box.y ? null : { ...box, x, y };
+}
+
 const rectOf = (r: DOMRect): Box => ({ x: r.left, y: r.top, w: r.width, h: r.height });
 
 /** Undo what an earlier pass did, so that every pass starts from the labels as drawn. */
@@ -117,6 +131,7 @@ export function declutter(root: SVGSVGElement): void {
     items.push({ t, box, ctm: (t.parentNode as SVGGraphicsElement | null)?.getScreenCTM?.() ?? null });
   }
   if (!items.length) return;
+  const bounds = rectOf(root.getBoundingClientRect());
   const obstacles: Box[] = [];
   for (const o of root.querySelectorAll<SVGGraphicsElement>('[data-obstacle]')) {
     if (getComputedStyle(o).visibility !== 'visible') continue;
@@ -130,9 +145,14 @@ export function declutter(root: SVGSVGElement): void {
       anchor = [p.x, p.y];
     }
     const priority = Number(t.getAttribute('data-priority') ?? 0);
-    return { candidates: candidatesOf(box, parsePlaces(t.getAttribute('data-place'), !!anchor), anchor), priority: Number.isFinite(priority) ? priority : 0 };
+    const candidates = candidatesOf(box, parsePlaces(t.getAttribute('data-place'), !!anchor), anchor);
+    // each place pulled inside the figure where it would stick out (placeLabels prefers the
+    // inside); not an axis tick's number (a tick label with no other place): it stays at its tick
+    const tickNumber = t.getAttribute('data-text') === 'tick' && t.getAttribute('data-place') === '';
+    const pulled = tickNumber ? [] : candidates.map((c) => clampInto(c, bounds)).filter((c): c is Box => c !== null);
+    return { candidates: [...candidates, ...pulled], priority: Number.isFinite(priority) ? priority : 0, movable: candidates.length > 1 };
   });
-  const chosen = placeLabels(specs, obstacles, rectOf(root.getBoundingClientRect()));
+  const chosen = placeLabels(specs, obstacles, bounds);
   chosen.forEach((k, i) => {
     const { t, box, ctm } = items[i]!;
     if (k < 0) {

@@ -34,6 +34,8 @@ interface Measure {
   smallestTickText: string;
   /** controls and figures cut off at the right or left of their column (the column scrolls sideways) */
   clipped: string[];
+  /** SVG text drawn past its column's side */
+  textCut: string[];
 }
 
 /** Measure the panel on screen (runs in the page). */
@@ -91,8 +93,21 @@ function measure(page: Page): Promise<Measure> {
         if (b.right > right + 0.5 || b.left < c.left - 0.5) clipped.push(`${e.tagName.toLowerCase()}${(e as HTMLElement).closest('[data-param]') ? ` [${(e as HTMLElement).closest<HTMLElement>('[data-param]')!.dataset.param}]` : ''} “${(e.textContent ?? '').trim().slice(0, 30)}” ${b.left.toFixed(0)}–${b.right.toFixed(0)} px in a column ${c.left.toFixed(0)}–${right.toFixed(0)}`);
       }
     }
+    // a figure's own text drawn past the column's edge (an SVG lets it overflow its box). 3 px of
+    // slack: a rotated axis title's box is its line height, wider than the glyphs it holds
+    const textCut: string[] = [];
+    for (const col of document.querySelectorAll('[data-panel] :is(.panel-side, .figures, .primary-slot)')) {
+      const c = col.getBoundingClientRect();
+      const right = c.left + (col.clientWidth || c.width);
+      for (const t of col.querySelectorAll('svg text')) {
+        if (!visible(t) || !(t.textContent ?? '').trim()) continue;
+        const b = t.getBoundingClientRect();
+        if (b.right > right + 3 || b.left < c.left - 3) textCut.push(`${t.closest('svg[data-plot]')?.getAttribute('data-plot') ?? 'svg'}: “${(t.textContent ?? '').slice(0, 30)}” ${b.left.toFixed(0)}–${b.right.toFixed(0)} px in a column ${c.left.toFixed(0)}–${right.toFixed(0)}`);
+      }
+    }
     return {
       clipped,
+      textCut,
       primaries: primaries.length,
       primary: p ? `${p.tagName.toLowerCase()} ${p.getAttribute('data-view') ?? p.getAttribute('data-plot') ?? ''}` : 'none',
       share: r ? (Math.max(0, Math.min(r.right, vw) - Math.max(r.left, 0)) * Math.max(0, Math.min(r.bottom, vh) - Math.max(r.top, 0))) / (vw * vh) : 0,
@@ -127,6 +142,9 @@ function expectStage(m: Measure, what: string, [w, h]: readonly [number, number]
   expect(m.key.filter((k) => !k.inside).map((k) => k.name), `${what}: key controls inside the viewport`).toEqual([]);
   expect(m.overlaps, `${what}: no two labels of a figure overlap`).toEqual([]);
   expect(m.clipped, `${what}: nothing cut off at the side of its column`).toEqual([]);
+  // each panel; not yet every lecture step, some of whose figures' columns are narrower still
+  // (README, "Layouts")
+  if (what.startsWith('#/')) expect(m.textCut, `${what}: no figure text cut off at the side of its column`).toEqual([]);
   if (w === 1920 && Number.isFinite(m.smallestTick)) expect(m.smallestTick, `${what}: tick text ≥ 16 px (${m.smallestTickText})`).toBeGreaterThanOrEqual(15.5);
 }
 

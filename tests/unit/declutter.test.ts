@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { candidatesOf, intersects, parsePlaces, placeLabels, type Box } from '../../src/plot/declutter.ts';
+import { candidatesOf, clampInto, intersects, parsePlaces, placeLabels, type Box } from '../../src/plot/declutter.ts';
 
 const box = (x: number, y: number, w = 40, h = 16): Box => ({ x, y, w, h });
 
@@ -88,5 +88,26 @@ describe('declutter: candidates stay with what they label', () => {
   it('shifts up and down by exactly its own height', () => {
     const b = box(0, 50, 30, 12);
     expect(candidatesOf(b, ['up', 'down'])).toEqual([b, { ...b, y: 38 }, { ...b, y: 62 }]);
+  });
+});
+
+describe('declutter: a label past its figure’s edge is pulled back inside', () => {
+  const fig: Box = { x: 0, y: 0, w: 200, h: 100 };
+  it('moves the least distance on each axis where the label fits', () => {
+    expect(clampInto({ x: 150, y: 10, w: 80, h: 12 }, fig)).toEqual({ x: 120, y: 10, w: 80, h: 12 });
+    expect(clampInto({ x: -3, y: 95, w: 40, h: 12 }, fig)).toEqual({ x: 0, y: 88, w: 40, h: 12 });
+    // wider than the figure: left where it is on that axis, still pulled on the other
+    expect(clampInto({ x: -10, y: -5, w: 250, h: 12 }, fig)).toEqual({ x: -10, y: 0, w: 250, h: 12 });
+  });
+  it('is null for a label already inside (or one that fits on neither axis)', () => {
+    expect(clampInto({ x: 10, y: 10, w: 50, h: 12 }, fig)).toBeNull();
+    expect(clampInto({ x: 120, y: 88, w: 80, h: 12 }, fig)).toBeNull(); // touching the edges is inside
+    expect(clampInto({ x: -10, y: -10, w: 300, h: 200 }, fig)).toBeNull();
+  });
+  it('a pulled place is taken only where it is free, and after the label’s own places inside', () => {
+    const label = { candidates: [{ x: 170, y: 10, w: 60, h: 12 }, { x: 20, y: 40, w: 60, h: 12 }, clampInto({ x: 170, y: 10, w: 60, h: 12 }, fig)!], priority: 0 };
+    expect(placeLabels([label], [], fig)).toEqual([1]); // its own west place first
+    const blocker = { candidates: [{ x: 0, y: 35, w: 100, h: 20 }], priority: 10 };
+    expect(placeLabels([blocker, label], [], fig)).toEqual([0, 2]); // then the pulled one
   });
 });

@@ -1,4 +1,5 @@
 import { rgbOfHsv, type Hsv, type Rgb } from '../../model/colour.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { svg } from '../../ui/dom.ts';
 
 /** Set one style property through the CSSOM (a style attribute is refused by a strict CSP). */
@@ -28,6 +29,7 @@ export class CubeDiagram {
   private point: SVGCircleElement;
   private path: SVGPolylineElement[];
   private text: SVGTextElement;
+  private figureText: FigureText;
   private static readonly O = [105, 325] as const;
   private static readonly S = 185;
 
@@ -62,6 +64,8 @@ export class CubeDiagram {
     this.point = svg('circle', { r: 12, stroke: '#111', 'stroke-width': 3 });
     this.text = label(0, 0, '');
     this.element.append(svg('title', {}, 'The RGB colour cube'), edges, grey, ...this.path, corners, this.point, this.text);
+    // the page's text scale (the stage's label size, whatever the cube's own scale) and no overlaps
+    this.figureText = new FigureText(this.element);
   }
 
   update(rgb: Rgb): void {
@@ -74,7 +78,11 @@ export class CubeDiagram {
     this.point.setAttribute('fill', css(rgb));
     this.text.setAttribute('x', f2(x + 16));
     this.text.setAttribute('y', f2(y - 14));
+    // the point it labels: where the corners' labels or the cube's edge leave no room to its
+    // upper right, the label takes another side of the point (src/plot/declutter.ts)
+    this.text.setAttribute('data-anchor', `${f2(x)} ${f2(y)}`);
     this.text.textContent = `(${rgb.map((v) => v.toFixed(2)).join(', ')})`;
+    this.figureText.refresh();
   }
 }
 
@@ -166,7 +174,7 @@ export class HexconeDiagram {
     this.point.setAttribute('cx', f2(x));
     this.point.setAttribute('cy', f2(y));
     this.point.setAttribute('fill', css(rgb));
-    this.text.textContent = `h ${hsv.h.toFixed(1)}°, s ${hsv.s.toFixed(2)}, v ${hsv.v.toFixed(2)} (dashed: the hexagon of v)`;
+    this.text.textContent = `h ${hsv.h.toFixed(1)}°, s ${hsv.s.toFixed(2)}, v ${hsv.v.toFixed(2)}`; // (the caption says what is dashed: a label wider than its figure is cut on a narrow stage)
   }
 }
 

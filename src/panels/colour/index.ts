@@ -36,7 +36,7 @@ function mount(host: PanelHost<ColourValues>): PanelInstance<ColourValues> {
 
   const mixing = new MixingDiagram();
   const hexcone = new HexconeDiagram();
-  host.figure(h('figure', { class: 'colour-models' }, h('div', { class: 'colour-row' }, mixing.element, hexcone.element), h('figcaption', { text: 'Left: light adds (monitors), ink subtracts (printers); both centres show your colour. Right: HSV’s hexcone (slide 25) is the cube seen down its grey diagonal: hue is an angle, value = max(r, g, b), saturation = (max − min)/max. A maximum, a division and a case split by the largest channel: no matrix alone converts RGB to HSV.' })));
+  host.figure(h('figure', { class: 'colour-models' }, h('div', { class: 'colour-row' }, mixing.element, hexcone.element), h('figcaption', { text: 'Left: light adds (monitors), ink subtracts (printers); both centres show your colour. Right: HSV’s hexcone (slide 25) is the cube seen down its grey diagonal (dashed: the hexagon of your colour’s v): hue is an angle, value = max(r, g, b), saturation = (max − min)/max. A maximum, a division and a case split by the largest channel: no matrix alone converts RGB to HSV.' })));
 
   const swatches = new LuminanceSwatches((c) => yiqOf(c)[0]);
   host.figure(h('figure', { class: 'colour-yiq' }, swatches.element, h('figcaption', { text: 'YIQ (slide 26): Y = 0.30 R + 0.59 G + 0.11 B is what a black-and-white television shows. Full red, green and blue (and your colour, right) above the grey of their Y: equal amounts give very different greys: green is much lighter than red, and red lighter than blue.' })));
@@ -118,10 +118,11 @@ function mount(host: PanelHost<ColourValues>): PanelInstance<ColourValues> {
       monitor.line('raw', sampleUniform((a) => Math.pow(a, g), 0, 1, 200), { stroke: '#c0392b', 'stroke-width': 2.5 });
       monitor.line('correction', sampleUniform((a) => Math.pow(a, 1 / g), 0, 1, 200), { stroke: '#0b5cad', 'stroke-width': 2.5 });
       monitor.line('identity', [[0, 0], [1, 1]], { stroke: '#555', 'stroke-width': 1.5, 'stroke-dasharray': '5 4' });
-      monitor.vline('a', s.a, `a = ${formatNumber(s.a)}`);
-      monitor.point('displayed', s.a, c.displayed, `a^γ = ${formatNumber(c.displayed, 3)}`, { fill: '#c0392b', r: 6 });
-      monitor.point('corrected', s.a, c.corrected, `a^(1/γ) = ${formatNumber(c.corrected, 3)}`, { fill: '#0b5cad', r: 6 });
-      monitorCaption.textContent = `Red: the monitor shows a^γ (γ = ${formatNumber(g)}): a = ${formatNumber(s.a)} is displayed at ${formatNumber(c.displayed * 100, 3)} % of the maximum. Blue: gamma correction sends a^(1/γ) instead. Dashed: the two together, (a^(1/γ))^γ = a.`;
+      monitor.vline('a', s.a); // unlabelled: in a narrow column its label left the points' labels no room (a is the x axis, the caption and the control)
+      // the values only: a^(1/γ) = … did not fit beside its point in a stage's narrow column (the caption names the colours)
+      monitor.point('displayed', s.a, c.displayed, formatNumber(c.displayed, 3), { fill: '#c0392b', r: 6 });
+      monitor.point('corrected', s.a, c.corrected, formatNumber(c.corrected, 3), { fill: '#0b5cad', r: 6 });
+      monitorCaption.textContent = `Red: the monitor shows a^γ (γ = ${formatNumber(g)}): a = ${formatNumber(s.a)} (the vertical line) is displayed at ${formatNumber(c.displayed * 100, 3)} % of the maximum, the red point. Blue: gamma correction sends a^(1/γ) instead, the blue point. Dashed: the two together, (a^(1/γ))^γ = a.`;
       gradientScene.gamma = g;
       falloffScene.gamma = g;
       gradient.draw();

@@ -19,6 +19,8 @@ const LOG_Y = { domain: [1e-6, 1.5] as [number, number], label: 'lobe value (log
  */
 export class FalloffPlot {
   readonly plot: Plot;
+  /** the horizon's line (φ = 90° − θ) is in the plotted range */
+  horizonShown = false;
   private key = '';
 
   constructor() {
@@ -67,7 +69,8 @@ export class FalloffPlot {
     // beyond φ = 90° − θ the viewer is below the surface: the lobe is still drawn (it is the
     // formula), but nothing reaches a viewer there, so the viewer's point drops to 0
     const horizon = 90 - s.theta;
-    if (horizon < span) p.vline('horizon', horizon, 'v below the surface beyond');
+    this.horizonShown = horizon < span;
+    if (this.horizonShown) p.vline('horizon', horizon, 'horizon'); // one word: the caption says what it means (a longer label ran past a narrow column)
     else p.remove('horizon');
     const seen = viewerAbove(s.theta, s.phi);
     p.point('current-point', Math.max(-span, Math.min(span, s.phi)), seen ? lobeOf(s.model, s.phi, s.n) : 0, seen ? '' : 'viewer below: 0', { fill: '#b35900', r: 5 });

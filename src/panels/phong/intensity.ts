@@ -72,6 +72,6 @@ export class IntensityPlots {
       });
     });
     this.text.refresh();
-    this.scaleText.textContent = `full height = k_a + k_d + k_s = ${+full.toPrecision(3)}${s.normalized ? ' (normalised lobes run off)' : ''}; dashed: l, r`;
+    this.scaleText.textContent = `full height = k_a + k_d + k_s = ${+full.toPrecision(3)}${s.normalized ? ' (lobes run off)' : ''}`; // what is dashed: in the caption
   }
 }
