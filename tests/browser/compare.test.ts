@@ -129,6 +129,21 @@ describe('#/mach?compare=shading', () => {
     expect(await p.page.$$eval('canvas[data-view]', (els) => els.length)).toBe(count);
   });
 
+  it('reads the profile from the middle view only: the other two hold no float target', async () => {
+    // each in a page of its own: a page that has shown the row keeps its views (hidden)
+    const live = async (route: string): Promise<Record<string, number>> => {
+      const q = await openPage(route);
+      const r = await q.page.evaluate(() => ({ ...(window as unknown as { __shadingLab: { stats: { live: Record<string, number> } } }).__shadingLab.stats.live }));
+      expect(q.errors).toEqual([]);
+      await q.close();
+      return r;
+    };
+    const alone = await live('#/mach');
+    const compared = await live('#/mach?compare=shading');
+    expect(alone.framebuffer, 'the mesh view reads its profile from a float target').toBeGreaterThan(0);
+    for (const k of ['framebuffer', 'texture', 'renderbuffer'] as const) expect(compared[k], k).toBe(alone[k]);
+  });
+
   it('has no console errors', () => {
     expect(p.errors).toEqual([]);
   });

@@ -181,12 +181,13 @@ export class MeshScene implements ViewScene {
       this.shaded!.draw(this.programs!, s.look, cam, lighting);
       gl.disable(gl.POLYGON_OFFSET_FILL);
     };
-    // the same draw into a float target: the row without 8-bit rounding
-    if (!this.target || this.target.width !== width || this.target.height !== height) {
+    // the same draw into a float target: the row without 8-bit rounding (the view that shows
+    // the profile only: the compared row's others need no target)
+    if (this.readsProfile && (!this.target || this.target.width !== width || this.target.height !== height)) {
       this.target?.dispose();
       this.target = new FloatTarget(gl, width, height);
     }
-    if (this.readsProfile && this.target.ok) {
+    if (this.readsProfile && this.target?.ok) {
       // only the profile row is read: the scissor keeps the rasteriser to it (the same
       // triangles, depth test and shading, so the row is what the full frame would hold)
       this.target.bind();
