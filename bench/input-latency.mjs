@@ -12,8 +12,14 @@ export function quantile(xs, q) {
   return s[Math.min(s.length - 1, Math.floor(q * (s.length - 1) + 0.5))];
 }
 
-/** In the page: open a panel from the home page, then n slider changes, each timed to the frame after data-ready. */
-function inPage(id, n) {
+/**
+ * In the page: open a panel from the home page, then n slider changes, each timed to the frame
+ * after data-ready (`times`; `ready`: to data-ready itself). Options: `open: false` starts on the
+ * panel already shown (tests/tools/change-trace.mjs traces from there); `marks: true` brackets
+ * each change with performance marks "change i start" and "change i end".
+ * Self-contained: puppeteer sends its source to the page.
+ */
+export function inPage(id, n, o = {}) {
   const ready = () => new Promise((resolve) => {
     const ok = () => !!document.querySelector(`[data-panel="${id}"][data-ready]`);
     if (ok()) return resolve();
@@ -22,29 +28,35 @@ function inPage(id, n) {
   });
   const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
   return (async () => {
-    location.hash = '#/';
-    await new Promise((r) => setTimeout(r, 50));
-    const t0 = performance.now();
-    location.hash = `#/${id}`;
-    await new Promise((r) => setTimeout(r, 0));
-    await ready();
-    await frame();
-    const open = performance.now() - t0;
+    let open = 0;
+    if (o.open !== false) {
+      location.hash = '#/';
+      await new Promise((r) => setTimeout(r, 50));
+      const t0 = performance.now();
+      location.hash = `#/${id}`;
+      await new Promise((r) => setTimeout(r, 0));
+      await ready();
+      await frame();
+      open = performance.now() - t0;
+    } else await frame();
     const slider = document.querySelector(`[data-panel="${id}"] form.controls input[type=range]`);
-    if (!slider) return { open, times: [], control: null };
+    if (!slider) return { open, times: [], ready: [], control: null };
     const lo = Number(slider.min), hi = Number(slider.max);
-    const times = [];
+    const times = [], readyAt = [];
     for (let i = 0; i < n; i++) {
       // a walk over the middle of the range: every change is a real change
       slider.value = String(lo + (hi - lo) * (0.3 + 0.4 * ((i * 0.37) % 1)));
+      if (o.marks) performance.mark(`change ${i} start`);
       const t = performance.now();
       slider.dispatchEvent(new Event('input', { bubbles: true }));
       await new Promise((r) => setTimeout(r, 0));
       await ready();
+      readyAt.push(performance.now() - t);
       await frame();
       times.push(performance.now() - t);
+      if (o.marks) performance.mark(`change ${i} end`);
     }
-    return { open, times, control: slider.name };
+    return { open, times, ready: readyAt, control: slider.name };
   })();
 }
 

@@ -11,6 +11,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import puppeteer from 'puppeteer';
+import { inPage } from '../../bench/input-latency.mjs';
 import { serve } from '../../bench/run.mjs';
 
 const { values: opt, positionals } = parseArgs({ allowPositionals: true, options: { changes: { type: 'string', default: '30' }, slowest: { type: 'string', default: '0' }, dist: { type: 'string' } } });
@@ -28,33 +29,9 @@ await page.waitForFunction(() => !!document.querySelector('[data-panel][data-rea
 await new Promise((r) => setTimeout(r, 500));
 const file = join(tmpdir(), `change-trace-${process.pid}.json`);
 await page.tracing.start({ path: file, categories: ['devtools.timeline', 'toplevel', 'disabled-by-default-devtools.timeline', 'blink.user_timing', 'gpu', 'v8.execute'] });
-const times = await page.evaluate(async (id, n) => {
-  const ready = () => new Promise((resolve) => {
-    const ok = () => !!document.querySelector(`[data-panel="${id}"][data-ready]`);
-    if (ok()) return resolve();
-    const mo = new MutationObserver(() => ok() && (mo.disconnect(), resolve()));
-    mo.observe(document.body, { attributes: true, subtree: true, childList: true });
-  });
-  const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
-  await frame();
-  const slider = document.querySelector(`[data-panel="${id}"] form.controls input[type=range]`);
-  if (!slider) return [];
-  const lo = Number(slider.min), hi = Number(slider.max);
-  const out = [];
-  for (let i = 0; i < n; i++) {
-    slider.value = String(lo + (hi - lo) * (0.3 + 0.4 * ((i * 0.37) % 1)));
-    performance.mark(`change ${i} start`);
-    const t = performance.now();
-    slider.dispatchEvent(new Event('input', { bubbles: true }));
-    await new Promise((r) => setTimeout(r, 0));
-    await ready();
-    const tr = performance.now();
-    await frame();
-    out.push({ total: performance.now() - t, ready: tr - t });
-    performance.mark(`change ${i} end`);
-  }
-  return out;
-}, id, N);
+// the same changes as input-latency.mjs, from the panel already open, each between two marks
+const run = await page.evaluate(inPage, id, N, { open: false, marks: true });
+const times = run.times.map((total, i) => ({ total, ready: run.ready[i] }));
 await page.tracing.stop();
 await browser.close();
 await server.close();
