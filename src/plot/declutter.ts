@@ -23,6 +23,8 @@ export interface LabelSpec {
   priority: number;
   /** it has places of its own beyond where it was drawn (default: more than one candidate) */
   movable?: boolean;
+  /** where it shows, if not all of placeLabels' `bounds` (a label in a clipped plot area) */
+  bounds?: Box;
 }
 
 /** Interiors overlap (touching edges do not count); a box with no area overlaps nothing. */
@@ -51,7 +53,8 @@ export function placeLabels(labels: readonly LabelSpec[], obstacles: readonly Bo
     // a label with nowhere else to go (a tick) is not hidden for a mark drawn over it
     const movable = labels[i]!.movable ?? cands.length > 1;
     const free = (c: Box): boolean => Number.isFinite(c.x + c.y + c.w + c.h) && !placed.some((p) => intersects(c, p)) && !(movable && blocks.some((p) => intersects(c, p)));
-    let k = bounds ? cands.findIndex((c) => inside(c, bounds) && free(c)) : -1;
+    const within = labels[i]!.bounds ?? bounds;
+    let k = within ? cands.findIndex((c) => inside(c, within) && free(c)) : -1;
     if (k < 0) k = cands.findIndex(free);
     out[i] = k;
     if (k >= 0) placed.push(cands[k]!);
@@ -104,6 +107,19 @@ export function clampInto(box: Box, bounds: Box): Box | null {
 
 const rectOf = (r: DOMRect): Box => ({ x: r.left, y: r.top, w: r.width, h: r.height });
 
+/**
+ * Where a text can be seen on screen: its figure, or the rectangle of the clip-path around it
+ * (a plot's area: its layers are clipped to the axes). Plot writes clip-path="url(#id)".
+ */
+function visibleBox(t: SVGTextElement, figure: Box): Box {
+  const g = t.closest<SVGGraphicsElement>('[clip-path]');
+  const r = g?.ownerSVGElement?.querySelector<SVGRectElement>(`${g.getAttribute('clip-path')!.slice(4, -1)} rect`);
+  const m = g?.getScreenCTM();
+  if (!r || !m) return figure;
+  const b = r.getBBox(), a = new DOMPoint(b.x, b.y).matrixTransform(m), z = new DOMPoint(b.x + b.width, b.y + b.height).matrixTransform(m);
+  return { x: a.x, y: a.y, w: z.x - a.x, h: z.y - a.y };
+}
+
 /** Undo what an earlier pass did, so that every pass starts from the labels as drawn. */
 function reset(t: SVGTextElement): void {
   if (t.hasAttribute('data-hidden-label')) {
@@ -146,11 +162,13 @@ export function declutter(root: SVGSVGElement): void {
     }
     const priority = Number(t.getAttribute('data-priority') ?? 0);
     const candidates = candidatesOf(box, parsePlaces(t.getAttribute('data-place'), !!anchor), anchor);
-    // each place pulled inside the figure where it would stick out (placeLabels prefers the
-    // inside); not an axis tick's number (a tick label with no other place): it stays at its tick
+    // each place pulled inside where the label shows (the figure, or the plot area that clips
+    // it) where it would stick out (placeLabels prefers the inside); not an axis tick's number
+    // (a tick label with no other place): it stays at its tick
+    const within = visibleBox(t, bounds);
     const tickNumber = t.getAttribute('data-text') === 'tick' && t.getAttribute('data-place') === '';
-    const pulled = tickNumber ? [] : candidates.map((c) => clampInto(c, bounds)).filter((c): c is Box => c !== null);
-    return { candidates: [...candidates, ...pulled], priority: Number.isFinite(priority) ? priority : 0, movable: candidates.length > 1 };
+    const pulled = tickNumber ? [] : candidates.map((c) => clampInto(c, within)).filter((c): c is Box => c !== null);
+    return { candidates: [...candidates, ...pulled], priority: Number.isFinite(priority) ? priority : 0, movable: candidates.length > 1, bounds: within };
   });
   const chosen = placeLabels(specs, obstacles, bounds);
   chosen.forEach((k, i) => {

@@ -34,7 +34,7 @@ interface Measure {
   smallestTickText: string;
   /** controls and figures cut off at the right or left of their column (the column scrolls sideways) */
   clipped: string[];
-  /** SVG text drawn past its column's side */
+  /** SVG text drawn past its column's side, or past the clip of its plot's area */
   textCut: string[];
 }
 
@@ -102,7 +102,19 @@ function measure(page: Page): Promise<Measure> {
       for (const t of col.querySelectorAll('svg text')) {
         if (!visible(t) || !(t.textContent ?? '').trim()) continue;
         const b = t.getBoundingClientRect();
-        if (b.right > right + 3 || b.left < c.left - 3) textCut.push(`${t.closest('svg[data-plot]')?.getAttribute('data-plot') ?? 'svg'}: “${(t.textContent ?? '').slice(0, 30)}” ${b.left.toFixed(0)}–${b.right.toFixed(0)} px in a column ${c.left.toFixed(0)}–${right.toFixed(0)}`);
+        let lo = c.left, hi = right;
+        // in a clipped group (a plot's area), the clip's rectangle on screen cuts it too
+        const g = t.closest<SVGGraphicsElement>('[clip-path]');
+        const id = /url\(#([^)]+)\)/.exec(g?.getAttribute('clip-path') ?? '')?.[1];
+        const r = id ? document.getElementById(id)?.querySelector('rect') : null;
+        const m = g?.getScreenCTM();
+        if (r && m) {
+          const x = Number(r.getAttribute('x')), w = Number(r.getAttribute('width'));
+          const a = new DOMPoint(x, 0).matrixTransform(m).x, z = new DOMPoint(x + w, 0).matrixTransform(m).x;
+          lo = Math.max(lo, Math.min(a, z));
+          hi = Math.min(hi, Math.max(a, z));
+        }
+        if (b.right > hi + 3 || b.left < lo - 3) textCut.push(`${t.closest('svg[data-plot]')?.getAttribute('data-plot') ?? 'svg'}: “${(t.textContent ?? '').slice(0, 30)}” ${b.left.toFixed(0)}–${b.right.toFixed(0)} px where ${lo.toFixed(0)}–${hi.toFixed(0)} shows`);
       }
     }
     return {
