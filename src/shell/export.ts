@@ -1,4 +1,5 @@
 import type { GLView, Pixels } from '../gl/view.ts';
+import type { MountedPanel } from './host.ts';
 
 function pixelsToCanvas(px: Pixels): HTMLCanvasElement {
   const c = document.createElement('canvas');
@@ -199,4 +200,39 @@ export function parseSize(text: string): [number, number] | null {
   const m = /^(\d{2,5})x(\d{2,5})$/.exec(text.trim());
   const w = Number(m?.[1]), h = Number(m?.[2]);
   return w >= 16 && h >= 16 && w <= 16384 && h <= 16384 ? [w, h] : null;
+}
+
+/** What a "Save as PNG" button makes (its data-export). */
+export type PngKind = 'figures' | 'view' | 'size';
+
+/**
+ * Make and offer one of the PNG menu's pictures of panel `id` (mounted as `m`): the figures as
+ * laid out, the views as drawn, or the primary view alone at `sizeText` ("1920x1080"; `fallback`
+ * where that is not a size). Returns the sentence for the toolbar's status line. It lives here,
+ * loaded with the rest of the export on the first click, not in every panel's first download.
+ */
+export async function savePng(kind: PngKind, m: MountedPanel, id: string, sizeText: string, fallback: readonly [number, number]): Promise<string> {
+  if (kind === 'view') {
+    const blob = await viewsToPng(m.views.values());
+    if (!blob) return 'There is no drawn view to save.';
+    const name = exportName(id, m.query());
+    download(blob, name);
+    return `Saved ${name}.`;
+  }
+  if (kind === 'figures') {
+    const r = await figuresToPng(m.root, m.views);
+    if (!r) return 'There are no figures to save.';
+    const name = exportName(id, m.query(), `figures-${r.width}x${r.height}`);
+    download(r.blob, name);
+    return `Saved ${name} (${r.width} × ${r.height}).`;
+  }
+  const [w, hh] = parseSize(sizeText) ?? fallback;
+  const view = primaryView(m.views);
+  if (!view) return 'This panel has no WebGL view to render.';
+  const r = await viewAtSize(view, w, hh);
+  if (!r) return `The ${view.label} cannot be drawn now, so there is nothing to save.`;
+  const name = exportName(id, m.query(), `${r.width}x${r.height}`);
+  download(r.blob, name);
+  if (r.width !== w || r.height !== hh) return `This GPU cannot draw ${w} × ${hh}: saved ${name} at ${r.width} × ${r.height}, the largest it can.`;
+  return `Saved ${name} (${r.width} × ${r.height}).`;
 }

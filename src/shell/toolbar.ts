@@ -1,6 +1,7 @@
 import type { CommonValues } from '../params/schema.ts';
 import { h, uid } from '../ui/dom.ts';
 import type { MountedPanel } from './host.ts';
+import type { PngKind } from './export.ts';
 import type { PanelMeta } from './panel.ts';
 import exportCss from './export.css?inline';
 
@@ -183,52 +184,21 @@ function buildPngMenu(o: ToolbarOptions, status: (t: string) => void): { opener:
     opener.focus();
   });
 
-  /** one export at a time; the buttons say so while it runs */
-  const run = async (job: (ex: typeof import('./export.ts'), m: MountedPanel) => Promise<string>): Promise<void> => {
+  /** one export at a time; the buttons say so while it runs (export.ts: loaded when first used) */
+  const run = async (kind: PngKind): Promise<void> => {
     const m = o.mounted();
     if (!m || buttons.some((b) => b.disabled)) return;
     for (const b of buttons) b.disabled = true;
     try {
-      const ex = await import('./export.ts'); // loaded when first used
-      status(await job(ex, m));
+      const ex = await import('./export.ts');
+      status(await ex.savePng(kind, m, o.meta.id, size.value, SLIDE_SIZES[0]!));
     } catch (e) {
       status(`The PNG could not be made: ${e instanceof Error ? e.message : String(e)}`);
     } finally {
       for (const b of buttons) b.disabled = false;
     }
   };
-
-  asDrawn.addEventListener('click', () =>
-    void run(async (ex, m) => {
-      const blob = await ex.viewsToPng(m.views.values());
-      if (!blob) return 'There is no drawn view to save.';
-      const name = ex.exportName(o.meta.id, m.query());
-      ex.download(blob, name);
-      return `Saved ${name}.`;
-    }),
-  );
-  figures.addEventListener('click', () =>
-    void run(async (ex, m) => {
-      const r = await ex.figuresToPng(m.root, m.views);
-      if (!r) return 'There are no figures to save.';
-      const name = ex.exportName(o.meta.id, m.query(), `figures-${r.width}x${r.height}`);
-      ex.download(r.blob, name);
-      return `Saved ${name} (${r.width} × ${r.height}).`;
-    }),
-  );
-  atSize.addEventListener('click', () =>
-    void run(async (ex, m) => {
-      const [w, hh] = ex.parseSize(size.value) ?? SLIDE_SIZES[0]!;
-      const view = ex.primaryView(m.views);
-      if (!view) return 'This panel has no WebGL view to render.';
-      const r = await ex.viewAtSize(view, w, hh);
-      if (!r) return `The ${view.label} cannot be drawn now, so there is nothing to save.`;
-      const name = ex.exportName(o.meta.id, m.query(), `${r.width}x${r.height}`);
-      ex.download(r.blob, name);
-      if (r.width !== w || r.height !== hh) return `This GPU cannot draw ${w} × ${hh}: saved ${name} at ${r.width} × ${r.height}, the largest it can.`;
-      return `Saved ${name} (${r.width} × ${r.height}).`;
-    }),
-  );
+  for (const b of buttons) b.addEventListener('click', () => void run(b.dataset.export as PngKind));
   return { opener, menu };
 }
 
