@@ -4,6 +4,8 @@
  *
  * A label may declare, as attributes on its <text>:
  * - data-priority: higher is placed first (Plot gives ticks and axis titles 100);
+ * - data-fit-width: the most width it may take, in its parent's units; it is set smaller to fit
+ *   (as any text wider than its figure is, down to FIT_MIN of its size);
  * - data-anchor="x y": the point it labels, in its parent's user units;
  * - data-place: alternative places, tried in order after where it was drawn: compass points
  *   around the anchor (n s e w ne nw se sw), or up / down (its own height). Empty: none.
@@ -40,7 +42,10 @@ function inside(a: Box, b: Box): boolean {
 /**
  * Greedy placement: labels in priority order (ties: given order), each at its first candidate
  * that overlaps no label placed before it (nor an obstacle, if it has somewhere else to go),
- * preferring candidates inside `bounds`.
+ * preferring candidates inside `bounds`. A label with places of its own (movable) goes only
+ * inside them: one that would stick out is cut off by the column around its figure, or by a
+ * plot's clip, and a cut label on a projector is worse than none (its figure's caption or the
+ * readouts say the same). A fixed label (a tick, an axis title) stays where it was drawn.
  * Returns the chosen candidate's index per label, or -1: no free place, hide it.
  */
 export function placeLabels(labels: readonly LabelSpec[], obstacles: readonly Box[] = [], bounds?: Box): number[] {
@@ -55,7 +60,7 @@ export function placeLabels(labels: readonly LabelSpec[], obstacles: readonly Bo
     const free = (c: Box): boolean => Number.isFinite(c.x + c.y + c.w + c.h) && !placed.some((p) => intersects(c, p)) && !(movable && blocks.some((p) => intersects(c, p)));
     const within = labels[i]!.bounds ?? bounds;
     let k = within ? cands.findIndex((c) => inside(c, within) && free(c)) : -1;
-    if (k < 0) k = cands.findIndex(free);
+    if (k < 0 && !(within && movable)) k = cands.findIndex(free);
     out[i] = k;
     if (k >= 0) placed.push(cands[k]!);
   }
@@ -126,7 +131,33 @@ function reset(t: SVGTextElement): void {
     t.removeAttribute('data-hidden-label');
     t.style.visibility = '';
   }
+  const base = t.getAttribute('data-fitted');
+  if (base !== null) {
+    t.removeAttribute('data-fitted');
+    t.style.fontSize = base;
+  }
   if (t.style.translate) t.style.translate = '';
+}
+
+/** The smallest share of its own size that fit() sets a text to. */
+export const FIT_MIN = 0.6;
+
+/**
+ * A text wider (or taller) than where it shows (an axis title longer than a narrow plot) is set
+ * smaller until it fits, down to FIT_MIN of its size: on a projector, a smaller line beats one
+ * cut off at the side of its column. data-fitted keeps the size it had (its inline font-size,
+ * FigureText's), for reset(). Returns its box on screen afterwards.
+ */
+function fit(t: SVGTextElement, box: Box, within: Box, ctm: DOMMatrix | null): Box {
+  // data-fit-width: the most it may take, in its parent's units (a column header of its cell)
+  const own = Number(t.getAttribute('data-fit-width'));
+  const room = own > 0 && ctm ? Math.min(within.w, own * Math.abs(ctm.a)) : within.w;
+  const k = Math.min(room / box.w, within.h / box.h);
+  const size = parseFloat(getComputedStyle(t).fontSize);
+  if (!(k < 1) || !(size > 0)) return box;
+  t.setAttribute('data-fitted', t.style.fontSize);
+  t.style.fontSize = `${(size * Math.max(FIT_MIN, 0.98 * k)).toFixed(2)}px`;
+  return rectOf(t.getBoundingClientRect());
 }
 
 /**
@@ -137,23 +168,26 @@ function reset(t: SVGTextElement): void {
 export function declutter(root: SVGSVGElement): void {
   const texts = [...root.querySelectorAll('text')];
   texts.forEach(reset);
-  const items: Array<{ t: SVGTextElement; box: Box; ctm: DOMMatrix | null }> = [];
+  const bounds = rectOf(root.getBoundingClientRect());
+  const items: Array<{ t: SVGTextElement; box: Box; within: Box; ctm: DOMMatrix | null }> = [];
   for (const t of texts) {
     if (!(t.textContent ?? '').trim()) continue;
     const cs = getComputedStyle(t);
     if (cs.visibility !== 'visible' || cs.display === 'none') continue;
-    const box = rectOf(t.getBoundingClientRect());
-    if (!(box.w > 0 && box.h > 0)) continue;
-    items.push({ t, box, ctm: (t.parentNode as SVGGraphicsElement | null)?.getScreenCTM?.() ?? null });
+    const drawn = rectOf(t.getBoundingClientRect());
+    if (!(drawn.w > 0 && drawn.h > 0)) continue;
+    // where it shows: the figure, or the plot area that clips it
+    const within = visibleBox(t, bounds);
+    const ctm = (t.parentNode as SVGGraphicsElement | null)?.getScreenCTM?.() ?? null;
+    items.push({ t, box: fit(t, drawn, within, ctm), within, ctm });
   }
   if (!items.length) return;
-  const bounds = rectOf(root.getBoundingClientRect());
   const obstacles: Box[] = [];
   for (const o of root.querySelectorAll<SVGGraphicsElement>('[data-obstacle]')) {
     if (getComputedStyle(o).visibility !== 'visible') continue;
     obstacles.push(rectOf(o.getBoundingClientRect()));
   }
-  const specs: LabelSpec[] = items.map(({ t, box, ctm }) => {
+  const specs: LabelSpec[] = items.map(({ t, box, within, ctm }) => {
     const a = (t.getAttribute('data-anchor') ?? '').split(/[\s,]+/).map(Number);
     let anchor: [number, number] | undefined;
     if (ctm && a.length === 2 && a.every(Number.isFinite)) {
@@ -162,10 +196,9 @@ export function declutter(root: SVGSVGElement): void {
     }
     const priority = Number(t.getAttribute('data-priority') ?? 0);
     const candidates = candidatesOf(box, parsePlaces(t.getAttribute('data-place'), !!anchor), anchor);
-    // each place pulled inside where the label shows (the figure, or the plot area that clips
-    // it) where it would stick out (placeLabels prefers the inside); not an axis tick's number
-    // (a tick label with no other place): it stays at its tick
-    const within = visibleBox(t, bounds);
+    // each place pulled inside where the label shows where it would stick out (placeLabels
+    // prefers the inside); not an axis tick's number (a tick label with no other place): it
+    // stays at its tick
     const tickNumber = t.getAttribute('data-text') === 'tick' && t.getAttribute('data-place') === '';
     const pulled = tickNumber ? [] : candidates.map((c) => clampInto(c, within)).filter((c): c is Box => c !== null);
     return { candidates: [...candidates, ...pulled], priority: Number.isFinite(priority) ? priority : 0, movable: candidates.length > 1, bounds: within };

@@ -98,7 +98,10 @@ export class FigureText {
     for (const t of texts) {
       const cssPx = t.getAttribute('data-text') === 'tick' ? sizes.tick : sizes.label;
       const want = `${+(cssPx / scale).toFixed(3)}px`;
-      if (t.style.fontSize !== want) t.style.fontSize = want;
+      // a text declutter set smaller to fit keeps that while its own size stands
+      const fitted = t.getAttribute('data-fitted');
+      if (fitted !== null && fitted !== want) t.removeAttribute('data-fitted');
+      if (fitted !== want && t.style.fontSize !== want) t.style.fontSize = want;
     }
     if (!this.root.isConnected) return;
     const sig = `${scale}|${sizes.tick}|${sizes.label}|` + texts.map((t) => `${idOf(t)}:${t.textContent}@${t.getAttribute('x')},${t.getAttribute('y')},${t.getAttribute('visibility')},${t.getAttribute('transform')},${t.getAttribute('text-anchor')},${t.parentElement?.getAttribute('visibility')}`).join(';') + this.obstacleSignature();

@@ -260,16 +260,26 @@ export function bestRowGrid(n: number, fit: (aspect: number, rows: number) => Bo
 }
 
 function stageRow(body: HTMLElement, slot: HTMLElement, figures: HTMLElement, row: HTMLElement, n: number, box: Box): void {
-  // what each view adds below its square (its caption, a button), and what the slot adds around the row
   const views = [...row.querySelectorAll<HTMLElement>(':scope > .view')];
-  const below = Math.max(0, ...views.map((v) => v.getBoundingClientRect().height - (v.querySelector('canvas')?.getBoundingClientRect().height ?? 0)));
-  const around = Math.max(0, slot.getBoundingClientRect().height - row.getBoundingClientRect().height);
-  // 0.8: a compared row may take more of the width than one figure (the controls need ~300 px)
-  const grid = bestRowGrid(n, (aspect, rows) => stageSizes(box, aspect, around + rows * below, 0.8).primary);
-  const s = stageSizes(box, (grid.columns + (grid.columns - 1) * (ROW_GAP / 400)) / grid.rows, around + grid.rows * below, 0.8);
-  setGrid(body, s);
-  slot.style.setProperty('--view-size', `${grid.side}px`);
-  row.style.width = `${grid.columns * grid.side + (grid.columns - 1) * ROW_GAP}px`;
-  row.classList.toggle('wrapped', grid.rows > 1);
-  figures.style.setProperty('--view-size', `${s.secondaryView}px`);
+  // The views' captions are measured at the widths they have now, which the last layout set:
+  // lay out, measure again, until the grid stands (at most three passes). One pass left the
+  // grid to whatever came before: a step reached from another step got another grid than the
+  // same address opened directly.
+  let last = '';
+  for (let pass = 0; pass < 3; pass++) {
+    // what each view adds below its square (its caption, a button), and what the slot adds around the row
+    const below = Math.max(0, ...views.map((v) => v.getBoundingClientRect().height - (v.querySelector('canvas')?.getBoundingClientRect().height ?? 0)));
+    const around = Math.max(0, slot.getBoundingClientRect().height - row.getBoundingClientRect().height);
+    // 0.8: a compared row may take more of the width than one figure (the controls need ~300 px)
+    const grid = bestRowGrid(n, (aspect, rows) => stageSizes(box, aspect, around + rows * below, 0.8).primary);
+    const key = `${grid.columns}x${grid.rows}`;
+    if (key === last) break;
+    last = key;
+    const s = stageSizes(box, (grid.columns + (grid.columns - 1) * (ROW_GAP / 400)) / grid.rows, around + grid.rows * below, 0.8);
+    setGrid(body, s);
+    slot.style.setProperty('--view-size', `${grid.side}px`);
+    row.style.width = `${grid.columns * grid.side + (grid.columns - 1) * ROW_GAP}px`;
+    row.classList.toggle('wrapped', grid.rows > 1);
+    figures.style.setProperty('--view-size', `${s.secondaryView}px`);
+  }
 }

@@ -43,8 +43,10 @@ describe('npm run bench -- --smoke', () => {
       // remembered presentation) added about 13 kB gzip to every panel: measured 0.349
       // (45,331 B, `npm run build && node tests/tools/load-metrics.mjs '#/accuracy'`). Not met;
       // this bound keeps it from growing further until the shell is split (see README). It was
-      // 0.36 until the panels' one-line summaries left the other routes (45,996 B, 0.354).
-      expect(saved.ratios.js_vs_three, `${saved.js_gzip_bytes.lab_panel} B vs ${saved.js_gzip_bytes.three_minimal_scene} B gzip`).toBeLessThanOrEqual(0.357);
+      // 0.36 until the panels' one-line summaries left the other routes (45,996 B, 0.354), and
+      // 0.357 until the PNG menu's three pictures moved into the export chunk, which loads on the
+      // first click (46,208 B with the label fitting of figure text, 0.3559).
+      expect(saved.ratios.js_vs_three, `${saved.js_gzip_bytes.lab_panel} B vs ${saved.js_gzip_bytes.three_minimal_scene} B gzip`).toBeLessThanOrEqual(0.3565);
       // the interior's error, followed away from the silhouette: per-pixel Phong falls below 1/255
       const edge = saved.interior_maxerr_by_edge_px.find((x: { renderer: string; method: string }) => x.renderer === 'lab' && x.method === 'phong-diffuse');
       expect(edge.maxerr_by_edge_px[0]).toBeCloseTo(lab.maxerr, 6);

@@ -139,6 +139,24 @@ describe('figure text at 1920×1080, stage-sized (issue 14)', () => {
     expect(r.overlap, `${r.text} under the handle`).toBe(false);
   });
 
+  it('phong on a 1280×720 stage: slide 74’s four column headers are all shown, each within its cell, set smaller to fit', async () => {
+    // the third column is 256 px there: the headers at the stage's label size are wider than
+    // their cells; hidden, two of four went missing (data-fit-width sets them smaller instead)
+    await p?.close();
+    p = await openPage('#/phong?layout=stage', { width: 1280, height: 720 });
+    const r = await p.page.$eval('svg[data-plot="intensity"]', (s) => {
+      const scale = s.getBoundingClientRect().width / (s as SVGSVGElement).viewBox.baseVal.width;
+      return [...s.querySelectorAll('text[data-fit-width]')].map((t) => ({ text: t.textContent, visible: getComputedStyle(t).visibility, w: t.getBoundingClientRect().width, room: Number(t.getAttribute('data-fit-width')) * scale, fitted: t.hasAttribute('data-fitted') }));
+    });
+    expect(r.map((x) => x.text)).toEqual(['ρ ambient', 'ρ diffuse', 'ρ specular', 'ρ total']);
+    for (const x of r) {
+      expect(x.visible, x.text!).toBe('visible');
+      expect(x.w, x.text!).toBeLessThanOrEqual(x.room + 0.5);
+    }
+    expect(r.some((x) => x.fitted), 'some header needed setting smaller').toBe(true);
+    expect(p.errors).toEqual([]);
+  });
+
   it('a plot redraws to its new width: viewBox = CSS size, the curve still spans the axes', async () => {
     await p?.close();
     p = await openPage(ROUTES.lambert!, { width: 1920, height: 1080 });

@@ -154,9 +154,7 @@ function expectStage(m: Measure, what: string, [w, h]: readonly [number, number]
   expect(m.key.filter((k) => !k.inside).map((k) => k.name), `${what}: key controls inside the viewport`).toEqual([]);
   expect(m.overlaps, `${what}: no two labels of a figure overlap`).toEqual([]);
   expect(m.clipped, `${what}: nothing cut off at the side of its column`).toEqual([]);
-  // each panel; not yet every lecture step, some of whose figures' columns are narrower still
-  // (README, "Layouts")
-  if (what.startsWith('#/')) expect(m.textCut, `${what}: no figure text cut off at the side of its column`).toEqual([]);
+  expect(m.textCut, `${what}: no figure text cut off at the side of its column`).toEqual([]);
   if (w === 1920 && Number.isFinite(m.smallestTick)) expect(m.smallestTick, `${what}: tick text ≥ 16 px (${m.smallestTickText})`).toBeGreaterThanOrEqual(15.5);
 }
 
@@ -202,6 +200,29 @@ describe('layout=stage: one projected screen, the picture largest', () => {
       }, 300_000);
     });
   }
+
+  it('a compared row gets the same grid reached from the step before as opened directly', async () => {
+    // step 29 (five spheres, n = 1 … 100) after step 28 (one sphere) used to keep a grid measured
+    // with step 28's captions: three spheres a row and a 256-px figures column, where the same
+    // address opened directly had four a row (the row's layout now measures until it stands)
+    const i = STEPS.findIndex((s) => /compare=n/.test(s.query));
+    expect(i, 'a step compares n side by side').toBeGreaterThan(0);
+    expect(STEPS[i - 1]!.query, 'the step before it shows one sphere').not.toMatch(/compare=n/);
+    const grid = (q: OpenPage): Promise<string> =>
+      q.page.$eval('[data-panel] .panel-body', (b) => {
+        const slot = b.querySelector<HTMLElement>('.primary-slot')!;
+        return `${(b as HTMLElement).style.gridTemplateColumns} | ${slot.style.getPropertyValue('--view-size')} | ${slot.querySelector<HTMLElement>('[data-views]')!.style.width}`;
+      });
+    const direct = await openPage(`#/lecture?step=${i + 1}`, { width: 1920, height: 1080 });
+    const opened = await grid(direct);
+    await direct.close();
+    const walked = await openPage(`#/lecture?step=${i}`, { width: 1920, height: 1080 });
+    await walked.page.keyboard.press('ArrowRight');
+    await walked.page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`) && !!document.querySelector('[data-panel][data-ready] [data-views]'), { polling: 'mutation' }, i + 1);
+    expect(await grid(walked)).toBe(opened);
+    expect(walked.errors).toEqual([]);
+    await walked.close();
+  });
 
   it('the lecture bar is one slim line on the stage', async () => {
     const p = await openPage('#/lecture?step=1', { width: 1920, height: 1080 });

@@ -40,10 +40,16 @@ describe('declutter: placing labels without overlaps', () => {
     expect(placeLabels([{ candidates: [box(5, 5)], priority: 100 }], [handle])).toEqual([0]);
   });
 
-  it('prefers candidates inside the bounds, but uses one outside rather than hide', () => {
+  it('prefers candidates inside the bounds; a fixed label stays outside rather than hide, a movable one hides rather than stick out', () => {
     const bounds = box(0, 0, 100, 100);
     expect(placeLabels([{ candidates: [box(90, 10), box(50, 10)], priority: 0 }], [], bounds)).toEqual([1]);
     expect(placeLabels([{ candidates: [box(90, 10)], priority: 0 }], [], bounds)).toEqual([0]);
+    // its only place inside is taken: hidden, not drawn where the column would cut it
+    const taken = { candidates: [box(50, 10)], priority: 10 };
+    expect(placeLabels([taken, { candidates: [box(90, 10), box(50, 10)], priority: 0 }], [], bounds)).toEqual([0, -1]);
+    // its own bounds (a plot's clip) rule over the figure's
+    expect(placeLabels([{ candidates: [box(40, 10), box(10, 10)], priority: 0, bounds: box(0, 0, 50, 50) }], [], bounds)).toEqual([1]);
+    expect(placeLabels([{ candidates: [box(40, 10), box(45, 10)], priority: 0, bounds: box(0, 0, 50, 50) }], [], bounds)).toEqual([-1]);
   });
 
   it('ties keep the given order', () => {

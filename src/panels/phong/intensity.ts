@@ -32,7 +32,8 @@ export class IntensityPlots {
     const clipBase = `cell-${Math.random().toString(36).slice(2, 8)}`;
     const defs = svg('defs');
     this.element.append(defs);
-    COLUMNS.forEach(([, label], j) => this.element.append(svg('text', { x: LEFT + CW * j + CW / 2, y: 14, 'text-anchor': 'middle' }, label)));
+    // each column's header fits its cell (set smaller on a narrow stage column rather than hidden)
+    COLUMNS.forEach(([, label], j) => this.element.append(svg('text', { x: LEFT + CW * j + CW / 2, y: 14, 'text-anchor': 'middle', 'data-fit-width': CW - 6 }, label)));
     SLIDE74_INCIDENCE.forEach((ti, i) => {
       const row: SVGPathElement[] = [];
       this.element.append(svg('text', { x: 4, y: TOP + CH * i + CH / 2 + 4, 'data-text': 'tick' }, `φi = ${ti}°`));
