@@ -157,6 +157,20 @@ describe('figure text at 1920×1080, stage-sized (issue 14)', () => {
     expect(p.errors).toEqual([]);
   });
 
+  it('colour on a 1920×1080 stage: the small diagrams’ text is at the stage’s sizes, or set smaller to fit, never their own tiny scale', async () => {
+    // the third column is about 200 px wide: drawn at their own scale, "light adds" and the
+    // hexcone's angles were 6–8 px on screen
+    await p?.close();
+    p = await openPage('#/colour?layout=stage', { width: 1920, height: 1080 });
+    const texts = (await visibleTexts(p.page)).filter((t) => /^(mixing|hexcone|luminance)#/.test(t.svg));
+    expect(texts.map((t) => t.text)).toEqual(expect.arrayContaining(['light adds', 'ink subtracts', '0°', '120°', 'Y = 0.30']));
+    const tick = 16.5; // textScale('stage', 1920).tick
+    const fitted = await p.page.$$eval('svg:is([data-plot=mixing], [data-plot=hexcone], [data-plot=luminance]) text[data-fitted]', (e) => e.map((t) => t.textContent));
+    for (const t of texts) expect(t.px, `${t.svg} "${t.text}"`).toBeGreaterThanOrEqual((fitted.includes(t.text) ? 0.6 : 1) * tick - 0.05);
+    expect(overlaps(texts)).toEqual([]);
+    expect(p.errors).toEqual([]);
+  });
+
   it('a plot redraws to its new width: viewBox = CSS size, the curve still spans the axes', async () => {
     await p?.close();
     p = await openPage(ROUTES.lambert!, { width: 1920, height: 1080 });

@@ -96,19 +96,24 @@ export class MixingDiagram {
   private add: SVGCircleElement[];
   private sub: SVGCircleElement[];
   private captions: SVGTextElement[];
+  private figureText: FigureText;
 
   constructor() {
-    this.element = svg('svg', { 'data-plot': 'mixing', class: 'plot colour-mixing', viewBox: '0 0 460 250', role: 'img', 'aria-label': 'Additive mixing of light beside subtractive mixing of ink' });
+    this.element = svg('svg', { 'data-plot': 'mixing', class: 'plot colour-mixing', viewBox: '0 0 460 272', role: 'img', 'aria-label': 'Additive mixing of light beside subtractive mixing of ink' });
     const discs = (cx: number, blend: string): SVGCircleElement[] => [[-30, -18], [30, -18], [0, 34]].map(([dx, dy]) => styled(svg('circle', { cx: cx + dx!, cy: 112 + dy!, r: 52 }), 'mixBlendMode', blend));
     this.add = discs(115, 'screen');
     this.sub = discs(345, 'multiply');
-    this.captions = [label(115, 236, '', { 'text-anchor': 'middle' }), label(345, 236, '', { 'text-anchor': 'middle' })];
+    // each caption fits under its own square (210 wide), set smaller in a narrow stage column
+    // (272 tall: room below the squares for a stage-sized line when the figure is small)
+    this.captions = [label(115, 258, '', { 'text-anchor': 'middle', 'data-fit-width': 206 }), label(345, 258, '', { 'text-anchor': 'middle', 'data-fit-width': 206 })];
     this.element.append(
       svg('title', {}, 'Additive (light) and subtractive (ink) mixing'),
       styled(svg('g', {}, svg('rect', { x: 10, y: 10, width: 210, height: 205, fill: '#000' }), ...this.add), 'isolation', 'isolate'),
       styled(svg('g', {}, svg('rect', { x: 240, y: 10, width: 210, height: 205, fill: '#fff', stroke: '#c9ccd2' }), ...this.sub), 'isolation', 'isolate'),
       ...this.captions,
     );
+    // the page's text scale (a hall-sized label on the stage, however small the figure)
+    this.figureText = new FigureText(this.element);
   }
 
   update(rgb: Rgb, cmy: readonly [number, number, number]): void {
@@ -119,6 +124,7 @@ export class MixingDiagram {
     this.sub.forEach((d, i) => d.setAttribute('fill', css(ink[i]!)));
     this.captions[0]!.textContent = 'light adds';
     this.captions[1]!.textContent = 'ink subtracts';
+    this.figureText.refresh();
   }
 }
 
@@ -133,6 +139,7 @@ export class HexconeDiagram {
   private point: SVGCircleElement;
   private ray: SVGLineElement;
   private text: SVGTextElement;
+  private figureText: FigureText;
   private static readonly C = [150, 140] as const;
   private static readonly R = 110;
 
@@ -156,13 +163,15 @@ export class HexconeDiagram {
       // each sextant from grey to its two pure corners, in the two corners' colours
       outer.append(svg('polygon', { points: `${cx},${cy} ${f2(x)},${f2(y)} ${f2(x2)},${f2(y2)}`, fill: css(rgbOfHsv({ h: h + 30, s: 0.5, v: 1 })), stroke: '#fff', 'stroke-width': 1 }));
       outer.append(svg('circle', { cx: f2(x), cy: f2(y), r: 7, fill: css(rgbOfHsv({ h, s: 1, v: 1 })), stroke: '#333' }));
-      outer.append(label(cx + (x - cx) * 1.2, cy + (y - cy) * 1.2 + 5, `${h}°`, { 'text-anchor': 'middle', 'font-size': 13 }));
+      // drawn outside its corner; declutter may move it to another side of the corner
+      outer.append(label(cx + (x - cx) * 1.2, cy + (y - cy) * 1.2 + 5, `${h}°`, { 'text-anchor': 'middle', 'font-size': 13, 'data-text': 'tick', 'data-anchor': `${f2(x)} ${f2(y)}` }));
     }
     this.level = svg('polygon', { fill: 'none', stroke: '#111', 'stroke-width': 1.5, 'stroke-dasharray': '4 3' });
     this.ray = svg('line', { x1: cx, y1: cy, stroke: '#111', 'stroke-width': 2 });
     this.point = svg('circle', { r: 10, stroke: '#111', 'stroke-width': 3 });
     this.text = label(10, 282, '', { 'font-size': 14 });
     this.element.append(svg('title', {}, 'HSV hexcone'), outer, this.level, this.ray, this.point, this.text);
+    this.figureText = new FigureText(this.element);
   }
 
   update(rgb: Rgb, hsv: Hsv): void {
@@ -175,6 +184,7 @@ export class HexconeDiagram {
     this.point.setAttribute('cy', f2(y));
     this.point.setAttribute('fill', css(rgb));
     this.text.textContent = `h ${hsv.h.toFixed(1)}°, s ${hsv.s.toFixed(2)}, v ${hsv.v.toFixed(2)}`; // (the caption says what is dashed: a label wider than its figure is cut on a narrow stage)
+    this.figureText.refresh();
   }
 }
 
@@ -187,6 +197,7 @@ export class LuminanceSwatches {
   private current: SVGRectElement;
   private currentGrey: SVGRectElement;
   private currentText: SVGTextElement;
+  private figureText: FigureText;
 
   constructor(yOf: (c: Rgb) => number) {
     this.element = svg('svg', { 'data-plot': 'luminance', class: 'plot colour-luminance', viewBox: '0 0 460 150', role: 'img', 'aria-label': 'Red, green, blue and the current colour above the grey of their Y' });
@@ -196,18 +207,21 @@ export class LuminanceSwatches {
       this.element.append(
         svg('rect', { x, y: 10, width: 100, height: 50, fill: css(c) }),
         svg('rect', { x, y: 62, width: 100, height: 50, fill: css([y, y, y]), stroke: '#c9ccd2' }),
-        label(x + 50, 134, `Y = ${y.toFixed(2)}`, { 'text-anchor': 'middle', 'font-size': 14, 'aria-label': `${name}: Y = ${y.toFixed(2)}` }),
+        label(x + 50, 134, `Y = ${y.toFixed(2)}`, { 'text-anchor': 'middle', 'font-size': 14, 'data-text': 'tick', 'data-fit-width': 108, 'data-place': '', 'aria-label': `${name}: Y = ${y.toFixed(2)}` }),
       );
     });
     this.current = svg('rect', { x: 346, y: 10, width: 100, height: 50, stroke: '#c9ccd2' });
     this.currentGrey = svg('rect', { x: 346, y: 62, width: 100, height: 50, stroke: '#c9ccd2' });
-    this.currentText = label(396, 134, '', { 'text-anchor': 'middle', 'font-size': 14 });
+    this.currentText = label(396, 134, '', { 'text-anchor': 'middle', 'font-size': 14, 'data-text': 'tick', 'data-fit-width': 108, 'data-place': '' });
     this.element.append(this.current, this.currentGrey, this.currentText);
+    // each cell's Y under its own cell, at the page's tick size or smaller to fit the cell
+    this.figureText = new FigureText(this.element);
   }
 
   update(rgb: Rgb, y: number): void {
     this.current.setAttribute('fill', css(rgb));
     this.currentGrey.setAttribute('fill', css([y, y, y]));
     this.currentText.textContent = `Y = ${y.toFixed(2)}`;
+    this.figureText.refresh();
   }
 }
