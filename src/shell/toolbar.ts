@@ -71,29 +71,8 @@ export function buildToolbar(o: ToolbarOptions): Toolbar {
   const showSnippets = async (): Promise<void> => {
     const m = o.mounted();
     if (!m) return;
-    const { embedSnippets, folderOf } = await import('./snippet.ts'); // loaded when first used
-    const s = embedSnippets(o.base ?? folderOf(location.href), o.meta.id, m.query(), o.meta.title);
-    snippetBox.replaceChildren();
-    for (const [kind, label, text] of [
-      ['element', 'Custom element (loads only this panel)', s.element],
-      ['iframe', 'Iframe (the bare panel; full screen allowed)', s.iframe],
-    ] as const) {
-      const id = uid(`snippet-${kind}`);
-      const area = h('textarea', { id, readonly: true, rows: kind === 'element' ? 3 : 2, spellcheck: 'false', 'data-snippet': kind });
-      area.value = text;
-      const copy = h('button', { type: 'button', text: 'Copy' });
-      copy.addEventListener('click', async () => {
-        area.select();
-        try {
-          await navigator.clipboard.writeText(text);
-          status('Copied.');
-        } catch {
-          status('Selected: press Ctrl+C (⌘C) to copy.');
-        }
-      });
-      snippetBox.append(h('label', { for: id, text: label }), area, copy);
-    }
-    snippetBox.append(h('p', { class: 'note', text: 'A course platform that sandboxes iframes (sandbox="allow-scripts" without allow-same-origin) blocks this site’s scripts: host the one-file build, shading-lab.html (npm run build:single), and point the iframe at it.' }));
+    const { fillSnippets, folderOf } = await import('./snippet.ts'); // loaded when first used
+    fillSnippets(snippetBox, o.base ?? folderOf(location.href), o.meta, m.query(), status);
   };
   embed.addEventListener('click', async () => {
     const open = snippetBox.hidden;
