@@ -54,6 +54,8 @@ export class GLView {
   private lastSize = '';
   /** the size key at the canvas's last layout, from the resize observer (see sizeKey) */
   private observedSize: [dpr: number, key: string] | null = null;
+  /** the canvas's CSS size when the observer last saw it */
+  private observedCss: { width: number; height: number } | null = null;
   private resizeObserver: ResizeObserver | null = null;
   private disposed = false;
   private loseExt: WEBGL_lose_context | null = null;
@@ -100,6 +102,7 @@ export class GLView {
       this.observedSize = null;
       const key = this.sizeKey();
       this.observedSize = [window.devicePixelRatio || 1, key];
+      this.observedCss = { width: this.canvas.clientWidth, height: this.canvas.clientHeight };
       if (key !== this.lastSize) this.events.invalidate();
     });
     this.resizeObserver.observe(this.canvas);
@@ -159,6 +162,14 @@ export class GLView {
     const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
     return `${w}x${h}`;
+  }
+
+  /**
+   * The canvas's CSS size, as the observer last saw it (measured before it has seen one): for a
+   * panel's overlay on the view, without a forced layout after the frame's DOM writes.
+   */
+  cssSize(): { width: number; height: number } {
+    return this.observedCss ?? { width: this.canvas.clientWidth, height: this.canvas.clientHeight };
   }
 
   /** Draw one frame now. Returns false when nothing could be drawn. */

@@ -33,15 +33,6 @@ export function textSizes(el: Element): TextSizes {
   return { tick: px(cs.getPropertyValue('--tick-text'), DEFAULT_SIZES.tick), label: px(cs.getPropertyValue('--label-text'), DEFAULT_SIZES.label) };
 }
 
-/** CSS px per user unit of an SVG root (1 without a viewBox or before layout). */
-export function svgScale(root: SVGSVGElement): number {
-  const vb = root.viewBox?.baseVal;
-  if (!vb || !(vb.width > 0) || !(vb.height > 0)) return 1;
-  const r = root.getBoundingClientRect();
-  const s = Math.min(r.width / vb.width, r.height / vb.height); // preserveAspectRatio meet
-  return s > 0 ? s : 1;
-}
-
 /**
  * Keeps a figure's text at the page's text scale and free of overlaps: every <text> gets the
  * tick size (data-text="tick") or the label size (anything else), converted to the SVG's user
@@ -54,6 +45,10 @@ export class FigureText {
   private observer: ResizeObserver | null = null;
   /** the last rendered content-box size seen, CSS px */
   size: { width: number; height: number } | null = null;
+  /** the text scale, kept until it can have changed (TEXT_SCALE_EVENT, a new size: run(true)) */
+  private sizes: TextSizes | null = null;
+  /** the observer last saw it with no box (a collapsed figure): nothing to measure or place */
+  private hidden = false;
 
   constructor(
     readonly root: SVGSVGElement,
@@ -65,9 +60,13 @@ export class FigureText {
       const box = entries[entries.length - 1]?.contentBoxSize?.[0];
       const width = box?.inlineSize ?? root.getBoundingClientRect().width;
       const height = box?.blockSize ?? root.getBoundingClientRect().height;
-      if (!(width > 0 && height > 0)) return; // detached or display: none: keep the last layout
-      const old = this.size;
-      if (old && Math.abs(old.width - width) < 0.5 && Math.abs(old.height - height) < 0.5) return;
+      if (!(width > 0 && height > 0)) {
+        this.hidden = true; // detached or display: none: keep the last layout
+        return;
+      }
+      const old = this.size, shown = this.hidden;
+      this.hidden = false;
+      if (!shown && old && Math.abs(old.width - width) < 0.5 && Math.abs(old.height - height) < 0.5) return;
       this.size = { width, height };
       this.onResize?.(width, height);
       this.run(true);
@@ -90,10 +89,17 @@ export class FigureText {
     });
   }
 
-  /** Sizes first (they change the boxes), then the placement. */
+  /**
+   * Sizes first (they change the boxes), then the placement. The text scale and the figure's
+   * size are the ones last seen (the shell's event, the resize observer): reading them here,
+   * after the caller's drawing, would make the browser lay out and style the page at once, once
+   * per figure (7.6 ms of a #/phong change: `node tests/tools/input-latency.mjs --profile phong --dist`
+   * a `vite build --minify false`).
+   */
   run(force: boolean): void {
-    const sizes = textSizes(this.root);
-    const scale = svgScale(this.root);
+    if (force || !this.sizes) this.sizes = this.root.isConnected ? textSizes(this.root) : null;
+    const sizes = this.sizes ?? DEFAULT_SIZES;
+    const scale = this.scale();
     const texts = [...this.root.querySelectorAll('text')];
     for (const t of texts) {
       const cssPx = t.getAttribute('data-text') === 'tick' ? sizes.tick : sizes.label;
@@ -103,11 +109,42 @@ export class FigureText {
       if (fitted !== null && fitted !== want) t.removeAttribute('data-fitted');
       if (fitted !== want && t.style.fontSize !== want) t.style.fontSize = want;
     }
-    if (!this.root.isConnected) return;
+    // hidden, every box is empty: placed when the observer sees it again (run(true))
+    if (!this.root.isConnected || this.hidden) return;
     const sig = `${scale}|${sizes.tick}|${sizes.label}|` + texts.map((t) => `${idOf(t)}:${t.textContent}@${t.getAttribute('x')},${t.getAttribute('y')},${t.getAttribute('visibility')},${t.getAttribute('transform')},${t.getAttribute('text-anchor')},${t.parentElement?.getAttribute('visibility')}`).join(';') + this.obstacleSignature();
     if (!force && sig === this.signature) return;
     this.signature = sig;
     declutter(this.root);
+  }
+
+  /** The page's text sizes (CSS px) this figure uses: the ones last read, for a caller's own layout. */
+  textSizes(): TextSizes {
+    if (!this.sizes && this.root.isConnected) this.sizes = textSizes(this.root);
+    return this.sizes ?? DEFAULT_SIZES;
+  }
+
+  /** The tick or label size in the figure's user units, as run() sets it. */
+  userSize(tick: boolean): number {
+    const sizes = this.textSizes();
+    return (tick ? sizes.tick : sizes.label) / this.scale();
+  }
+
+  /**
+   * CSS px per user unit: from the size the observer saw, or measured before it has seen one. A
+   * figure with no box then (collapsed from the start) is hidden until the observer reports a
+   * size: it never reports the empty box it started with.
+   */
+  private scale(): number {
+    const vb = this.root.viewBox?.baseVal;
+    if (!vb || !(vb.width > 0) || !(vb.height > 0)) return 1;
+    let box = this.size;
+    if (!box && this.root.isConnected && !this.hidden) {
+      const r = this.root.getBoundingClientRect();
+      if (r.width > 0 && r.height > 0) box = r;
+      else this.hidden = true;
+    }
+    const s = box ? Math.min(box.width / vb.width, box.height / vb.height) : NaN; // preserveAspectRatio meet
+    return s > 0 ? s : 1;
   }
 
   private obstacleSignature(): string {

@@ -1,5 +1,6 @@
 import type { Page } from 'puppeteer';
 import { afterAll, describe, expect, it } from 'vitest';
+import { TEXT_SCALE_EVENT } from '../../src/plot/figure-text.ts';
 import { openPage, type OpenPage } from './harness.ts';
 
 /**
@@ -19,7 +20,7 @@ const ROUTES: Record<string, string> = {
 /** What the shell will do in the stage layout: the text scale on the panel root, big figures. */
 async function enlarge(page: Page, width = 700): Promise<void> {
   await page.evaluate(
-    (tick, label, w) => {
+    (tick, label, w, event) => {
       const root = document.querySelector<HTMLElement>('[data-panel]')!;
       root.style.setProperty('--tick-text', `${tick}px`);
       root.style.setProperty('--label-text', `${label}px`);
@@ -28,10 +29,13 @@ async function enlarge(page: Page, width = 700): Promise<void> {
         s.style.width = `${w}px`;
         s.style.maxWidth = 'none';
       }
+      // as the shell's applyTextScale: every figure hears that the scale changed
+      for (const s of root.querySelectorAll('svg')) s.dispatchEvent(new Event(event));
     },
     TICK,
     LABEL,
     width,
+    TEXT_SCALE_EVENT,
   );
   await settle(page);
 }
@@ -168,6 +172,34 @@ describe('figure text at 1920×1080, stage-sized (issue 14)', () => {
     const fitted = await p.page.$$eval('svg:is([data-plot=mixing], [data-plot=hexcone], [data-plot=luminance]) text[data-fitted]', (e) => e.map((t) => t.textContent));
     for (const t of texts) expect(t.px, `${t.svg} "${t.text}"`).toBeGreaterThanOrEqual((fitted.includes(t.text) ? 0.6 : 1) * tick - 0.05);
     expect(overlaps(texts)).toEqual([]);
+    expect(p.errors).toEqual([]);
+  });
+
+  it('lights: a collapsed plot is neither measured nor decluttered while a control changes', async () => {
+    // #/lights collapses its spot plot for a point light (the figure is hidden): each change
+    // used to measure its box, a layout of the whole page right after the update's writes
+    await p?.close();
+    p = await openPage('#/lights', { width: 1280, height: 720 });
+    const r = await p.page.evaluate(async () => {
+      const hidden = [...document.querySelectorAll<SVGSVGElement>('[data-panel] svg[data-plot]')].filter((s) => s.getBoundingClientRect().width === 0);
+      let reads = 0;
+      const own = SVGElement.prototype.getBoundingClientRect;
+      const measured = function (this: Element): DOMRect {
+        if (hidden.includes(this as SVGSVGElement) || hidden.some((h) => h.contains(this))) reads++;
+        return own.call(this);
+      };
+      SVGElement.prototype.getBoundingClientRect = measured;
+      const slider = document.querySelector<HTMLInputElement>('[data-panel] form.controls input[type=range]')!;
+      for (let i = 0; i < 3; i++) {
+        slider.value = String(Number(slider.min) + (Number(slider.max) - Number(slider.min)) * (0.3 + 0.2 * i));
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+        await new Promise((q) => requestAnimationFrame(() => requestAnimationFrame(() => q(null))));
+      }
+      SVGElement.prototype.getBoundingClientRect = own;
+      return { hidden: hidden.map((s) => s.dataset.plot), reads };
+    });
+    expect(r.hidden.length, 'some plot is collapsed at the defaults').toBeGreaterThan(0);
+    expect(r.reads, `${r.hidden.join(', ')} measured`).toBe(0);
     expect(p.errors).toEqual([]);
   });
 

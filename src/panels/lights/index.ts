@@ -4,7 +4,7 @@ import SPHERE_SHADERS from 'virtual:glsl/programs/exact-sphere.vert,programs/sph
 import { attenuation, spotFactor } from '../../model/lights.ts';
 import type { Light, ShadeResult } from '../../model/lighting.ts';
 import { dot, normalize, type Vec3 } from '../../model/vec.ts';
-import { FigureText, textSizes } from '../../plot/figure-text.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { Plot } from '../../plot/plot.ts';
 import { sampleUniform } from '../../plot/sample.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
@@ -215,8 +215,10 @@ function mount(host: PanelHost<LightsValues>): PanelInstance<LightsValues> {
       const firstDirect = s.lights.find((l) => l.type !== 'ambient');
       const lvec = ph && firstDirect ? ph.result.lights[firstDirect.index]!.l : null;
       const inView = modelLights(placed, scene.view).map((l, index) => ({ index, position: l.kind === 'point' || l.kind === 'spot' ? l.position : null }));
-      drawProbe(probeLayer, ph ? { p: ph.p, n: ph.n, v: ph.v, l: lvec } : null, px, view.canvas.clientWidth || W, view.canvas.clientHeight || H, inView);
-      drawOutside(gizmoLayer, s, placed, outsideScene.view, outside.canvas.clientWidth || W, outside.canvas.clientHeight || H, textSizes(gizmoLayer).tick);
+      // the views' sizes and the text scale as last laid out: no forced layout between the draws
+      const vs = view.cssSize(), os = outside.cssSize();
+      drawProbe(probeLayer, ph ? { p: ph.p, n: ph.n, v: ph.v, l: lvec } : null, px, vs.width || W, vs.height || H, inView);
+      drawOutside(gizmoLayer, s, placed, outsideScene.view, os.width || W, os.height || H, gizmoText.textSizes().tick);
       probeText.refresh();
       gizmoText.refresh();
 

@@ -1,5 +1,5 @@
 import { length, scale, type Vec3 } from '../../model/vec.ts';
-import { FigureText, svgScale, textSizes } from '../../plot/figure-text.ts';
+import { FigureText } from '../../plot/figure-text.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { h, svg } from '../../ui/dom.ts';
 import type { Derivation, ReflectState, Step } from './model.ts';
@@ -384,8 +384,7 @@ export class ReflectDiagram {
     place(this.labels.minusL, mid, step === 4 && segLen * fit.u > 24, 0);
     place(this.labels.mirror, d.mirror, step === 4 && !unitN, 30);
     // the text's sizes in user units, for keeping labels inside the frame
-    const sizes = textSizes(this.element), k = svgScale(this.element);
-    for (const t of Object.values(this.labels)) keepInside(t, (t.getAttribute('data-text') === 'tick' ? sizes.tick : sizes.label) / k);
+    for (const t of Object.values(this.labels)) keepInside(t, this.text.userSize(t.getAttribute('data-text') === 'tick'));
 
     this.nDot.setAttribute('cx', f2(X(d.N)));
     this.nDot.setAttribute('cy', f2(Y(d.N)));

@@ -179,7 +179,7 @@ function mount(host: PanelHost<ReflectValues>): PanelInstance<ReflectValues> {
           gpuSpec.set(p.spec);
           gpuFormat.textContent = p.format === 'float' ? 'a 32-bit float target' : `an 8-bit target: ± ${formatNumber(p.tolerance, 2)} per component`;
         }
-        const w = view.canvas.clientWidth, hgt = view.canvas.clientHeight;
+        const { width: w, height: hgt } = view.cssSize(); // as last laid out: no forced layout
         const vp = viewProjection(w / Math.max(1, hgt));
         const placed: Array<[number, number]> = [];
         for (const t of scene.tips()) {
