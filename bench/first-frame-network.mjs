@@ -105,23 +105,27 @@ export async function firstFrameOverNetwork(browser, { siteUrl, threeUrl, route 
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  // node bench/first-frame-network.mjs [#/route] [--runs N]: the site and three-min built as the bench builds them
+  // node bench/first-frame-network.mjs [#/route] [--runs N] [--h2]: the site and three-min
+  // built as the bench builds them. --h2: over HTTP/2 as well (TLS, gzip), beside HTTP/1.1 with
+  // gzip: HTTP/1.1 gives the browser six connections a host, and a route of 27 files waits
+  // for them in turns; HTTP/2 sends every file on one.
   const { mkdtempSync, rmSync } = await import('node:fs');
   const { tmpdir } = await import('node:os');
-  const { buildPages, launchBench, serve } = await import('./run.mjs');
+  const { buildPages, launchBench, serve, serveH2 } = await import('./run.mjs');
   const argv = process.argv.slice(2);
   const route = argv.find((a) => a.startsWith('#/')) ?? '#/phong';
   const runs = Number(argv[argv.indexOf('--runs') + 1]) || 3;
+  const h2 = argv.includes('--h2');
   const dir = mkdtempSync(join(tmpdir(), 'shading-lab-ffn-'));
-  const browser = await launchBench();
+  const browser = await launchBench({ selfSigned: h2 });
   try {
     await buildPages(dir);
-    for (const gzip of [false, true]) {
-      const server = await serve(dir, { gzip });
+    for (const [gzip, proto] of h2 ? [[true, 'http/1.1'], [true, 'http/2']] : [[false, 'http/1.1'], [true, 'http/1.1']]) {
+      const server = proto === 'http/2' ? await serveH2(dir, { gzip }) : await serve(dir, { gzip });
       try {
         for (const network of [null, CAMPUS]) {
           const r = await firstFrameOverNetwork(browser, { siteUrl: `${server.url}/site/index.html`, threeUrl: `${server.url}/three-min/bench/three-min.html`, route, runs, network });
-          console.log(`${gzip ? 'gzip' : 'uncompressed'}, ${r.network}: lab ${route} first frame ${r.lab.first_frame_ms.toFixed(0)} ms (ready ${r.lab.ready_ms.toFixed(0)}; ${r.lab.requests} requests, ${r.lab.bytes} B), three.js ${r['three.js'].first_frame_ms.toFixed(0)} ms (${r['three.js'].requests} requests, ${r['three.js'].bytes} B): ${r.first_frame_vs_three.toFixed(3)}×`);
+          console.log(`${proto}, ${gzip ? 'gzip' : 'uncompressed'}, ${r.network}: lab ${route} first frame ${r.lab.first_frame_ms.toFixed(0)} ms (ready ${r.lab.ready_ms.toFixed(0)}; ${r.lab.requests} requests, ${r.lab.bytes} B), three.js ${r['three.js'].first_frame_ms.toFixed(0)} ms (${r['three.js'].requests} requests, ${r['three.js'].bytes} B): ${r.first_frame_vs_three.toFixed(3)}×`);
         }
       } finally {
         await server.close();

@@ -35,12 +35,12 @@ export function parseArgs(argv) {
  * is composited through SwiftShader too, a set-up Chromium keeps for testing its rasteriser
  * (`--use-angle=swiftshader`), which no student's browser uses.
  */
-export async function launchBench({ softwareCompositing = false } = {}) {
+export async function launchBench({ softwareCompositing = false, selfSigned = false } = {}) {
   const executablePath = findBrowser();
   if (!executablePath) throw new Error('No Chromium found: set PUPPETEER_EXECUTABLE_PATH or install chromium.');
   const puppeteer = (await import('puppeteer')).default;
-  const args = [...ARGS, ...(softwareCompositing ? ['--disable-gpu-compositing'] : []), ...(process.getuid?.() === 0 ? ['--no-sandbox'] : [])];
-  return puppeteer.launch({ executablePath, headless: true, args });
+  const args = [...ARGS, ...(softwareCompositing ? ['--disable-gpu-compositing'] : []), ...(selfSigned ? ['--ignore-certificate-errors'] : []), ...(process.getuid?.() === 0 ? ['--no-sandbox'] : [])];
+  return puppeteer.launch({ executablePath, headless: true, args, acceptInsecureCerts: selfSigned });
 }
 
 function findBrowser() {
@@ -141,9 +141,21 @@ export async function jsLoaded(browser, root, url, ready) {
  * JSON) are sent gzip-compressed to a browser that accepts it, as a web host serves them.
  */
 export function serve(root, { gzip = false } = {}) {
+  const server = createServer(handler(root, gzip));
+  // close() ends the keep-alive connections too: a browser that stays open (the test suite's)
+  // would otherwise hold the server open for its idle timeout, about 90 s
+  const close = () => new Promise((c) => {
+    server.closeAllConnections();
+    server.close(() => c());
+  });
+  return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `http://127.0.0.1:${server.address().port}`, close })));
+}
+
+/** serve()'s and serveH2()'s requests: files from `root`, no caching, text gzip-compressed if asked. */
+function handler(root, gzip) {
   const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8', '.svg': 'image/svg+xml', '.json': 'application/json', '.webmanifest': 'application/manifest+json' };
   const compressed = new Map();
-  const server = createServer((req, res) => {
+  return (req, res) => {
     const url = new URL(req.url ?? '/', 'http://127.0.0.1');
     const file = join(root, normalize(decodeURIComponent(url.pathname)).replace(/^(\.\.[/\\])+/, ''));
     try {
@@ -160,14 +172,43 @@ export function serve(root, { gzip = false } = {}) {
     }
     res.writeHead(200, { 'content-type': type, 'cache-control': 'no-store' });
     createReadStream(file).pipe(res);
+  };
+}
+
+/**
+ * The same static server over HTTP/2 (TLS with a throwaway self-signed certificate, which
+ * `openssl` makes; a browser from launchBench({ selfSigned: true }) accepts it), as most static
+ * hosts serve a site today: every request on one connection, where HTTP/1.1 gives a browser six
+ * per host. `gzip` as serve(). Used by `node bench/first-frame-network.mjs --h2`.
+ */
+export async function serveH2(root, { gzip = false } = {}) {
+  const { execFileSync } = await import('node:child_process');
+  const { mkdtempSync, rmSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const http2 = await import('node:http2');
+  const dir = mkdtempSync(join(tmpdir(), 'shading-lab-h2-'));
+  let key, cert;
+  try {
+    execFileSync('openssl', ['req', '-x509', '-newkey', 'rsa:2048', '-nodes', '-keyout', join(dir, 'key.pem'), '-out', join(dir, 'cert.pem'), '-days', '1', '-subj', '/CN=127.0.0.1', '-addext', 'subjectAltName=IP:127.0.0.1'], { stdio: 'ignore' });
+    key = readFileSync(join(dir, 'key.pem'));
+    cert = readFileSync(join(dir, 'cert.pem'));
+  } catch (e) {
+    throw new Error(`bench --h2 needs openssl to make a certificate: ${e instanceof Error ? e.message : String(e)}`);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  const server = http2.createSecureServer({ key, cert }, handler(root, gzip));
+  // a browser keeps its session open: close() ends the sessions, or the server waits for them
+  const sessions = new Set();
+  server.on('session', (s) => {
+    sessions.add(s);
+    s.on('close', () => sessions.delete(s));
   });
-  // close() ends the keep-alive connections too: a browser that stays open (the test suite's)
-  // would otherwise hold the server open for its idle timeout, about 90 s
   const close = () => new Promise((c) => {
-    server.closeAllConnections();
+    for (const s of sessions) s.destroy();
     server.close(() => c());
   });
-  return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `http://127.0.0.1:${server.address().port}`, close })));
+  return new Promise((r) => server.listen(0, '127.0.0.1', () => r({ url: `https://127.0.0.1:${server.address().port}`, close })));
 }
 
 /** Median and interquartile range (linear interpolation), as summarize() in src/gl/timer.ts. */
