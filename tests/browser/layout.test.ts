@@ -224,13 +224,41 @@ describe('layout=stage: one projected screen, the picture largest', () => {
     await walked.close();
   });
 
-  it('the lecture bar is one slim line on the stage', async () => {
-    const p = await openPage('#/lecture?step=1', { width: 1920, height: 1080 });
-    const bar = await p.page.$eval('.lecture-bar', (e) => e.getBoundingClientRect().height);
-    const title = await p.page.$eval('[data-lecture-title]', (e) => parseFloat(getComputedStyle(e).fontSize));
-    expect(bar).toBeLessThanOrEqual(title * 1.6 + 16);
-    await p.close();
-  });
+  for (const [w, hh] of SIZES) {
+    it(`the lecture bar on a ${w}×${hh} stage: its buttons on one line each, a short name on one, the longest on two`, async () => {
+      // the buttons used to wrap at 1280 ("← / Previous", "Leave / lecture / mode": an 80-px
+      // bar) while the name was cut to one line: step 24's question read "Where …"
+      const by = (better: (a: number, b: number) => boolean): number => STEPS.reduce((k, s, i) => (better(s.name.length, STEPS[k]!.name.length) ? i : k), 0);
+      for (const [step, most] of [[by((a, b) => a < b), 1], [by((a, b) => a > b), 2]] as const) {
+        const p = await openPage(`#/lecture?step=${step + 1}`, { width: w, height: hh });
+        const m = await p.page.evaluate(() => {
+          const lineCount = (e: Element): number => {
+            const r = document.createRange();
+            r.selectNodeContents(e);
+            return new Set([...r.getClientRects()].filter((b) => b.width > 0).map((b) => Math.round(b.top))).size;
+          };
+          const bar = document.querySelector('.lecture-bar')!;
+          const title = bar.querySelector('[data-lecture-title]')!;
+          const line = parseFloat(getComputedStyle(title).lineHeight);
+          const items = [...bar.querySelectorAll(':scope > :is(button, a, [data-lecture-count])')];
+          return {
+            items: items.map((e) => [(e.textContent ?? '').trim(), lineCount(e)] as const),
+            titleLines: title.getBoundingClientRect().height / line,
+            bar: bar.getBoundingClientRect().height,
+            line,
+            button: Math.max(...items.map((e) => e.getBoundingClientRect().height)),
+          };
+        });
+        expect(m.items.length).toBeGreaterThanOrEqual(3);
+        for (const [text, n] of m.items) expect(n, `${text} at step ${step + 1}`).toBe(1);
+        expect(Math.round(m.titleLines), STEPS[step]!.name).toBe(most);
+        // as tall as its name or its buttons, and its padding
+        expect(m.bar, `the bar at step ${step + 1}`).toBeLessThanOrEqual(Math.max(most * m.line, m.button) + 12);
+        expect(p.errors).toEqual([]);
+        await p.close();
+      }
+    });
+  }
 
   it('a new window size: data-ready waits until the figures are laid out and drawn for it, on an SVG-only panel too', async () => {
     const p = await openPage('#/raster?layout=stage', { width: 1280, height: 720 });
