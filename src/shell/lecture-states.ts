@@ -261,7 +261,7 @@ export const LECTURE_STATES: readonly LectureState[] = [
     },
   },
   { slide: 93, name: 'Affine interpolation under perspective: the stripes bend', panel: 'mach', query: 'interp=affine&pan=0.5' },
-  { slide: 94, name: 'Perspective-correct interpolation: “hardly ever done” in 2005, what every GPU does now', panel: 'mach', query: 'interp=perspective&pan=0.5' },
+  { slide: 94, name: 'Perspective-correct interpolation: “hardly ever done” in 2005, on every GPU now', panel: 'mach', query: 'interp=perspective&pan=0.5' },
   { slide: 95, name: 'Phong shading keeps the highlight', panel: 'mach', query: 'shading=phong&turn=15' },
   { slide: 95, name: 'Turned 15°: flat | Gouraud | Phong, only Phong keeps the highlight', panel: 'mach', query: 'compare=shading&turn=15' },
   {

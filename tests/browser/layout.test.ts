@@ -134,6 +134,15 @@ function measure(page: Page): Promise<Measure> {
   });
 }
 
+/** How many lines the lecture bar's step name is laid out on (clamped lines included). */
+function nameLines(page: Page): Promise<number> {
+  return page.$eval('[data-lecture-title]', (t) => {
+    const r = document.createRange();
+    r.selectNodeContents(t);
+    return new Set([...r.getClientRects()].filter((b) => b.width > 0).map((b) => Math.round(b.top))).size;
+  });
+}
+
 /** Open lecture mode at a step (navigate() proves panel routes only) and wait for its frame. */
 async function openLecture(page: Page, step: number): Promise<void> {
   await page.evaluate((k) => {
@@ -187,6 +196,8 @@ describe('layout=stage: one projected screen, the picture largest', () => {
           await waitReady(p.page);
           const m = await measure(p.page);
           expectStage(m, `step ${i + 1} “${STEPS[i]!.name}”`, size);
+          // the bar shows two lines of it: a third would be cut (step 55's was, at 1280)
+          expect(await nameLines(p.page), `step ${i + 1}: its name on at most two lines`).toBeLessThanOrEqual(2);
           if (STEPS[i]!.question) {
             // a question step: → first reveals the answer state, which must fit as well
             // (the key's handler shows the answer and hands the panel its answer state in one
