@@ -148,12 +148,12 @@ export const FIT_MIN = 0.6;
  * cut off at the side of its column. data-fitted keeps the size it had (its inline font-size,
  * FigureText's), for reset(). Returns its box on screen afterwards.
  */
-function fit(t: SVGTextElement, box: Box, within: Box, ctm: DOMMatrix | null): Box {
+function fit(t: SVGTextElement, cs: CSSStyleDeclaration, box: Box, within: Box, ctm: DOMMatrix | null): Box {
   // data-fit-width: the most it may take, in its parent's units (a column header of its cell)
   const own = Number(t.getAttribute('data-fit-width'));
   const room = own > 0 && ctm ? Math.min(within.w, own * Math.abs(ctm.a)) : within.w;
   const k = Math.min(room / box.w, within.h / box.h);
-  const size = parseFloat(getComputedStyle(t).fontSize);
+  const size = parseFloat(cs.fontSize);
   if (!(k < 1) || !(size > 0)) return box;
   t.setAttribute('data-fitted', t.style.fontSize);
   t.style.fontSize = `${(size * Math.max(FIT_MIN, 0.98 * k)).toFixed(2)}px`;
@@ -179,7 +179,7 @@ export function declutter(root: SVGSVGElement): void {
     // where it shows: the figure, or the plot area that clips it
     const within = visibleBox(t, bounds);
     const ctm = (t.parentNode as SVGGraphicsElement | null)?.getScreenCTM?.() ?? null;
-    items.push({ t, box: fit(t, drawn, within, ctm), within, ctm });
+    items.push({ t, box: fit(t, cs, drawn, within, ctm), within, ctm });
   }
   if (!items.length) return;
   const obstacles: Box[] = [];

@@ -64,9 +64,9 @@ export class FigureText {
         this.hidden = true; // detached or display: none: keep the last layout
         return;
       }
-      const old = this.size, shown = this.hidden;
+      const old = this.size, reappeared = this.hidden;
       this.hidden = false;
-      if (!shown && old && Math.abs(old.width - width) < 0.5 && Math.abs(old.height - height) < 0.5) return;
+      if (!reappeared && old && Math.abs(old.width - width) < 0.5 && Math.abs(old.height - height) < 0.5) return;
       this.size = { width, height };
       this.onResize?.(width, height);
       this.run(true);
@@ -97,8 +97,8 @@ export class FigureText {
    * a `vite build --minify false`).
    */
   run(force: boolean): void {
-    if (force || !this.sizes) this.sizes = this.root.isConnected ? textSizes(this.root) : null;
-    const sizes = this.sizes ?? DEFAULT_SIZES;
+    if (force) this.sizes = null;
+    const sizes = this.textSizes();
     const scale = this.scale();
     const texts = [...this.root.querySelectorAll('text')];
     for (const t of texts) {
@@ -117,7 +117,7 @@ export class FigureText {
     declutter(this.root);
   }
 
-  /** The page's text sizes (CSS px) this figure uses: the ones last read, for a caller's own layout. */
+  /** The page's text sizes (CSS px) this figure uses: the ones last read (run(true) reads them again). */
   textSizes(): TextSizes {
     if (!this.sizes && this.root.isConnected) this.sizes = textSizes(this.root);
     return this.sizes ?? DEFAULT_SIZES;
