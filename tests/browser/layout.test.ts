@@ -36,6 +36,8 @@ interface Measure {
   clipped: string[];
   /** SVG text drawn past its column's side, or past the clip of its plot's area */
   textCut: string[];
+  /** lines the lecture bar's step name is laid out on, clamped ones included (0: no bar shown) */
+  nameLines: number;
 }
 
 /** Measure the panel on screen (runs in the page). */
@@ -117,9 +119,13 @@ function measure(page: Page): Promise<Measure> {
         if (b.right > hi + 3 || b.left < lo - 3) textCut.push(`${t.closest('svg[data-plot]')?.getAttribute('data-plot') ?? 'svg'}: “${(t.textContent ?? '').slice(0, 30)}” ${b.left.toFixed(0)}–${b.right.toFixed(0)} px where ${lo.toFixed(0)}–${hi.toFixed(0)} shows`);
       }
     }
+    const name = document.querySelector('[data-lecture-title]');
+    const range = document.createRange();
+    if (name) range.selectNodeContents(name);
     return {
       clipped,
       textCut,
+      nameLines: name ? new Set([...range.getClientRects()].filter((b) => b.width > 0).map((b) => Math.round(b.top))).size : 0,
       primaries: primaries.length,
       primary: p ? `${p.tagName.toLowerCase()} ${p.getAttribute('data-view') ?? p.getAttribute('data-plot') ?? ''}` : 'none',
       share: r ? (Math.max(0, Math.min(r.right, vw) - Math.max(r.left, 0)) * Math.max(0, Math.min(r.bottom, vh) - Math.max(r.top, 0))) / (vw * vh) : 0,
@@ -131,15 +137,6 @@ function measure(page: Page): Promise<Measure> {
       smallestTick,
       smallestTickText,
     };
-  });
-}
-
-/** How many lines the lecture bar's step name is laid out on (clamped lines included). */
-function nameLines(page: Page): Promise<number> {
-  return page.$eval('[data-lecture-title]', (t) => {
-    const r = document.createRange();
-    r.selectNodeContents(t);
-    return new Set([...r.getClientRects()].filter((b) => b.width > 0).map((b) => Math.round(b.top))).size;
   });
 }
 
@@ -164,6 +161,8 @@ function expectStage(m: Measure, what: string, [w, h]: readonly [number, number]
   expect(m.overlaps, `${what}: no two labels of a figure overlap`).toEqual([]);
   expect(m.clipped, `${what}: nothing cut off at the side of its column`).toEqual([]);
   expect(m.textCut, `${what}: no figure text cut off at the side of its column`).toEqual([]);
+  // the lecture bar shows two lines of a step's name: a third would be cut (step 55's was, at 1280)
+  expect(m.nameLines, `${what}: the step's name on at most two lines`).toBeLessThanOrEqual(2);
   if (w === 1920 && Number.isFinite(m.smallestTick)) expect(m.smallestTick, `${what}: tick text ≥ 16 px (${m.smallestTickText})`).toBeGreaterThanOrEqual(15.5);
 }
 
@@ -196,8 +195,6 @@ describe('layout=stage: one projected screen, the picture largest', () => {
           await waitReady(p.page);
           const m = await measure(p.page);
           expectStage(m, `step ${i + 1} “${STEPS[i]!.name}”`, size);
-          // the bar shows two lines of it: a third would be cut (step 55's was, at 1280)
-          expect(await nameLines(p.page), `step ${i + 1}: its name on at most two lines`).toBeLessThanOrEqual(2);
           if (STEPS[i]!.question) {
             // a question step: → first reveals the answer state, which must fit as well
             // (the key's handler shows the answer and hands the panel its answer state in one
