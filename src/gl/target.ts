@@ -4,9 +4,11 @@ import { track } from './stats.ts';
  * The colour format of a Target. 'best': RGBA32F where EXT_color_buffer_float allows it, else
  * RGBA8 (`float` tells which; a reading is then quantised to 1/255). 'float': RGBA32F or
  * nothing: without the extension, or where the driver cannot render to it, `ok` is false and the
- * target holds no GL object (the caller goes without). 'rgba8': 8 bits a channel.
+ * target holds no GL object (the caller goes without). 'float-r': R32F or nothing, as 'float'
+ * (also where the driver cannot read it back as RED): one float a pixel, a quarter of RGBA32F's
+ * bytes to read. 'rgba8': 8 bits a channel.
  */
-export type ColourFormat = 'best' | 'float' | 'rgba8';
+export type ColourFormat = 'best' | 'float' | 'float-r' | 'rgba8';
 
 export interface TargetOptions {
   colour?: ColourFormat;
@@ -27,6 +29,8 @@ export class Target {
   readonly float: boolean;
   readonly colour: ColourFormat;
   readonly hasDepth: boolean;
+  /** values a pixel in what read(), readRow() and readPixel() return: 1 for 'float-r', else 4 (RGBA) */
+  readonly channels: 1 | 4;
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
@@ -37,6 +41,7 @@ export class Target {
     this.colour = options.colour ?? 'best';
     this.hasDepth = options.depth ?? true;
     this.float = this.colour !== 'rgba8' && !!gl.getExtension('EXT_color_buffer_float');
+    this.channels = this.colour === 'float-r' ? 1 : 4;
     this.create();
   }
 
@@ -46,12 +51,14 @@ export class Target {
   }
 
   private create(): void {
-    if (this.colour === 'float' && !this.float) return;
+    // 'float' and 'float-r' go without rather than fall back
+    const strict = this.colour === 'float' || this.colour === 'float-r';
+    if (strict && !this.float) return;
     const gl = this.gl;
     this.tex = gl.createTexture();
     if (this.tex) track('texture', 1);
     gl.bindTexture(gl.TEXTURE_2D, this.tex);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, this.float ? gl.RGBA32F : gl.RGBA8, this.width, this.height);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, this.channels === 1 ? gl.R32F : this.float ? gl.RGBA32F : gl.RGBA8, this.width, this.height);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.bindTexture(gl.TEXTURE_2D, null);
@@ -67,10 +74,12 @@ export class Target {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.fb);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.tex, 0);
     if (this.depth) gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.depth);
-    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    let status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    // WebGL2 reads every float buffer as RGBA/FLOAT; RED/FLOAT is the driver's choice (ANGLE's and Mesa's for R32F)
+    if (this.channels === 1 && gl.getParameter(gl.IMPLEMENTATION_COLOR_READ_FORMAT) !== gl.RED) status = 0;
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     if (status === gl.FRAMEBUFFER_COMPLETE || gl.isContextLost()) return;
-    if (this.colour === 'float') this.dispose();
+    if (strict) this.dispose();
     else throw new Error(`offscreen target incomplete (0x${status.toString(16)})`);
   }
 
@@ -81,6 +90,17 @@ export class Target {
     gl.viewport(0, 0, this.width, this.height);
   }
 
+  /**
+   * Bind the colour texture to texture unit `unit`, for a shader to read with texelFetch (its
+   * filters are NEAREST: float textures filter only with an extension). Do not draw into the
+   * target while a program that samples it is in use. Leaves `unit` the active unit.
+   */
+  bindTexture(unit: number): void {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, this.tex);
+  }
+
   /** Draw into the canvas again (viewport set to its drawing buffer). */
   unbind(): void {
     const gl = this.gl;
@@ -88,17 +108,20 @@ export class Target {
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
   }
 
-  /** The whole frame, RGBA in 0..1 (float targets: unclamped floats), rows bottom to top as GL stores them. */
+  /**
+   * The whole frame, RGBA in 0..1 (float targets: unclamped floats; 'float-r': one value a
+   * pixel), rows bottom to top as GL stores them.
+   */
   read(): Float32Array {
     return this.readRect(0, 0, this.width, this.height);
   }
 
-  /** Row y, counted from the top, RGBA. */
+  /** Row y, counted from the top (`channels` values a pixel). */
   readRow(y: number): Float32Array {
     return this.readRect(0, this.height - 1 - y, this.width, 1);
   }
 
-  /** Pixel (x, y), y counted from the top, RGBA. */
+  /** Pixel (x, y), y counted from the top (`channels` values). */
   readPixel(x: number, y: number): Float32Array {
     return this.readRect(x, this.height - 1 - y, 1, 1);
   }
@@ -121,8 +144,8 @@ export class Target {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.fb);
     let out: Float32Array;
     if (this.float) {
-      out = new Float32Array(n);
-      gl.readPixels(x, y, w, h, gl.RGBA, gl.FLOAT, out);
+      out = new Float32Array(w * h * this.channels);
+      gl.readPixels(x, y, w, h, this.channels === 1 ? gl.RED : gl.RGBA, gl.FLOAT, out);
     } else {
       const b = new Uint8Array(n);
       gl.readPixels(x, y, w, h, gl.RGBA, gl.UNSIGNED_BYTE, b);

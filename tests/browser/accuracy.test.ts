@@ -1,8 +1,8 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { encodeColour, toByte } from '../../src/model/encode.ts';
 import { cross, dot, normalize, sub, type Vec3 } from '../../src/model/vec.ts';
-import { KD, lightDirView, meshData, meshSpec, pixelToView, referenceShade } from '../../src/panels/accuracy/model.ts';
-import { navigate, notices, openPage, readout, readView, type OpenPage } from './harness.ts';
+import { KD, KS, lightDirView, meshData, meshSpec, pixelToView, referenceShade } from '../../src/panels/accuracy/model.ts';
+import { navigate, notices, openPage, readout, readView, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
 
 type Hook = { __accuracy: { read(size: number, what: 'reference' | { method: string; mesh: string }): number[] | null; time(gpu: boolean): Promise<{ source: string; samples: number[] } | null> } };
 
@@ -17,6 +17,57 @@ const SIZE = 48; // small renders: the sweep is 39 points, each measured and tim
 /** Wait until every point of the sweep is measured (data-ready comes after the selected one). */
 async function swept(p: OpenPage): Promise<void> {
   await p.page.waitForFunction(() => !!document.querySelector('[data-panel="accuracy"][data-ready][data-sweep="done"]'), { polling: 'mutation', timeout: 120_000 });
+}
+
+/**
+ * A point's readouts, computed here from two read-back pictures (the point's and the exact
+ * sphere's, RGBA, rows bottom to top), independently of the panel: the interior's RMSE, largest
+ * and 99th-percentile error (nearest rank, by sorting), the silhouette's area, and the largest
+ * error in the highlight, whose mask comes from the lecture's vectors (r = 2n(n·l) − l, or
+ * h = (l + v)/|l + v|) and Math.pow at each pixel centre.
+ */
+function expectedReadouts(img: Float32Array, ref: Float32Array, size: number, s: { model: string; n: number; light: number }): { rmse: number; maxerr: number; p99: number; silhouette: number; highlight: number } {
+  const l = lightDirView(s.light), v: Vec3 = [0, 0, 1];
+  const spec = new Float64Array(size * size);
+  let peak = 0;
+  for (let j = 0; j < size; j++) {
+    for (let i = 0; i < size; i++) {
+      const [x, y] = pixelToView(i, j, size, size);
+      if (x * x + y * y > 1 || s.model === 'lambert') continue;
+      const nrm: Vec3 = [x, y, Math.sqrt(1 - x * x - y * y)];
+      const nl = dot(nrm, l);
+      if (nl <= 0) continue;
+      const c = s.model === 'phong' ? dot(sub([2 * nl * nrm[0], 2 * nl * nrm[1], 2 * nl * nrm[2]], l), v) : dot(nrm, normalize([l[0], l[1], l[2] + 1]));
+      const k = j * size + i;
+      spec[k] = KS * Math.pow(Math.max(0, c), s.n);
+      peak = Math.max(peak, spec[k]!);
+    }
+  }
+  const errs: number[] = [];
+  let sil = 0, highlight = 0;
+  for (let k = 0; k < size * size; k++) {
+    const a = img[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
+    if (a !== b) sil++;
+    if (!(a && b)) continue;
+    let e = 0;
+    for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(img[4 * k + c]! - ref[4 * k + c]!));
+    errs.push(e);
+    if (peak > 0 && spec[k]! > 0.01 * peak) highlight = Math.max(highlight, e);
+  }
+  const sorted = [...errs].sort((a, b) => a - b);
+  return { rmse: Math.sqrt(errs.reduce((t, e) => t + e * e, 0) / errs.length), maxerr: sorted[sorted.length - 1]!, p99: sorted[Math.ceil(0.99 * sorted.length) - 1]!, silhouette: sil, highlight };
+}
+
+/** Every readPixels call from now on, as [width, height, format, type], in window.__reads. */
+function spyReadPixels(): void {
+  const w = window as unknown as { __reads: number[][] };
+  w.__reads = [];
+  const proto = WebGL2RenderingContext.prototype as unknown as { readPixels(...a: unknown[]): void };
+  const read = proto.readPixels;
+  proto.readPixels = function (this: unknown, ...a: unknown[]) {
+    w.__reads.push([a[2], a[3], a[4], a[5]] as number[]);
+    return read.apply(this, a);
+  };
 }
 
 describe('#/accuracy', () => {
@@ -325,6 +376,34 @@ describe('#/accuracy', () => {
     expect(await p.page.$eval('[data-panel="accuracy"]', (e) => e.getAttribute('data-sweep'))).toBe('done');
   });
 
+  it('measures a point on the GPU: one R32F readback, the numbers of two float pictures compared here', async () => {
+    for (const [q, st] of [
+      // states no other test opens: their errors are measured here, not taken from a finished sweep
+      ['model=phong&n=37&light=30&method=gouraud&mesh=uv16', { model: 'phong', n: 37, light: 30 }],
+      ['model=blinn&n=200&light=-61&method=flat&mesh=ico2', { model: 'blinn', n: 200, light: -61 }],
+      ['model=lambert&n=1&light=73&method=phong&mesh=uv8', { model: 'lambert', n: 1, light: 73 }],
+    ] as const) {
+      await p.page.evaluate(spyReadPixels);
+      await navigate(p.page, `#/accuracy?size=${SIZE}&${q}`);
+      const reads = await p.page.evaluate(() => {
+        const w = window as unknown as { __reads: number[][] };
+        const r = w.__reads;
+        w.__reads = [];
+        return r;
+      });
+      const GL_RED = 0x1903, GL_RGBA = 0x1908, GL_FLOAT = 0x1406;
+      const whole = reads.filter(([w, h]) => w === SIZE && h === SIZE);
+      // the selected point's errors: a picture-sized read of one float a pixel (a point of the old state
+      // may finish behind it: at least one), and no RGBA picture read back
+      expect(whole.filter(([, , f, t]) => f === GL_RED && t === GL_FLOAT).length, q).toBeGreaterThanOrEqual(1);
+      expect(whole.filter(([, , f]) => f === GL_RGBA).length, q).toBe(0);
+      const e = expectedReadouts(await readFloat(p, SIZE, { method: q.match(/method=(\w+)/)![1]!, mesh: q.match(/mesh=(\w+)/)![1]! }), await readFloat(p, SIZE, 'reference'), SIZE, st);
+      for (const [name, want] of [['rmse', e.rmse], ['maxerr', e.maxerr], ['p99', e.p99], ['highlight', e.highlight]] as const) expect(await readout(p.page, name), `${q}: ${name}`).toBeCloseTo(want, 6);
+      expect(await readout(p.page, 'silhouette'), q).toBe(e.silhouette);
+      if (st.model !== 'lambert') expect(e.highlight, q).toBeGreaterThan(0);
+    }
+  });
+
   it('has no console errors, and leaves no GL objects behind when closed', async () => {
     await navigate(p.page, '#/');
     const live = await p.page.evaluate(() => (window as unknown as { __shadingLab: { stats: { live: Record<string, number> } } }).__shadingLab.stats.live);
@@ -338,6 +417,31 @@ describe('#/accuracy with bad addresses', () => {
     const ns = await notices(p.page);
     for (const param of ['size', 'mesh', 'metric', 'n']) expect(ns.some((n) => n.toLowerCase().includes(param) || n.includes(param === 'n' ? 'Shininess' : param)), param).toBe(true);
     expect(Number.isFinite(await readout(p.page, 'rmse'))).toBe(true);
+    await p.close();
+  });
+});
+
+describe('#/accuracy without EXT_color_buffer_float', () => {
+  it('compares two 8-bit pictures on the CPU instead, and says so', async () => {
+    const p = await recordingPage();
+    // a GPU that cannot render to float targets: no R32F error image, no RGBA32F pictures
+    await p.page.evaluateOnNewDocument(() => {
+      const proto = WebGL2RenderingContext.prototype as unknown as { getExtension(name: string): unknown };
+      const get = proto.getExtension;
+      proto.getExtension = function (this: unknown, name: string) {
+        return name === 'EXT_color_buffer_float' ? null : get.call(this, name);
+      };
+    });
+    const st = { model: 'phong', n: 32, light: 30 };
+    await p.page.goto(url(`#/accuracy?size=${SIZE}&model=phong&n=32&light=30&method=gouraud&mesh=uv16`), { waitUntil: 'load' });
+    await waitReady(p.page);
+    expect(await p.page.$eval('[data-panel="accuracy"]', (e) => e.textContent)).toContain('Errors from an 8-bit readback');
+    const img = await readFloat(p, SIZE, { method: 'gouraud', mesh: 'uv16' });
+    // 8 bits: every channel a multiple of 1/255
+    expect(img.every((x) => Math.abs(x * 255 - Math.round(x * 255)) < 1e-4)).toBe(true);
+    const e = expectedReadouts(img, await readFloat(p, SIZE, 'reference'), SIZE, st);
+    for (const [name, want] of [['rmse', e.rmse], ['maxerr', e.maxerr], ['p99', e.p99], ['highlight', e.highlight]] as const) expect(await readout(p.page, name), name).toBeCloseTo(want, 6);
+    expect(await readout(p.page, 'silhouette')).toBe(e.silhouette);
     await p.close();
   });
 });

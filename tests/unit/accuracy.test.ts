@@ -5,11 +5,11 @@ import { summarize } from '../../src/gl/timer.ts';
 import { facetNormals } from '../../src/mesh/mesh.ts';
 import { encodeColour } from '../../src/model/encode.ts';
 import { shade, type Light, type Material } from '../../src/model/lighting.ts';
-import { dot, length } from '../../src/model/vec.ts';
+import { dot, length, normalize, scale, sub, type Vec3 } from '../../src/model/vec.ts';
 import { validateSchema, withCommon } from '../../src/params/schema.ts';
 import { faceted } from '../../src/panels/accuracy/faceted.ts';
-import { compareImages, falseColour, paretoFront, percentile, maxErrorByEdgeDistance } from '../../src/panels/accuracy/metrics.ts';
-import { KD, KS, LIGHT_ELEVATION, lightDirView, MESH_IDS, meshData, meshSpec, pixelToView, referenceImage, referenceShade, triangles, type LightingModel } from '../../src/panels/accuracy/model.ts';
+import { compareImages, errorCodes, errorStats, falseColour, NEITHER, paretoFront, percentile, maxErrorByEdgeDistance, SILHOUETTE } from '../../src/panels/accuracy/metrics.ts';
+import { highlightMask, KD, KS, LIGHT_ELEVATION, lightDirView, MESH_IDS, meshData, meshSpec, pixelToView, referenceImage, referenceShade, triangles, type LightingModel } from '../../src/panels/accuracy/model.ts';
 import { schema } from '../../src/panels/accuracy/schema.ts';
 import { defines } from '../../src/panels/accuracy/scene.ts';
 
@@ -61,6 +61,35 @@ describe('accuracy: the double-precision reference', () => {
     expect(outside).toBeGreaterThan(inside);
     const diffuseOnly = referenceImage(48, 48, { model: 'lambert', n: 32, l: lightDirView(30) });
     expect(diffuseOnly.highlight.some((x) => x)).toBe(false);
+  });
+
+  it('marks, pixel by pixel, where k_s (r·v)^n or k_s (n·h)^n exceeds 1 % of its largest value on the picture', () => {
+    // the lecture's vectors at each pixel centre, and Math.pow: not the model's algebra
+    for (const [model, n, theta] of [['phong', 32, 30], ['phong', 200, -70], ['blinn', 8, 50], ['blinn', 1, 0]] as const) {
+      const l = lightDirView(theta), v: Vec3 = [0, 0, 1], size = 40;
+      const spec = new Float64Array(size * size);
+      for (let j = 0; j < size; j++) {
+        for (let i = 0; i < size; i++) {
+          const [x, y] = pixelToView(i, j, size, size);
+          if (x * x + y * y > 1) continue;
+          const nrm: Vec3 = [x, y, Math.sqrt(1 - x * x - y * y)];
+          const nl = dot(nrm, l);
+          if (nl <= 0) continue;
+          const c = model === 'phong' ? dot(sub(scale(nrm, 2 * nl), l), v) : dot(nrm, normalize([l[0] + v[0], l[1] + v[1], l[2] + v[2]]));
+          spec[j * size + i] = KS * Math.pow(Math.max(0, c), n);
+        }
+      }
+      const peak = Math.max(...spec);
+      const mask = highlightMask(size, size, { model, n, l });
+      let inside = 0;
+      for (let k = 0; k < spec.length; k++) {
+        // a pixel within 1e-9 of the threshold may fall either way
+        if (Math.abs(spec[k]! - 0.01 * peak) > 1e-9) expect(mask[k], `${model} n=${n} θ=${theta}, pixel ${k}`).toBe(spec[k]! > 0.01 * peak ? 1 : 0);
+        inside += mask[k]!;
+      }
+      expect(inside, `${model} n=${n}`).toBeGreaterThan(0);
+    }
+    expect(highlightMask(20, 20, { model: 'lambert', n: 32, l: lightDirView(30) }).some((x) => x)).toBe(false);
   });
 
   it('maps pixel centres to view space with the sphere filling 0.9 of the half-size', () => {
@@ -126,6 +155,30 @@ describe('accuracy: error statistics', () => {
     expect(e.highlightMax).toBeCloseTo(0.1, 6);
     expect(Number.isNaN(e.image[4]!)).toBe(true);
     expect(e.image[2]).toBeCloseTo(0.3, 6);
+  });
+
+  it('codes an error image as the GPU does: the error inside, SILHOUETTE where one covers, NEITHER where none does', () => {
+    const ref = rgba([0.5, null, 0.5, null]);
+    const mesh = rgba([0.25, 0.5, null, null]);
+    expect(Array.from(errorCodes(mesh, ref, 2, 2))).toEqual([0.25, SILHOUETTE, SILHOUETTE, NEITHER]);
+    expect(SILHOUETTE).toBeLessThan(0);
+    expect(NEITHER).toBeLessThan(0);
+    expect(SILHOUETTE).not.toBe(NEITHER);
+  });
+
+  it('gives the same statistics from codes as from the two pictures', () => {
+    const codes = Float32Array.from([0, 0.1, SILHOUETTE, NEITHER, 0.4, 0.2, NEITHER, 0]);
+    const hl = Uint8Array.from([0, 1, 1, 0, 0, 1, 0, 0]);
+    const e = errorStats(codes, hl);
+    expect(e.interior).toBe(5);
+    expect(e.silhouette).toBe(1);
+    expect(e.maxerr).toBeCloseTo(0.4, 6);
+    expect(e.rmse).toBeCloseTo(Math.sqrt((0.01 + 0.16 + 0.04) / 5), 6);
+    expect(e.p99).toBeCloseTo(0.4, 6);
+    expect(e.highlightMax).toBeCloseTo(0.2, 6); // the silhouette pixel in the mask does not count
+    expect(Array.from(e.image, (x) => (Number.isNaN(x) ? 'out' : Math.round(x * 10)))).toEqual([0, 1, 'out', 'out', 4, 2, 'out', 0]);
+    const ref = rgba([0.5, 0.5, null, 0.2]), mesh = rgba([0.6, 0.5, 0.9, 0.2]);
+    expect(compareImages(mesh, ref, 2, 2, null)).toEqual(errorStats(errorCodes(mesh, ref, 2, 2), null));
   });
 
   it('takes the largest channel difference of a pixel', () => {

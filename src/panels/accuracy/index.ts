@@ -1,5 +1,4 @@
 import './accuracy.css';
-import type { summarize } from '../../gl/timer.ts';
 import { Plot } from '../../plot/plot.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h, svg } from '../../ui/dom.ts';
@@ -9,7 +8,7 @@ import { provideAccuracyShaders } from './chunks.ts';
 import type * as Lesson from './lesson.ts';
 import type { TimedPoint } from './lesson.ts';
 import { NARROW, paretoFront, relativeSpread, timeUntilNarrow, type Spread } from './metrics.ts';
-import { MESH_IDS, METHODS, meshSpec, type AccuracyState, type Method } from './model.ts';
+import { MESH_IDS, METHODS, meshSpec, triangles, type AccuracyState, type Method } from './model.ts';
 import { AccuracyScene, type Measurement, type Sweep } from './scene.ts';
 import { schema } from './schema.ts';
 import { ErrorImage } from './view.ts';
@@ -50,6 +49,13 @@ function decadeDomain(values: number[], floor: number): [number, number] {
   const hi = Math.pow(10, Math.ceil(Math.log10(Math.max(...v) * 1.0001)));
   return [lo, hi > lo ? hi : lo * 10];
 }
+
+/**
+ * How long the controls must rest before the other points are measured: while a slider is
+ * dragged (a change a frame) or a key held, each change shows its own point and nothing else
+ * competes for the main thread or the GPU.
+ */
+const QUIET_MS = 150;
 
 function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
   provideAccuracyShaders();
@@ -95,6 +101,8 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
   const q3 = host.readout('ms-q3', 'Draw time, upper quartile', (x) => `${formatNumber(x)} ms`);
   /** the selected point's spread, for the words of its readout */
   let selSpread: Spread | null = null;
+  /** the error image on show */
+  let shownImage: Float32Array | null = null;
   const spread = host.readout('spread', 'Draw time, IQR / median', (x) => `${formatNumber(100 * x, 2)} %${selSpread?.narrow ? ', narrow' : ': not narrow'}`);
   const samples = host.readout('samples', 'Timing samples', (x) => `${x} samples`);
   /** where the median is 0 (draws under the clock's resolution) IQR / median has no value */
@@ -230,7 +238,6 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     gate = r.catch(() => undefined);
     return r;
   };
-  const times = new Map<string, ReturnType<typeof summarize>>();
   /** finished sweeps by state (the most recent few: a point's image is size² floats) */
   const finished = new Map<string, TimedSweep>();
   const KEEP = 8;
@@ -246,6 +253,7 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
 
   /** each point's timing, by size, model, method and mesh (n and the light change the picture, not the work) */
   const spreads = new Map<string, Spread>();
+  const spreadKey = (s: AccuracyState, method: Method, mesh: string): string => `${s.size}|${s.model}|${method}|${mesh}`;
   /**
    * Work for `gen` is still wanted. A background point is also dropped as soon as the controls
    * ask for another state (not at the next frame's update, which bumps the generation), so a
@@ -267,20 +275,16 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     exclusive(async () => {
       if (!live(gen)) return null;
       scene.state = { model: s.model, n: s.n, light: s.light };
-      // the key of the scene's own timing cache: filled here, so that measure() times nothing again
-      const key = `${s.size}|${s.model}|${method}|${mesh}`;
+      const key = spreadKey(s, method, mesh);
       let sp = spreads.get(key);
       if (!sp) {
         const t = await timeSpread(s, method, mesh, gen);
         if (!t || !live(gen)) return null;
         spreads.set(key, (sp = t));
-        times.set(key, { median: t.median, iqr: t.q3 - t.q1, min: t.min, max: t.max });
       }
-      const r = await scene.measure(s.size, [mesh], [method], { repeats: REPEATS, batch: BATCH, times, onProgress: () => live(gen) });
-      if (!r || gen !== generation) return null;
-      const spread = sp;
-      // the spread is the panel's, whatever the scene's cache held
-      return { ...r, points: r.points.map((p) => ({ ...p, ...spread, ms: spread.median, msIqr: spread.q3 - spread.q1 })) };
+      const e = scene.errors(s.size, method, mesh);
+      const point: Point = { ...e, ...sp, method, mesh, triangles: triangles(meshSpec(mesh)), ms: sp.median, msIqr: sp.q3 - sp.q1, msMin: sp.min, msMax: sp.max };
+      return { size: s.size, ...scene.readback, points: [point] };
     });
 
   const update = async (s: AccuracyState): Promise<void> => {
@@ -292,13 +296,23 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     const gen = generation;
     scene.state = { model: s.model, n: s.n, light: s.light };
     scene.selected = { method: s.method, mesh: s.mesh };
-    if (!(await exclusive(async () => view.available && view.draw()))) {
+    const draw = (): Promise<boolean> => exclusive(async () => view.available && view.draw());
+    if (!view.available) {
       status.textContent = 'Nothing can be measured without WebGL2.';
       host.root.dataset.sweep = 'none';
       return;
     }
     rendererText.hidden = false;
     let sw = finished.get(key) ?? (partial?.key === key ? partial.sweep : null);
+    const known = !!sw && has(sw, s.method, s.mesh);
+    // The view is drawn first where the point is known or must still be timed (rounds of draws,
+    // with breaths between), so the picture shows at once. Where only its errors are new (n or
+    // the light changed), it is drawn after they are read back: the GPU then draws it while the
+    // CPU makes the readouts, instead of the readback waiting for it (at 1280×720 on this
+    // machine's SwiftShader, a 1-pixel readback after each draw gave the 360² view 9 ms, the
+    // 256² method 5 ms and the error pass 3 ms).
+    const viewFirst = known || !spreads.has(spreadKey(s, s.method, s.mesh));
+    if (viewFirst && !(await draw())) return;
     if (!sw || !has(sw, s.method, s.mesh)) {
       status.textContent = 'Measuring the selected point…';
       const first = await measureOne(s, s.method, s.mesh, gen);
@@ -306,6 +320,7 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
       sw = sw ? merged(sw, first) : first;
       partial = { key, sweep: sw };
     }
+    if (!viewFirst && !(await draw())) return;
     const shown = sw;
     await exclusive(async () => show(shown, s));
     if (!finished.has(key)) void sweepRest(key, gen);
@@ -315,11 +330,17 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
   async function sweepRest(key: string, gen: number): Promise<void> {
     if (background === key) return;
     background = key;
+    let first = true;
     try {
       for (const mesh of MESH_IDS) {
         for (const method of METHODS) {
           if (gen !== generation || partial?.key !== key) return;
           if (has(partial.sweep, method, mesh)) continue;
+          // one point a task, the first once the controls have rested: a change that comes
+          // meanwhile cancels the sweep, and one that comes later waits for one point at most
+          await new Promise((r) => setTimeout(r, first ? QUIET_MS : 0));
+          first = false;
+          if (gen !== generation || partial?.key !== key) return;
           const r = await measureOne(host.values(), method, mesh, gen);
           if (!r || gen !== generation || partial?.key !== key) return;
           const part = (partial.sweep = merged(partial.sweep, r));
@@ -369,7 +390,9 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
       spreadNone.hidden = rel !== null;
       if (rel !== null) spread.set(rel);
       spread.element.dataset.narrow = sel.narrow ? '1' : '0';
-      errorImage.show(sel.image, sw.size, sel.p99 > 0 ? sel.p99 : sel.maxerr, sel.maxerr, `${sel.method} shading, ${sel.mesh} (${sel.triangles} triangles)`);
+      // a point that landed behind it leaves the selected point's image as it is
+      if (sel.image !== shownImage) errorImage.show(sel.image, sw.size, sel.p99 > 0 ? sel.p99 : sel.maxerr, sel.maxerr, `${sel.method} shading, ${sel.mesh} (${sel.triangles} triangles)`);
+      shownImage = sel.image;
       viewCaption.textContent = `${sel.method} shading of ${sel.mesh}, ${sel.triangles} triangles (${s.model} lighting${s.model === 'lambert' ? '' : `, n = ${s.n}`}).`;
     }
     drawTable(sw, s);

@@ -19,17 +19,46 @@ export interface ErrorStats {
   image: Float32Array;
 }
 
-export function compareImages(mesh: Float32Array, ref: Float32Array, width: number, height: number, highlight: Uint8Array | null): ErrorStats {
+/** An error image's code where neither picture covers the pixel (an interior pixel's code is its error, ≥ 0). */
+export const NEITHER = -1;
+/** The code where exactly one of the two pictures covers the pixel. */
+export const SILHOUETTE = -2;
+
+/**
+ * The error image of two RGBA pictures (rows bottom to top): the largest of |mesh − ref| over r,
+ * g, b where both cover a pixel, SILHOUETTE where one does, NEITHER where none does. What
+ * programs/error-image.frag computes on the GPU, here on the CPU
+ * (a browser that cannot render to R32F, the bench, the tests).
+ */
+export function errorCodes(mesh: Float32Array, ref: Float32Array, width: number, height: number): Float32Array {
   const n = width * height;
-  const image = new Float32Array(n).fill(NaN);
+  const out = new Float32Array(n);
+  for (let k = 0; k < n; k++) {
+    const a = mesh[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
+    if (!(a && b)) {
+      out[k] = a || b ? SILHOUETTE : NEITHER;
+      continue;
+    }
+    let e = 0;
+    for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(mesh[4 * k + c]! - ref[4 * k + c]!));
+    out[k] = e;
+  }
+  return out;
+}
+
+/** The statistics of an error image (errorCodes()' codes, or the GPU's); `highlight` marks the highlight region. */
+export function errorStats(codes: Float32Array, highlight: Uint8Array | null): ErrorStats {
+  const n = codes.length;
+  const image = new Float32Array(n);
   const errs = new Float64Array(n);
   let count = 0, sum2 = 0, maxerr = 0, highlightMax = 0, silhouette = 0;
   for (let k = 0; k < n; k++) {
-    const a = mesh[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
-    if (a !== b) silhouette++;
-    if (!(a && b)) continue;
-    let e = 0;
-    for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(mesh[4 * k + c]! - ref[4 * k + c]!));
+    const e = codes[k]!;
+    if (!(e >= 0)) {
+      if (e === SILHOUETTE) silhouette++;
+      image[k] = NaN;
+      continue;
+    }
     image[k] = e;
     errs[count++] = e;
     sum2 += e * e;
@@ -39,19 +68,32 @@ export function compareImages(mesh: Float32Array, ref: Float32Array, width: numb
   return { interior: count, rmse: count ? Math.sqrt(sum2 / count) : 0, maxerr, p99: percentile(errs.subarray(0, count), 0.99), highlightMax, silhouette, image };
 }
 
+/** The errors of a rendered RGBA picture against the reference (both read back, rows bottom to top). */
+export function compareImages(mesh: Float32Array, ref: Float32Array, width: number, height: number, highlight: Uint8Array | null): ErrorStats {
+  return errorStats(errorCodes(mesh, ref, width, height), highlight);
+}
+
 /**
  * The p-quantile (nearest rank) of the values; 0 for none. NaN ranks above every number, as in
  * a sorted Float64Array. Found by quickselect (three-way partition, so that runs of equal values,
  * an image's many exact zeros, stay linear), not by sorting: sorting the 100,000-odd interior
  * errors took 10 ms of each change of #/accuracy (a CPU profile of 20 changes of n), this 2.3 ms.
+ * The copy that drops NaN is a plain loop: Float64Array.filter() took 8.2 of 8.7 ms for 50,000
+ * values under vitest in Node 20, the loop leaves 0.7 ms in all.
  */
 export function percentile(values: ArrayLike<number>, p: number): number {
   const n = values.length;
   if (!n) return 0;
   const k = Math.min(n - 1, Math.max(0, Math.ceil(p * n) - 1));
-  const a = Float64Array.from(values).filter((v) => v === v);
-  if (k >= a.length) return NaN;
-  let lo = 0, hi = a.length - 1;
+  // the numbers, copied by hand: typed-array filter() with a callback took 8 of 9 ms here
+  const a = new Float64Array(n);
+  let m = 0;
+  for (let i = 0; i < n; i++) {
+    const v = values[i]!;
+    if (v === v) a[m++] = v;
+  }
+  if (k >= m) return NaN;
+  let lo = 0, hi = m - 1;
   while (lo < hi) {
     // a[lo..lt) < pivot, a[lt..i) = pivot, a(gt..hi] > pivot
     const pivot = a[(lo + hi) >> 1]!;
@@ -88,20 +130,31 @@ export function paretoFront(points: readonly ParetoPoint[]): number[] {
   return out.sort((a, b) => points[a]!.ms - points[b]!.ms);
 }
 
+/** The false-colour ramp's stops: black, blue, magenta, orange, yellow. */
+const RAMP: ReadonlyArray<readonly [number, number, number]> = [
+  [0, 0, 0],
+  [30, 40, 160],
+  [170, 40, 150],
+  [240, 120, 30],
+  [255, 240, 80],
+];
+
 /** A false-colour ramp for error images: black (0) through blue, magenta, orange to yellow (≥ max). */
 export function falseColour(t: number): [number, number, number] {
-  const stops: Array<[number, number, number]> = [
-    [0, 0, 0],
-    [30, 40, 160],
-    [170, 40, 150],
-    [240, 120, 30],
-    [255, 240, 80],
-  ];
-  const x = Math.max(0, Math.min(1, t)) * (stops.length - 1);
-  const i = Math.min(stops.length - 2, Math.floor(x));
+  const out = new Uint8ClampedArray(3);
+  falseColourInto(t, out, 0);
+  return [out[0]!, out[1]!, out[2]!];
+}
+
+/** falseColour(t) written to out[k..k+2], allocating nothing: an error image paints 65,536 of them at 256². */
+export function falseColourInto(t: number, out: Uint8ClampedArray, k: number): void {
+  const x = Math.max(0, Math.min(1, t)) * (RAMP.length - 1);
+  const i = Math.min(RAMP.length - 2, Math.floor(x));
   const f = x - i;
-  const a = stops[i]!, b = stops[i + 1]!;
-  return [Math.round(a[0] + (b[0] - a[0]) * f), Math.round(a[1] + (b[1] - a[1]) * f), Math.round(a[2] + (b[2] - a[2]) * f)];
+  const a = RAMP[i]!, b = RAMP[i + 1]!;
+  out[k] = Math.round(a[0] + (b[0] - a[0]) * f);
+  out[k + 1] = Math.round(a[1] + (b[1] - a[1]) * f);
+  out[k + 2] = Math.round(a[2] + (b[2] - a[2]) * f);
 }
 
 /**

@@ -2,14 +2,14 @@ import { lightProduct } from '../../gl/light-products.ts';
 import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
 import { Target } from '../../gl/target.ts';
-import { DrawTimer, summarize, type TimeSource } from '../../gl/timer.ts';
+import { DrawTimer, type TimeSource } from '../../gl/timer.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
 import type { Defines } from '../../shaderlib/assemble.ts';
 import { faceted } from './faceted.ts';
-import { compareImages, type ErrorStats } from './metrics.ts';
+import { compareImages, errorStats, type ErrorStats } from './metrics.ts';
 import { ExactSphere } from '../surface-shaders.ts';
-import { KD, KS, lightDirView, meshData, meshSpec, projection, referenceImage, triangles, type LightingModel, type Method } from './model.ts';
+import { highlightMask, KD, KS, lightDirView, meshData, meshSpec, projection, type LightingModel, type Method } from './model.ts';
 
 export interface SceneState {
   model: LightingModel;
@@ -54,19 +54,25 @@ export function defines(model: LightingModel, shading: Method): Defines {
 /**
  * The measured scene's GL side: meshes (indexed with analytic normals for Gouraud and Phong,
  * de-indexed with facet normals for flat), the surface and exact-sphere programs, an offscreen
- * float target. render() shows the selected point in the view; measure() runs the sweep.
+ * float target. render() shows the selected point in the view; errors() measures a point.
+ * Protected members are for the benchmark's page (bench/lab.ts), which adds its floor.
  */
 export class AccuracyScene implements ViewScene {
-  private gl: WebGL2RenderingContext | null = null;
-  private programs: ProgramCache | null = null;
+  protected gl: WebGL2RenderingContext | null = null;
+  protected programs: ProgramCache | null = null;
   private meshes = new Map<string, GpuMesh>();
   /** disposed (the panel closed, or the context went): a sweep still in flight draws nothing */
   private closed = true;
   private target: Target | null = null;
+  /** the error pass's R32F target (null until needed; `ok` false where R32F cannot be drawn to) */
+  private errorTarget: Target | null = null;
   /** no attributes: the exact sphere's vertex shader makes its triangle from gl_VertexID */
   private sphere: ExactSphere | null = null;
-  /** measure()'s last reference: its key (size, model, n, light), the GPU's image and the CPU's */
-  private reference: [string, Float32Array, ReturnType<typeof referenceImage>] | null = null;
+  /**
+   * errors()' last reference: its key (size, model, n, light), the highlight mask, and the
+   * exact sphere's read-back picture where the errors are computed on the CPU (no R32F target)
+   */
+  private reference: { key: string; highlight: Uint8Array; picture: Float32Array | null } | null = null;
   state: SceneState = { model: 'phong', n: 32, light: 30 };
   selected: { method: Method; mesh: string } = { method: 'phong', mesh: 'uv64' };
 
@@ -85,7 +91,7 @@ export class AccuracyScene implements ViewScene {
     this.sphere = new ExactSphere(gl);
   }
 
-  private mesh(id: string, flat: boolean): GpuMesh {
+  protected mesh(id: string, flat: boolean): GpuMesh {
     const key = `${id}:${flat ? 'facets' : 'smooth'}`;
     let m = this.meshes.get(key);
     if (!m) {
@@ -112,7 +118,7 @@ export class AccuracyScene implements ViewScene {
    * at most one triangle, so it needs no depth test (on SwiftShader the test and the depth
    * buffer's clear cost about 1.3 ms of a 1920×1080 frame, 8 %).
    */
-  private begin(gl: WebGL2RenderingContext): void {
+  protected begin(gl: WebGL2RenderingContext): void {
     gl.clearColor(0, 0, 0, 0);
     gl.disable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE);
@@ -146,18 +152,6 @@ export class AccuracyScene implements ViewScene {
     this.drawMethod(this.selected.method, this.selected.mesh, width, height);
   }
 
-  /** The benchmark's floor: the same triangles with a constant colour. */
-  drawFill(meshId: string, width: number, height: number): void {
-    const gl = this.gl!;
-    const p = this.programs!.get({ name: 'fill', vertex: 'programs/fill.vert', fragment: 'programs/fill.frag', defines: {} });
-    this.begin(gl);
-    p.use();
-    p.set('u_projection', projection(width, height));
-    p.set('u_modelView', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-    p.set('u_colour', [KD, KD, KD]);
-    this.mesh(meshId, false).draw();
-  }
-
   private targetOf(width: number, height: number): Target {
     if (!this.target || this.target.width !== width || this.target.height !== height) {
       this.target?.dispose();
@@ -177,43 +171,64 @@ export class AccuracyScene implements ViewScene {
     return px;
   }
 
-  /**
-   * Errors of every point against the reference, and their draw times. `times` caches timings
-   * by size, model, method and mesh: n and the light change the picture, not the work, so a
-   * change of either re-measures errors only. `onProgress` may return false to abandon the
-   * sweep (the state changed meanwhile).
-   */
-  async measure(size: number, meshes: readonly string[], methods: readonly Method[], o: { repeats: number; batch: number; onProgress?: (done: number, total: number) => boolean; times?: Map<string, ReturnType<typeof summarize>> }): Promise<Sweep | null> {
-    const gl = this.gl!;
-    // the exact sphere read back, and shaded in double precision on the CPU: kept for the next
-    // call, since every point of a sweep (one call each) compares with the same reference
-    const s = this.state, refKey = `${size}|${s.model}|${s.n}|${s.light}`;
-    if (this.reference?.[0] !== refKey) this.reference = [refKey, this.readFloat(size, size, 'reference'), referenceImage(size, size, { model: s.model, n: s.n, l: lightDirView(s.light) })];
-    const [, ref, cpuRef] = this.reference;
-    const timer = new DrawTimer(gl);
-    const t = this.targetOf(size, size);
-    const points: Measurement[] = [];
-    const total = meshes.length * methods.length;
-    for (const mesh of meshes) {
-      for (const method of methods) {
-        await new Promise((r) => setTimeout(r, 0)); // let the page breathe between points
-        // asked after the breath: a change that arrived meanwhile stops it here
-        if (gl.isContextLost() || (o.onProgress && !o.onProgress(points.length, total))) return null;
-        const img = this.readFloat(size, size, { method, mesh });
-        const e = compareImages(img, ref, size, size, cpuRef.highlight);
-        const key = `${size}|${this.state.model}|${method}|${mesh}`;
-        let s = o.times?.get(key);
-        if (!s) {
-          t.bind();
-          const timing = await timer.time(() => this.drawMethod(method, mesh, size, size), { repeats: o.repeats, batch: o.batch, warmup: 1 });
-          t.unbind();
-          s = summarize(timing.samples);
-          o.times?.set(key, s);
-        }
-        points.push({ ...e, method, mesh, triangles: triangles(meshSpec(mesh)), ms: s.median, msIqr: s.iqr, msMin: s.min, msMax: s.max });
-      }
+  /** The error pass's target at this size: R32F, or one whose `ok` is false where the browser cannot draw to R32F. */
+  private errorTargetOf(size: number): Target {
+    if (!this.errorTarget || this.errorTarget.width !== size) {
+      this.errorTarget?.dispose();
+      this.errorTarget = new Target(this.gl!, size, size, { colour: 'float-r', depth: false });
     }
-    return { size, source: timer.source, float: t.float, points };
+    return this.errorTarget;
+  }
+
+  /**
+   * The error image of a method against the exact sphere, on the GPU: the method drawn into the
+   * RGBA32F target, then the exact sphere's error pass (programs/error-image.frag) into
+   * the R32F one, read back as one float a pixel. `meanwhile` runs on the CPU while the GPU
+   * draws. Null where there is no R32F target (the CPU compares two read-back pictures instead).
+   */
+  private gpuErrors(size: number, method: Method, mesh: string, meanwhile: () => void): Float32Array | null {
+    const errors = this.errorTargetOf(size);
+    if (!errors.ok) return null;
+    const gl = this.gl!;
+    const picture = this.targetOf(size, size);
+    picture.bind();
+    this.drawMethod(method, mesh, size, size);
+    errors.bind();
+    const p = this.programs!.get({ name: 'error-image', vertex: 'programs/exact-sphere.vert', fragment: 'programs/error-image.frag', defines: defines(this.state.model, 'phong') });
+    p.use();
+    this.lit(p, size, size);
+    picture.bindTexture(0);
+    p.set('u_method', 0);
+    this.sphere?.draw(p, size, size); // every pixel written: no clear
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.flush(); // the GPU starts now, while the CPU does its part
+    meanwhile();
+    const codes = errors.read();
+    errors.unbind();
+    return codes;
+  }
+
+  /**
+   * The errors of one method and mesh against the exact sphere of this state, at size × size.
+   * The highlight mask (double precision, on the CPU) is kept for the next call: every point of
+   * a sweep compares with the same reference. The panel times points itself (timeOnce).
+   */
+  errors(size: number, method: Method, mesh: string): ErrorStats {
+    const s = this.state, key = `${size}|${s.model}|${s.n}|${s.light}`;
+    if (this.reference?.key !== key) this.reference = null;
+    const reference = (): { key: string; highlight: Uint8Array; picture: Float32Array | null } =>
+      (this.reference ??= { key, highlight: highlightMask(size, size, { model: s.model, n: s.n, l: lightDirView(s.light) }), picture: null });
+    const codes = this.gpuErrors(size, method, mesh, reference);
+    if (codes) return errorStats(codes, reference().highlight);
+    // no R32F target: both pictures read back whole, compared here (8-bit without EXT_color_buffer_float)
+    const ref = reference();
+    ref.picture ??= this.readFloat(size, size, 'reference');
+    return compareImages(this.readFloat(size, size, { method, mesh }), ref.picture, size, size, ref.highlight);
+  }
+
+  /** How points are timed here, and whether the last errors() read floats back (else 8 bits). */
+  get readback(): { source: TimeSource; float: boolean } {
+    return { source: new DrawTimer(this.gl!).source, float: this.target?.float ?? false };
   }
 
   /** Time one point offscreen, forcing the CPU fallback when `useGpuTimer` is false. */
@@ -232,6 +247,8 @@ export class AccuracyScene implements ViewScene {
     this.meshes.clear();
     this.target?.dispose();
     this.target = null;
+    this.errorTarget?.dispose();
+    this.errorTarget = null;
     this.sphere?.dispose();
     this.sphere = null;
   }

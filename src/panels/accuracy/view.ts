@@ -1,7 +1,7 @@
 import { h, svg } from '../../ui/dom.ts';
 import { FigureText } from '../../plot/figure-text.ts';
 import { formatNumber } from '../../ui/format.ts';
-import { falseColour } from './metrics.ts';
+import { falseColourInto } from './metrics.ts';
 
 /**
  * The error image of one point in false colour, with its scale: black is no error, yellow the
@@ -19,7 +19,9 @@ export class ErrorImage {
     const gradId = `ramp-${Math.random().toString(36).slice(2, 8)}`;
     const grad = svg('linearGradient', { id: gradId, x1: 0, y1: 1, x2: 0, y2: 0 });
     for (let k = 0; k <= 8; k++) {
-      const [r, g, b] = falseColour(k / 8);
+      const c = new Uint8ClampedArray(3);
+      falseColourInto(k / 8, c, 0);
+      const [r, g, b] = c;
       grad.append(svg('stop', { offset: k / 8, 'stop-color': `rgb(${r},${g},${b})` }));
     }
     this.scaleTop = svg('text', { x: 26, y: 14, 'data-text': 'tick' }, '');
@@ -45,15 +47,14 @@ export class ErrorImage {
     if (!ctx) return;
     const out = ctx.createImageData(size, size);
     if (!(top > 0)) top = 1;
+    const data = out.data;
     for (let y = 0; y < size; y++) {
       for (let x = 0; x < size; x++) {
         const e = image[(size - 1 - y) * size + x]!; // GL rows are bottom to top
         const k = (y * size + x) * 4;
-        const [r, g, b] = Number.isNaN(e) ? [96, 96, 96] : falseColour(e / top);
-        out.data[k] = r;
-        out.data[k + 1] = g;
-        out.data[k + 2] = b;
-        out.data[k + 3] = 255;
+        if (Number.isNaN(e)) data[k] = data[k + 1] = data[k + 2] = 96;
+        else falseColourInto(e / top, data, k);
+        data[k + 3] = 255;
       }
     }
     ctx.putImageData(out, 0, 0);
