@@ -61,8 +61,90 @@ export function inPage(id, n, o = {}) {
 }
 
 /**
+ * In the page: record, for each drag move that changes the slider of panel `id` (data-panel),
+ * the time from the pointer event's time stamp to the animation frame after data-ready, into
+ * window.__drag.times. Self-contained: puppeteer sends its source to the page.
+ */
+export function recordDrag(id) {
+  const d = (window.__drag = { times: [], start: 0, busy: false });
+  const root = () => document.querySelector(`[data-panel="${id}"]`);
+  const stamp = (e) => {
+    if (e.buttons) d.start = e.timeStamp;
+  };
+  document.addEventListener('pointerdown', stamp, true);
+  document.addEventListener('pointermove', stamp, true);
+  document.addEventListener('input', () => {
+    if (d.busy) return;
+    d.busy = true;
+    const t0 = d.start;
+    // the change's own handlers run after this one (capture): look for data-ready after them
+    setTimeout(() => {
+      const done = () => requestAnimationFrame(() => {
+        d.times.push(performance.now() - t0);
+        d.busy = false;
+      });
+      if (root().hasAttribute('data-ready')) return done();
+      const mo = new MutationObserver(() => root().hasAttribute('data-ready') && (mo.disconnect(), done()));
+      mo.observe(root(), { attributes: true, attributeFilter: ['data-ready'] });
+    }, 0);
+  }, true);
+}
+
+/**
+ * Drag the first slider of panel `id` through `n` positions (those of inPage()), each move once
+ * the last one's frame is in and 0-16 ms later; the times of recordDrag(). A move the slider does
+ * not follow (no change within 3 s) is left out.
+ */
+export async function dragSlider(page, id, n) {
+  const sel = `[data-panel="${id}"] form.controls input[type=range]`;
+  const box = await page.$eval(sel, (s) => {
+    s.scrollIntoView({ block: 'center' });
+    const r = s.getBoundingClientRect();
+    return { x: r.x, y: r.y + r.height / 2, w: r.width };
+  });
+  await page.evaluate(recordDrag, id);
+  const at = (i) => box.x + box.w * (0.3 + 0.4 * ((i * 0.37) % 1));
+  await page.mouse.move(at(n), box.y);
+  await page.mouse.down();
+  await page.waitForFunction(() => window.__drag.times.length > 0 || !window.__drag.busy, { polling: 'raf' });
+  await page.waitForFunction(() => !window.__drag.busy, { polling: 'raf' });
+  await page.evaluate(() => (window.__drag.times = []));
+  for (let i = 0; i < n; i++) {
+    const before = await page.evaluate(() => window.__drag.times.length);
+    // a hand does not move in step with the frames: each move lands 0-16 ms into one
+    await new Promise((r) => setTimeout(r, (i * 7) % 17));
+    await page.mouse.move(at(i), box.y);
+    await page.waitForFunction((k) => window.__drag.times.length > k, { polling: 'raf', timeout: 3000 }, before).catch(() => {});
+  }
+  await page.mouse.up();
+  await page.waitForFunction(() => !window.__drag.busy, { polling: 'raf' });
+  return page.evaluate(() => window.__drag.times);
+}
+
+/** A page that draws nothing: a slider whose change marks the panel ready in the next animation frame. */
+const FLOOR_PAGE = `<!doctype html><meta name="viewport" content="width=device-width"><div data-panel="floor" data-ready><form class="controls"><input type="range" min="0" max="100" value="50" style="width:600px"></form></div>
+<script>const root = document.querySelector('[data-panel]');
+document.querySelector('input').addEventListener('input', () => { root.removeAttribute('data-ready'); requestAnimationFrame(() => root.setAttribute('data-ready', '')); });</script>`;
+
+/** Both measures on FLOOR_PAGE: what the measurement itself costs, with nothing to draw. */
+export async function floorOf(browser, changes, width, height) {
+  const page = await browser.newPage();
+  try {
+    await page.setViewport({ width, height, deviceScaleFactor: 1 });
+    await page.setContent(FLOOR_PAGE);
+    const r = await page.evaluate(inPage, 'floor', changes, { open: false });
+    const drag = await dragSlider(page, 'floor', changes);
+    return { median_ms: quantile(r.times, 0.5), p95_ms: quantile(r.times, 0.95), drag_median_ms: drag.length ? quantile(drag, 0.5) : null, drag_p95_ms: drag.length ? quantile(drag, 0.95) : null };
+  } finally {
+    await page.close();
+  }
+}
+
+/**
  * Every panel the home page at `siteUrl` lists (or those in `only`), in one page of `browser`
- * at width × height. Returns one row per panel; median and p95 are null for a panel without a slider.
+ * at width × height. Returns one row per panel (median and p95 of the script's `input` events,
+ * drag_median and drag_p95 of the drag; null for a panel without a slider; no drag where
+ * `onPanel` returned a stop, profiling the script's changes), and the floor of both.
  */
 export async function inputToFrame(browser, siteUrl, { changes = 30, width = 1280, height = 720, only = null, onPanel = null } = {}) {
   const page = await browser.newPage();
@@ -75,10 +157,21 @@ export async function inputToFrame(browser, siteUrl, { changes = 30, width = 128
     for (const id of ids) {
       const stop = onPanel ? await onPanel(page, id) : null;
       const r = await page.evaluate(inPage, id, changes);
-      rows.push({ panel: id, control: r.control, changes: r.times.length, open_ms: r.open, median_ms: r.times.length ? quantile(r.times, 0.5) : null, p95_ms: r.times.length ? quantile(r.times, 0.95) : null });
+      const drag = r.control && !stop ? await dragSlider(page, id, changes) : [];
+      rows.push({
+        panel: id,
+        control: r.control,
+        changes: r.times.length,
+        open_ms: r.open,
+        median_ms: r.times.length ? quantile(r.times, 0.5) : null,
+        p95_ms: r.times.length ? quantile(r.times, 0.95) : null,
+        drag_changes: drag.length,
+        drag_median_ms: drag.length ? quantile(drag, 0.5) : null,
+        drag_p95_ms: drag.length ? quantile(drag, 0.95) : null,
+      });
       if (stop) await stop();
     }
-    return { width, height, rows };
+    return { width, height, rows, floor: await floorOf(browser, changes, width, height) };
   } finally {
     await page.close();
   }

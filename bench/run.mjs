@@ -330,7 +330,8 @@ export async function runBench(opts = {}) {
     const changes = o.smoke ? 3 : o.quick ? 10 : 30;
     const itfAt = { changes, width: o.smoke ? 640 : 1280, height: o.smoke ? 360 : 720 };
     const logItf = (how, itf) => {
-      for (const r of itf.rows) log(`  input to frame #/${r.panel} (${r.control ?? 'no slider'}, ${how}): median ${r.median_ms?.toFixed(1) ?? '—'} ms, p95 ${r.p95_ms?.toFixed(1) ?? '—'} ms, open ${r.open_ms.toFixed(0)} ms`);
+      for (const r of itf.rows) log(`  input to frame #/${r.panel} (${r.control ?? 'no slider'}, ${how}): median ${r.median_ms?.toFixed(1) ?? '—'} ms, p95 ${r.p95_ms?.toFixed(1) ?? '—'} ms; dragged: ${r.drag_median_ms?.toFixed(1) ?? '—'} / ${r.drag_p95_ms?.toFixed(1) ?? '—'} ms; open ${r.open_ms.toFixed(0)} ms`);
+      log(`  input to frame, the floor (a page that draws nothing, ${how}): ${itf.floor.median_ms.toFixed(1)} / ${itf.floor.p95_ms.toFixed(1)} ms; dragged: ${itf.floor.drag_median_ms?.toFixed(1) ?? '—'} / ${itf.floor.drag_p95_ms?.toFixed(1) ?? '—'} ms`);
     };
     let itf, itfSwift = null;
     if (ownBrowser) {

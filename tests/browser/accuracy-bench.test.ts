@@ -75,7 +75,14 @@ describe('npm run bench -- --smoke', () => {
         expect(x.changes, x.panel).toBe(itf.changes);
         expect(x.median_ms, x.panel).toBeGreaterThan(0);
         expect(x.p95_ms, x.panel).toBeGreaterThanOrEqual(x.median_ms);
+        // the drag: the browser's own mouse input moved the thumb, and every move changed the slider
+        expect(x.drag_changes, x.panel).toBe(itf.changes);
+        expect(x.drag_median_ms, x.panel).toBeGreaterThan(0);
+        expect(x.drag_p95_ms, x.panel).toBeGreaterThanOrEqual(x.drag_median_ms);
       }
+      // the floor, both ways, on a page that draws nothing (a shape, not a time)
+      expect(itf.floor.median_ms).toBeGreaterThan(0);
+      expect(itf.floor.drag_median_ms).toBeGreaterThan(0);
       expect(itf.rows.filter((x: { control: string | null }) => x.control !== null).length).toBeGreaterThanOrEqual(9);
       // first frame over the throttled network: both pages drew, the lab's panel became ready after
       // its first frame, and more than the HTML crossed the throttled link (gzip-compressed: fewer bytes than the files)

@@ -1,7 +1,9 @@
-// Input to frame, per panel, as a student meets it: a real `input` event on the panel's first
-// slider, until the panel is ready again (data-ready) and the next animation frame has run.
-// Median and 95th percentile over N changes at 1280×720 (SwiftShader, this machine), plus the
-// time to open the panel from another one. A measurement, not a test: nothing asserts a time.
+// Input to frame, per panel, as a student meets it: a change of the panel's first slider until
+// the panel is ready again (data-ready) and the next animation frame has run, made two ways (an
+// `input` event from the page's script; a drag of the thumb with the browser's mouse input: see
+// bench/input-latency.mjs). Median and 95th percentile over N changes at 1280×720 (SwiftShader,
+// this machine), the time to open the panel from another one, and the floor of both measures on
+// a page that draws nothing. A measurement, not a test: nothing asserts a time.
 // Usage: npm run build && node tests/tools/input-latency.mjs [--changes 30] [--profile panel]
 //   --profile <id>  also records a CPU profile of that panel's changes and prints the heaviest
 //                   functions (self time), to see where the time goes
@@ -46,9 +48,12 @@ const onPanel = async (page, id) => {
   };
 };
 const W = Number(process.env.W ?? 1280), H = Number(process.env.H ?? 720);
-const { rows } = await inputToFrame(browser, `${base}/index.html`, { changes: N, width: W, height: H, only: opt.only ? opt.only.split(',') : null, onPanel });
+const { rows, floor } = await inputToFrame(browser, `${base}/index.html`, { changes: N, width: W, height: H, only: opt.only ? opt.only.split(',') : null, onPanel });
 console.log(`\ninput to frame at ${W}×${H}, ${N} changes of the first slider (ms; open = from the home page to the first frame)`);
-console.log('panel      control        open   median     p95');
-for (const r of rows) console.log(`${r.panel.padEnd(10)} ${String(r.control).padEnd(12)} ${r.open_ms.toFixed(0).padStart(6)} ${(r.median_ms ?? NaN).toFixed(1).padStart(8)} ${(r.p95_ms ?? NaN).toFixed(1).padStart(7)}`);
+console.log('                                    script input event     mouse drag');
+console.log('panel      control        open     median     p95     median     p95');
+const f = (x) => (x ?? NaN).toFixed(1).padStart(8);
+for (const r of rows) console.log(`${r.panel.padEnd(10)} ${String(r.control).padEnd(12)} ${r.open_ms.toFixed(0).padStart(6)}   ${f(r.median_ms)}${f(r.p95_ms)}   ${f(r.drag_median_ms)}${f(r.drag_p95_ms)}`);
+console.log(`${'floor'.padEnd(10)} ${'(no drawing)'.padEnd(12)} ${''.padStart(6)}   ${f(floor.median_ms)}${f(floor.p95_ms)}   ${f(floor.drag_median_ms)}${f(floor.drag_p95_ms)}`);
 await browser.close();
 await server.close();
