@@ -1,10 +1,20 @@
-/** Create an element with attributes and children. Text is always set as text, never as HTML. */
+/** Input types the autocomplete attribute applies to (HTML's list less `hidden`); text when none is given. */
+const AUTOCOMPLETES = /^(text|search|url|tel|email|password|date|month|week|time|datetime-local|number|range|color)$/;
+
+/**
+ * Create an element with attributes and children. Text is always set as text, never as HTML.
+ * Forms and the controls autocomplete applies to get autocomplete="off" unless told otherwise:
+ * the lab's state is the address, so the browser has no form state to keep for it, and keeping
+ * it costs every history.replaceState a pass over every control (#/lights, 191 of them: 2.4–4
+ * against 1.2 ms a change in Chromium 156 here).
+ */
 export function h<K extends keyof HTMLElementTagNameMap>(
   tag: K,
   attrs: Record<string, string | number | boolean | undefined> = {},
   ...children: Array<Node | string>
 ): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
+  if (tag === 'form' || tag === 'select' || tag === 'textarea' || (tag === 'input' && AUTOCOMPLETES.test(String(attrs.type ?? 'text')))) e.setAttribute('autocomplete', 'off');
   for (const [k, v] of Object.entries(attrs)) {
     if (v === undefined || v === false) continue;
     if (k === 'class') e.className = String(v);
