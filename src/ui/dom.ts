@@ -1,12 +1,9 @@
-/** Input types the autocomplete attribute applies to (HTML's list less `hidden`); text when none is given. */
-const AUTOCOMPLETES = /^(text|search|url|tel|email|password|date|month|week|time|datetime-local|number|range|color)$/;
-
 /**
  * Create an element with attributes and children. Text is always set as text, never as HTML.
- * Forms and the controls autocomplete applies to get autocomplete="off" unless told otherwise:
+ * Forms (and so every control in one) and selects get autocomplete="off" unless told otherwise:
  * the lab's state is the address, so the browser has no form state to keep for it, and keeping
- * it costs every history.replaceState a pass over every control (#/lights, 191 of them: 2.4–4
- * against 1.2 ms a change in Chromium 156 here).
+ * it costs every history.replaceState a pass over every control (#/lights, 178 of them: 2.4–4
+ * against 0.7–1.2 ms a change in Chromium 156 here; the a11y test checks every panel).
  */
 export function h<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -14,7 +11,7 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   ...children: Array<Node | string>
 ): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
-  if (tag === 'form' || tag === 'select' || tag === 'textarea' || (tag === 'input' && AUTOCOMPLETES.test(String(attrs.type ?? 'text')))) e.setAttribute('autocomplete', 'off');
+  if (tag === 'form' || tag === 'select') e.setAttribute('autocomplete', 'off');
   for (const [k, v] of Object.entries(attrs)) {
     if (v === undefined || v === false) continue;
     if (k === 'class') e.className = String(v);

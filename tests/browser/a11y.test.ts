@@ -119,11 +119,11 @@ describe('keyboard only', () => {
     it(`#/${meta.id}: Tab reaches ${p0.name} with a visible focus ring, a key changes it, the address follows, the change is announced`, async () => {
       const p = await openPage(`#/${meta.id}`);
       const before = await p.page.evaluate(() => location.hash);
-      // the browser keeps no form state for the lab (its state is the address): each form and
-      // each control whose state it would keep says autocomplete="off", or every replaceState
-      // of a change serialises them all (#/lights: 2.4–4 ms a change instead of 1.2)
-      const kept = await p.page.$$eval('form, select, textarea, input', (es) =>
-        es.filter((e) => !(e instanceof HTMLInputElement && /^(checkbox|radio|file|button|submit|reset|image|hidden)$/.test(e.type)) && e.getAttribute('autocomplete') !== 'off').map((e) => e.outerHTML.slice(0, 100)),
+      // the browser keeps no form state for the lab (its state is the address): every control
+      // says autocomplete="off", or its form does, or every replaceState of a change serialises
+      // them all (#/lights: 2.4–4 ms a change instead of 0.7–1.2)
+      const kept = await p.page.$$eval('select, textarea, input', (es) =>
+        es.filter((e) => (e.getAttribute('autocomplete') ?? (e as HTMLInputElement).form?.getAttribute('autocomplete')) !== 'off').map((e) => e.outerHTML.slice(0, 100)),
       );
       expect(kept).toEqual([]);
       let found = false;

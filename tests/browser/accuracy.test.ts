@@ -4,10 +4,11 @@ import { cross, dot, normalize, sub, type Vec3 } from '../../src/model/vec.ts';
 import { KD, KS, lightDirView, meshData, meshSpec, pixelToView, referenceShade } from '../../src/panels/accuracy/model.ts';
 import { navigate, notices, openPage, readout, readView, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
 
-type Hook = { __accuracy: { read(size: number, what: 'reference' | { method: string; mesh: string }): number[] | null; time(gpu: boolean): Promise<{ source: string; samples: number[] } | null> } };
+/** The panel's inspection hook (src/panels/accuracy/hook.ts), loaded on its first call. */
+type Hook = { __accuracy(): Promise<{ read(size: number, what: 'reference' | { method: string; mesh: string }): number[] | null; time(gpu: boolean): Promise<{ source: string; samples: number[] } | null> }> };
 
 async function readFloat(p: OpenPage, size: number, what: 'reference' | { method: string; mesh: string }): Promise<Float32Array> {
-  const a = await p.page.evaluate((s, w) => (window as unknown as Hook).__accuracy.read(s, w), size, what);
+  const a = await p.page.evaluate(async (s, w) => (await (window as unknown as Hook).__accuracy()).read(s, w), size, what);
   if (!a) throw new Error('no float readback');
   return Float32Array.from(a);
 }
@@ -237,8 +238,8 @@ describe('#/accuracy', () => {
 
   it('times with the GPU timer where the browser has one, and otherwise on the CPU, saying which', async () => {
     const hasTimer = await p.page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')?.getExtension('EXT_disjoint_timer_query_webgl2'));
-    const gpu = await p.page.evaluate(() => (window as unknown as Hook).__accuracy.time(true));
-    const cpu = await p.page.evaluate(() => (window as unknown as Hook).__accuracy.time(false));
+    const gpu = await p.page.evaluate(async () => (await (window as unknown as Hook).__accuracy()).time(true));
+    const cpu = await p.page.evaluate(async () => (await (window as unknown as Hook).__accuracy()).time(false));
     expect(gpu!.source).toBe(hasTimer ? 'gpu-timer' : 'cpu-readpixels');
     expect(cpu!.source).toBe('cpu-readpixels');
     expect(cpu!.samples.length).toBe(5);

@@ -5,6 +5,7 @@ import { h, svg } from '../../ui/dom.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import { provideAccuracyShaders } from './chunks.ts';
+import type * as Hook from './hook.ts';
 import type * as Lesson from './lesson.ts';
 import type { TimedPoint } from './lesson.ts';
 import { NARROW, paretoFront, relativeSpread, timeUntilNarrow, type Spread } from './metrics.ts';
@@ -400,23 +401,8 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     if (!complete) lesson.textContent = 'Who wins where is said once every point is measured.';
   }
 
-  // inspection hook for tests and the curious: float readbacks of the reference and of a point
-  const hook = {
-    read(size: number, what: 'reference' | { method: Method; mesh: string }): number[] | null {
-      if (!view.available || !view.draw()) return null;
-      const px = scene.readFloat(size, size, what);
-      view.draw();
-      return Array.from(px);
-    },
-    /** time the selected point once with the GPU timer (where present) or the CPU fallback */
-    async time(useGpuTimer: boolean): Promise<{ source: string; samples: number[] } | null> {
-      if (!view.available || !view.draw()) return null;
-      const v = host.values();
-      const r = await scene.timeOnce(v.size, { method: v.method, mesh: v.mesh }, useGpuTimer, REPEATS, BATCH);
-      view.draw();
-      return r;
-    },
-  };
+  // the inspection hook for tests and the curious (./hook.ts), loaded on its first call
+  const hook = (): Promise<ReturnType<typeof Hook.inspect>> => import('./hook.ts').then((m) => m.inspect(scene, view, host.values, REPEATS, BATCH));
   (window as unknown as { __accuracy?: typeof hook }).__accuracy = hook;
 
   return {

@@ -7,7 +7,7 @@ import type { ViewScene } from '../../gl/view.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
 import type { Defines } from '../../shaderlib/assemble.ts';
 import { faceted } from './faceted.ts';
-import { compareImages, errorStats, type ErrorStats } from './metrics.ts';
+import { errorCodes, errorStats, type ErrorStats } from './metrics.ts';
 import { ExactSphere } from '../surface-shaders.ts';
 import { highlightMask, KD, KS, lightDirView, meshData, meshSpec, projection, type LightingModel, type Method } from './model.ts';
 
@@ -223,7 +223,7 @@ export class AccuracyScene implements ViewScene {
     // no R32F target: both pictures read back whole, compared here (8-bit without EXT_color_buffer_float)
     const ref = reference();
     ref.picture ??= this.readFloat(size, size, 'reference');
-    return compareImages(this.readFloat(size, size, { method, mesh }), ref.picture, size, size, ref.highlight);
+    return errorStats(errorCodes(this.readFloat(size, size, { method, mesh }), ref.picture, size, size), ref.highlight);
   }
 
   /** How points are timed here, and whether the last errors() read floats back (else 8 bits). */
