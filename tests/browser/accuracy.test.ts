@@ -446,3 +446,22 @@ describe('#/accuracy without EXT_color_buffer_float', () => {
     await p.close();
   });
 });
+
+describe('#/accuracy without WebGL2', () => {
+  it('is ready, says that nothing can be measured, and sweeps nothing', async () => {
+    const p = await recordingPage();
+    await p.page.evaluateOnNewDocument(() => {
+      const orig = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (type === 'webgl2' || type === 'webgl') return null;
+        return (orig as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      } as typeof orig;
+    });
+    await p.page.goto(url(`#/accuracy?size=${SIZE}`), { waitUntil: 'load' });
+    await waitReady(p.page);
+    const root = await p.page.$eval('[data-panel="accuracy"]', (e) => ({ sweep: e.getAttribute('data-sweep'), text: e.textContent ?? '' }));
+    expect(root.sweep).toBe('none');
+    expect(root.text).toContain('Nothing can be measured without WebGL2.');
+    await p.close();
+  });
+});

@@ -297,10 +297,15 @@ function mount(host: PanelHost<AccuracyState>): PanelInstance<AccuracyState> {
     const gen = generation;
     scene.state = { model: s.model, n: s.n, light: s.light };
     scene.selected = { method: s.method, mesh: s.mesh };
-    const draw = (): Promise<boolean> => exclusive(async () => view.available && view.draw());
-    if (!view.available) {
+    // the view cannot draw (no WebGL2, a shader error): nothing is measured
+    const unavailable = (): false => {
       status.textContent = 'Nothing can be measured without WebGL2.';
       host.root.dataset.sweep = 'none';
+      return false;
+    };
+    const draw = async (): Promise<boolean> => (await exclusive(async () => view.available && view.draw())) || unavailable();
+    if (!view.available) {
+      unavailable();
       return;
     }
     rendererText.hidden = false;
