@@ -25,23 +25,25 @@ async function swept(p: OpenPage): Promise<void> {
  * sphere's, RGBA, rows bottom to top), independently of the panel: the interior's RMSE, largest
  * and 99th-percentile error (nearest rank, by sorting), the silhouette's area, and the largest
  * error in the highlight, whose mask comes from the lecture's vectors (r = 2n(n·l) − l, or
- * h = (l + v)/|l + v|) and Math.pow at each pixel centre.
+ * h = (l + v)/|l + v|) and Math.pow at each pixel centre (0 without the state `s`).
  */
-function expectedReadouts(img: Float32Array, ref: Float32Array, size: number, s: { model: string; n: number; light: number }): { rmse: number; maxerr: number; p99: number; silhouette: number; highlight: number } {
-  const l = lightDirView(s.light), v: Vec3 = [0, 0, 1];
+function expectedReadouts(img: Float32Array, ref: Float32Array, size: number, s?: { model: string; n: number; light: number }): { rmse: number; maxerr: number; p99: number; silhouette: number; highlight: number } {
   const spec = new Float64Array(size * size);
   let peak = 0;
-  for (let j = 0; j < size; j++) {
-    for (let i = 0; i < size; i++) {
-      const [x, y] = pixelToView(i, j, size, size);
-      if (x * x + y * y > 1 || s.model === 'lambert') continue;
-      const nrm: Vec3 = [x, y, Math.sqrt(1 - x * x - y * y)];
-      const nl = dot(nrm, l);
-      if (nl <= 0) continue;
-      const c = s.model === 'phong' ? dot(sub([2 * nl * nrm[0], 2 * nl * nrm[1], 2 * nl * nrm[2]], l), v) : dot(nrm, normalize([l[0], l[1], l[2] + 1]));
-      const k = j * size + i;
-      spec[k] = KS * Math.pow(Math.max(0, c), s.n);
-      peak = Math.max(peak, spec[k]!);
+  if (s) {
+    const l = lightDirView(s.light), v: Vec3 = [0, 0, 1];
+    for (let j = 0; j < size; j++) {
+      for (let i = 0; i < size; i++) {
+        const [x, y] = pixelToView(i, j, size, size);
+        if (x * x + y * y > 1 || s.model === 'lambert') continue;
+        const nrm: Vec3 = [x, y, Math.sqrt(1 - x * x - y * y)];
+        const nl = dot(nrm, l);
+        if (nl <= 0) continue;
+        const c = s.model === 'phong' ? dot(sub([2 * nl * nrm[0], 2 * nl * nrm[1], 2 * nl * nrm[2]], l), v) : dot(nrm, normalize([l[0], l[1], l[2] + 1]));
+        const k = j * size + i;
+        spec[k] = KS * Math.pow(Math.max(0, c), s.n);
+        peak = Math.max(peak, spec[k]!);
+      }
     }
   }
   const errs: number[] = [];
@@ -121,20 +123,8 @@ describe('#/accuracy', () => {
 
   /** RMSE, max and silhouette of a point, from fresh float readbacks of it and of the reference */
   async function errorsOf(method: string, mesh: string): Promise<{ rmse: number; max: number; silhouette: number }> {
-    const ref = await readFloat(p, SIZE, 'reference');
-    const img = await readFloat(p, SIZE, { method, mesh });
-    let n = 0, s2 = 0, mx = 0, sil = 0;
-    for (let k = 0; k < SIZE * SIZE; k++) {
-      const a = img[4 * k + 3]! > 0.5, b = ref[4 * k + 3]! > 0.5;
-      if (a !== b) sil++;
-      if (!(a && b)) continue;
-      let e = 0;
-      for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(img[4 * k + c]! - ref[4 * k + c]!));
-      n++;
-      s2 += e * e;
-      mx = Math.max(mx, e);
-    }
-    return { rmse: Math.sqrt(s2 / n), max: mx, silhouette: sil };
+    const e = expectedReadouts(await readFloat(p, SIZE, { method, mesh }), await readFloat(p, SIZE, 'reference'), SIZE);
+    return { rmse: e.rmse, max: e.maxerr, silhouette: e.silhouette };
   }
 
   it('computes the readouts from the float readbacks (RMSE and max over the interior)', async () => {

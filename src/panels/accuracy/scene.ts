@@ -1,7 +1,7 @@
 import { lightProduct } from '../../gl/light-products.ts';
 import { GpuMesh } from '../../gl/mesh.ts';
 import type { Program, ProgramCache } from '../../gl/program.ts';
-import { Target } from '../../gl/target.ts';
+import { Target, type TargetOptions } from '../../gl/target.ts';
 import { DrawTimer, type TimeSource } from '../../gl/timer.ts';
 import type { ViewScene } from '../../gl/view.ts';
 import { surfaceDefines } from '../../shaderlib/features.ts';
@@ -49,6 +49,13 @@ export function defines(model: LightingModel, shading: Method): Defines {
     gamma: false,
     projection: 'orthographic',
   });
+}
+
+/** `t` where it is width × height, else a new target of that size (`t` disposed). */
+function sized(gl: WebGL2RenderingContext, t: Target | null, width: number, height: number, o?: TargetOptions): Target {
+  if (t && t.width === width && t.height === height) return t;
+  t?.dispose();
+  return new Target(gl, width, height, o);
 }
 
 /**
@@ -153,11 +160,7 @@ export class AccuracyScene implements ViewScene {
   }
 
   private targetOf(width: number, height: number): Target {
-    if (!this.target || this.target.width !== width || this.target.height !== height) {
-      this.target?.dispose();
-      this.target = new Target(this.gl!, width, height);
-    }
-    return this.target;
+    return (this.target = sized(this.gl!, this.target, width, height));
   }
 
   /** Render the reference or a method offscreen and read it back as floats (rows bottom to top). */
@@ -173,11 +176,7 @@ export class AccuracyScene implements ViewScene {
 
   /** The error pass's target at this size: R32F, or one whose `ok` is false where the browser cannot draw to R32F. */
   private errorTargetOf(size: number): Target {
-    if (!this.errorTarget || this.errorTarget.width !== size) {
-      this.errorTarget?.dispose();
-      this.errorTarget = new Target(this.gl!, size, size, { colour: 'float-r', depth: false });
-    }
-    return this.errorTarget;
+    return (this.errorTarget = sized(this.gl!, this.errorTarget, size, size, { colour: 'float-r', depth: false }));
   }
 
   /**
