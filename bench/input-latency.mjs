@@ -106,7 +106,9 @@ export async function dragSlider(page, id, n) {
   const at = (i) => box.x + box.w * (0.3 + 0.4 * ((i * 0.37) % 1));
   await page.mouse.move(at(n), box.y);
   await page.mouse.down();
-  await page.waitForFunction(() => window.__drag.times.length > 0 || !window.__drag.busy, { polling: 'raf' });
+  // the press moves the thumb too: two frames for its change to reach the page, then for it to
+  // land, so that no untimed sample is counted as the first move's
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.waitForFunction(() => !window.__drag.busy, { polling: 'raf' });
   await page.evaluate(() => (window.__drag.times = []));
   for (let i = 0; i < n; i++) {
