@@ -63,34 +63,66 @@ function term(name: TermName, on: TermName | null, tex: string): string {
   return `\\htmlClass{eq-term eq-${name}${on === name ? ' eq-on' : ''}}{${tex}}`;
 }
 
+/**
+ * A number of the numbers line, as a slot: a plain decimal (its sign outside) is wrapped in
+ * \htmlData{n=k}{…}, so that a later state with the same shape (the LaTeX with every slot's
+ * digits taken out) changes only the slots' text on the page (LiveEquation), not the typesetting.
+ * Any other form (0 from a tiny value, a power of ten) is part of the shape.
+ */
+function slotter(): (x: number) => string {
+  let k = 0;
+  return (x) => {
+    const s = num(x);
+    const m = /^(-?)(\d+(?:\.\d+)?)$/.exec(s);
+    return m ? `${m[1]}\\htmlData{n=${k++}}{${m[2]}}` : s;
+  };
+}
+
+const SLOT = /\\htmlData\{n=(\d+)\}\{([\d.]+)\}/g;
+
+/** The numbers line's shape (each slot's digits replaced by #) and the slots' digits in order. */
+export function shapeOf(tex: string): { shape: string; values: string[] } {
+  const values: string[] = [];
+  const shape = tex.replace(SLOT, (_m, k: string, v: string) => {
+    values[Number(k)] = v;
+    return `\\htmlData{n=${k}}{#}`;
+  });
+  return { shape, values };
+}
+
+/** A slot's stand-in while a new shape is typeset: digits no number of the line has (9…9 around k). */
+export const sentinel = (k: number): string => `9${String(k).padStart(4, '0')}9`;
+
 /** The symbolic form, then the numbers substituted, as two LaTeX lines. */
 export function equationTex(e: EquationNumbers, on: TermName | null, lobe: 'v·r' | 'n·h' = e.lights[0]?.baseName ?? 'v·r'): { symbolic: string; numbers: string } {
   const base = lobe === 'v·r' ? '\\mathbf{v}\\cdot\\mathbf{r}' : '\\mathbf{n}\\cdot\\mathbf{h}';
   const symbolic = `I = ${term('ambient', on, 'I_a k_a')} + \\sum_{l} I_l\\,\\big(${term('diffuse', on, 'k_d\\,(\\mathbf{n}\\cdot\\mathbf{l})')} + ${term('specular', on, `k_s\\,(${base})^{n}`)}\\big)`;
+  const n = slotter(); // in the order the numbers are written
   const parts: string[] = [];
-  if (e.emission !== 0) parts.push(`\\underbrace{${num(e.emission)}}_{\\text{emission}}`);
-  parts.push(term('ambient', on, `${num(e.ambientLight)}\\cdot${num(e.ka)}`));
+  if (e.emission !== 0) parts.push(`\\underbrace{${n(e.emission)}}_{\\text{emission}}`);
+  parts.push(term('ambient', on, `${n(e.ambientLight)}\\cdot${n(e.ka)}`));
   for (const l of e.lights) {
-    const scale = l.lobeScale !== undefined && l.lobeScale !== 1 ? `${num(l.lobeScale)}\\cdot` : '';
-    const lobe = l.masked ? `0` : `${scale}${num(l.base)}^{${num(l.shininess)}}`;
-    const d = term('diffuse', on, `${num(l.diffuseLight)}\\cdot${num(l.kd)}\\cdot${num(l.nDotL)}`);
-    const s = term('specular', on, `${num(l.specularLight)}\\cdot${num(l.ks)}\\cdot${lobe}`);
-    const f = l.factor !== 1 ? `${num(l.factor)}\\cdot` : '';
+    const f = l.factor !== 1 ? `${n(l.factor)}\\cdot` : '';
+    const d = term('diffuse', on, `${n(l.diffuseLight)}\\cdot${n(l.kd)}\\cdot${n(l.nDotL)}`);
+    const light = `${n(l.specularLight)}\\cdot${n(l.ks)}\\cdot`;
+    const scale = !l.masked && l.lobeScale !== undefined && l.lobeScale !== 1 ? `${n(l.lobeScale)}\\cdot` : '';
+    const lobe = l.masked ? `0` : `${scale}${n(l.base)}^{${n(l.shininess)}}`;
+    const s = term('specular', on, `${light}${lobe}`);
     parts.push(`\\underbrace{${f}\\big(${d} + ${s}\\big)}_{L${l.index}}`);
   }
-  return { symbolic, numbers: `I = ${parts.join(' + ')} = ${num(e.total)}` };
+  return { symbolic, numbers: `I = ${parts.join(' + ')} = ${n(e.total)}` };
 }
 
 /**
- * \htmlClass is trusted (it only adds a class, for the term highlight), and KaTeX's strict mode
- * is told so: by default it warns on the console that \htmlClass is not LaTeX, on every
- * typesetting (six warnings per slider move in #/lights).
+ * \htmlClass and \htmlData are trusted (they only add a class, for the term highlight, and a
+ * slot's number), and KaTeX's strict mode is told so: by default it warns on the console that
+ * they are not LaTeX, on every typesetting (six warnings per slider move in #/lights).
  */
 const KATEX_OPTIONS = {
   output: 'htmlAndMathml' as const,
   throwOnError: false,
   displayMode: true,
-  trust: (c: { command: string }) => c.command === '\\htmlClass',
+  trust: (c: { command: string }) => c.command === '\\htmlClass' || c.command === '\\htmlData',
   strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'warn'),
 };
 
@@ -113,6 +145,9 @@ export class LiveEquation {
   private numbersTex = '';
   /** the LaTeX on the page now, per line ('' before KaTeX has typeset it) */
   private shown = { symbolic: '', numbers: '' };
+  /** the numbers line's shape on the page, and each slot's text nodes there (null: typeset whole) */
+  private shownShape = '';
+  private slots: Slot[] | null = null;
   private render: Render | null = null;
   private readonly loaded: Promise<void>;
 
@@ -156,7 +191,52 @@ export class LiveEquation {
     }
     if (this.numbersTex !== this.shown.numbers) {
       this.shown.numbers = this.numbersTex;
-      this.render(this.numbersTex, this.numbers, KATEX_OPTIONS);
+      const { shape, values } = shapeOf(this.numbersTex);
+      if (shape !== this.shownShape) {
+        // a new shape: typeset once with stand-ins, then find each slot's text in the HTML and
+        // the MathML. Typesetting costs 2–3 ms of script and a relayout of the whole line; a
+        // slider that moves the numbers only writes their text.
+        this.shownShape = shape;
+        this.render(shape.replace(/\\htmlData\{n=(\d+)\}\{#\}/g, (_m, k: string) => `\\htmlData{n=${k}}{${sentinel(Number(k))}}`), this.numbers, KATEX_OPTIONS);
+        this.slots = findSlots(this.numbers, values.length);
+      }
+      if (!this.slots) this.render(this.numbersTex, this.numbers, KATEX_OPTIONS);
+      else {
+        this.slots.forEach((slot, k) => {
+          const v = values[k]!;
+          for (const t of slot) if (t.data !== v) t.data = v;
+        });
+        const note = this.numbers.querySelector('annotation');
+        if (note) note.textContent = this.numbersTex;
+      }
     }
   }
+}
+
+/** A slot's text nodes: the one in KaTeX's HTML and the one in its MathML. */
+type Slot = [Text, Text];
+
+/**
+ * Each slot's two text nodes in a line typeset with sentinel() stand-ins, or null when any slot's
+ * stand-in is not exactly one text node in the HTML and one in the MathML (then the caller
+ * typesets the real line, as before slots).
+ */
+function findSlots(root: HTMLElement, count: number): Slot[] | null {
+  const found = new Map<string, Text[]>();
+  const walk = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+  for (let t = walk.nextNode() as Text | null; t; t = walk.nextNode() as Text | null) {
+    if (t.parentElement?.closest('annotation')) continue;
+    const list = found.get(t.data);
+    if (list) list.push(t);
+    else found.set(t.data, [t]);
+  }
+  const slots: Slot[] = [];
+  for (let k = 0; k < count; k++) {
+    const nodes = found.get(sentinel(k));
+    const html = nodes?.filter((t) => t.parentElement?.closest('.katex-html'));
+    const mathml = nodes?.filter((t) => t.parentElement?.closest('.katex-mathml'));
+    if (nodes?.length !== 2 || html?.length !== 1 || mathml?.length !== 1) return null;
+    slots.push([html[0]!, mathml[0]!]);
+  }
+  return slots;
 }

@@ -319,6 +319,36 @@ describe('#/phong', () => {
     expect(below).toContain(three(0.1 + 0.5 * Math.cos((85 * Math.PI) / 180)));
   });
 
+  it('a change that moves only the numbers rewrites their text in place, identical to typesetting the line afresh', async () => {
+    // the page's own KaTeX chunk (equation.ts imports it by its export name, render)
+    const fresh = async (): Promise<{ patched: string; typeset: string; same: boolean; tex: string }> => p.page.evaluate(async () => {
+      const url = performance.getEntriesByType('resource').map((e) => e.name).find((n) => /katex-render-[\w-]+\.js$/.test(n))!;
+      // a Function, not import(): vitest rewrites import() in this file's source
+      const load = new Function('u', 'return import(u)') as (u: string) => Promise<{ render: (tex: string, el: HTMLElement, o: object) => void }>;
+      const { render } = await load(url);
+      const line = document.querySelector<HTMLElement>('[data-equation="numbers"]')!;
+      const tex = line.querySelector('annotation')!.textContent!;
+      const div = document.createElement('div');
+      render(tex, div, { output: 'htmlAndMathml', throwOnError: false, displayMode: true, trust: true, strict: 'ignore' });
+      const katex = line.querySelector('.katex') as HTMLElement & { __seen?: boolean };
+      const same = katex.__seen === true;
+      katex.__seen = true;
+      return { patched: line.innerHTML, typeset: div.innerHTML, same, tex };
+    });
+    const routes = ['n=10&theta=60&phi=10', 'n=20&theta=60&phi=10', 'n=1000&theta=30&phi=5&ka=0.25', 'n=3.5&theta=12.5&phi=-40&kd=0.125', 'n=10&theta=60&phi=10&normalized=1', 'n=400&theta=45&phi=2&normalized=1', 'n=10&theta=60&phi=10&model=blinn', 'n=77&theta=20&phi=30&model=blinn'];
+    const seen: boolean[] = [];
+    for (const q of routes) {
+      await navigate(p.page, `#/phong?${q}`);
+      const r = await fresh();
+      expect(r.patched, q).toBe(r.typeset);
+      expect(r.tex, q).toContain('htmlData{n=');
+      seen.push(r.same);
+    }
+    // the same shape: the typeset line stays and only its numbers change; normalized adds a
+    // factor and blinn another lobe base, each a new shape, typeset once
+    expect(seen).toEqual([false, true, true, true, false, true, false, true]);
+  });
+
   it('readouts equal the model at extremes of every parameter, with no console errors', async () => {
     const routes = [
       'n=0', 'n=1e6', 'n=1e6&precision=mediump', 'n=1e6&model=blinn', 'n=1e6&model=blinn&precision=mediump', 'n=1e6&lobe=pow', 'n=1e6&normalized=1',
