@@ -13,8 +13,8 @@ export function quantile(xs, q) {
 }
 
 /**
- * In the page: open a panel from the home page, then n slider changes, each timed to the frame
- * after data-ready (`times`; `ready`: to data-ready itself). Options: `open: false` starts on the
+ * In the page: open a panel from the home page, let it settle (its fonts in, two frames), then n
+ * slider changes, each timed to the frame after data-ready (`times`; `ready`: to data-ready itself). Options: `open: false` starts on the
  * panel already shown (tests/tools/change-trace.mjs traces from there); `marks: true` brackets
  * each change with performance marks "change i start" and "change i end".
  * Self-contained: puppeteer sends its source to the page.
@@ -39,6 +39,14 @@ export function inPage(id, n, o = {}) {
       await frame();
       open = performance.now() - t0;
     } else await frame();
+    // the opening's tail is not a change's: the frame after data-ready still lays out what the
+    // panel made last (KaTeX's typesetting, which arrives in a task of its own), and KaTeX's
+    // fonts arrive later still and lay the equation out again. Timed from there, the first
+    // change of #/lights cost 60–110 ms against 30–45 ms for the rest (a student does not move
+    // a slider within a frame of a panel opening). Settled: the fonts in, then two frames.
+    await document.fonts.ready;
+    await frame();
+    await frame();
     const slider = document.querySelector(`[data-panel="${id}"] form.controls input[type=range]`);
     if (!slider) return { open, times: [], ready: [], control: null };
     const lo = Number(slider.min), hi = Number(slider.max);
