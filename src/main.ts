@@ -231,7 +231,16 @@ document.addEventListener('keydown', (e) => {
 });
 
 window.addEventListener('hashchange', () => void route());
-void route().then(() => import('./shell/offline.ts').then((m) => m.keepOffline((msg) => notices.show(msg, 'updated'))));
+// the offline cache (src/shell/offline.ts), a few seconds after the first panel is shown: its
+// module is not needed to show anything, so it is not fetched before then either. A new version
+// of the lab takes over as the page loads (the browser checks sw.js then): listen from the start,
+// the first install takes control quietly (no controller yet), a later one is a new version
+try {
+  if (navigator.serviceWorker?.controller) navigator.serviceWorker.addEventListener('controllerchange', () => notices.show('Shading Lab was updated on this computer: reload the page to use the new version (it works offline too).', 'updated'));
+} catch {
+  /* a sandboxed frame may not even ask: no offline cache there */
+}
+void route().then(() => setTimeout(() => void import('./shell/offline.ts').then((m) => m.keepOffline()), 3000));
 
 /** Inspection hooks for tests and for the curious: counts, views, frame readback. */
 declare global {

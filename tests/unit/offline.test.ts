@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { FIRST_MS, QUIET_MS, whenQuiet } from '../../src/shell/offline.ts';
+import { QUIET_MS, whenQuiet } from '../../src/shell/offline.ts';
 
 /** A pointer event as far as whenQuiet reads one (Node has no PointerEvent). */
 const pointer = (type: string, buttons: number): Event => Object.assign(new Event(type), { buttons });
@@ -7,13 +7,12 @@ const pointer = (type: string, buttons: number): Event => Object.assign(new Even
 describe('the offline cache waits for a pause in the input (whenQuiet)', () => {
   beforeEach(() => void vi.useFakeTimers());
   afterEach(() => void vi.useRealTimers());
-  const now = (): number => Date.now();
 
-  it('runs FIRST_MS after it is set up when nothing is touched', () => {
+  it('runs QUIET_MS after it is set up when nothing is touched', () => {
     const target = new EventTarget();
     const work = vi.fn();
-    whenQuiet(target, work, { now });
-    vi.advanceTimersByTime(FIRST_MS - 1);
+    whenQuiet(target, work);
+    vi.advanceTimersByTime(QUIET_MS - 1);
     expect(work).not.toHaveBeenCalled();
     vi.advanceTimersByTime(1);
     expect(work).toHaveBeenCalledTimes(1);
@@ -25,7 +24,7 @@ describe('the offline cache waits for a pause in the input (whenQuiet)', () => {
     const target = new EventTarget();
     const work = vi.fn();
     const t0 = Date.now();
-    whenQuiet(target, work, { now });
+    whenQuiet(target, work);
     // a drag from 1 s to 10 s: a change every 100 ms
     vi.advanceTimersByTime(1000);
     for (let t = 1000; t <= 10_000; t += 100) {
@@ -45,8 +44,8 @@ describe('the offline cache waits for a pause in the input (whenQuiet)', () => {
     for (const [e, waits] of [[new Event('keydown'), true], [pointer('pointerdown', 1), true], [new Event('wheel'), true], [pointer('pointermove', 0), false]] as const) {
       const target = new EventTarget();
       const work = vi.fn();
-      whenQuiet(target, work, { now });
-      vi.advanceTimersByTime(FIRST_MS - 500);
+      whenQuiet(target, work);
+      vi.advanceTimersByTime(QUIET_MS - 500);
       target.dispatchEvent(e);
       vi.advanceTimersByTime(500);
       expect(work.mock.calls.length, e.type).toBe(waits ? 0 : 1);
@@ -59,7 +58,7 @@ describe('the offline cache waits for a pause in the input (whenQuiet)', () => {
     const target = new EventTarget();
     const work = vi.fn();
     const remove = vi.spyOn(target, 'removeEventListener');
-    whenQuiet(target, work, { now })();
+    whenQuiet(target, work)();
     vi.advanceTimersByTime(60_000);
     expect(work).not.toHaveBeenCalled();
     expect(remove.mock.calls.map((c) => c[0]).sort()).toEqual(['input', 'keydown', 'pointerdown', 'pointermove', 'wheel']);
