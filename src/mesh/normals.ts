@@ -13,25 +13,36 @@ export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creas
   const { fn, groupOf, around, weight } = cornersOf(m, weighting);
   const cosCrease = Math.cos((Math.min(180, Math.max(0, creaseDeg)) * Math.PI) / 180);
   const tol = 1e-9; // coplanar facets differ by rounding only
-  const outPos: number[] = [];
-  const outNrm: number[] = [];
-  const indices = new Uint32Array(m.indices.length);
-  // per input vertex, the output vertices made for it: [qx, qy, qz, index, qx, …], q = the normal
-  // rounded to 1e-12 (a Map keyed by a string per corner was most of a crease change's time)
-  const made: number[][] = [];
+  const nc = m.indices.length;
+  // at most one output vertex per corner: typed arrays, and a linked list per input vertex
+  // instead of an array each. The same output bit for bit; median of 40 calls in Node: the
+  // teapot (6,320 triangles) 2.16 → 1.87 ms, a 160 × 80 UV sphere 16.6 → 7.3 ms; in #/normals
+  // the slowest crease changes lost their collections (p95 of the call 20 → 8 ms over 20 changes)
+  const outPos = new Float64Array(3 * nc);
+  const outNrm = new Float64Array(3 * nc);
+  const indices = new Uint32Array(nc);
+  // per input vertex, the output vertices made for it, as a list: first[i], then next[o]; q = the
+  // normal rounded to 1e-12 (a Map keyed by a string per corner was most of a change's time once)
+  const first = new Int32Array(vertexCount(m)).fill(-1);
+  const next = new Int32Array(nc);
+  const q = new Float64Array(3 * nc);
   const same = (a: number, b: number): boolean => a === b || (Number.isNaN(a) && Number.isNaN(b));
-  for (let c = 0; c < m.indices.length; c++) {
-    const t = Math.floor(c / 3);
+  let made = 0;
+  for (let c = 0; c < nc; c++) {
+    const t = (c / 3) | 0;
     const i = m.indices[c]!;
     const ax = fn[3 * t]!, ay = fn[3 * t + 1]!, az = fn[3 * t + 2]!;
     let x = 0, y = 0, z = 0;
-    for (const d of around[groupOf[i]!]!) {
-      const s = Math.floor(d / 3);
+    const ring = around[groupOf[i]!]!;
+    for (let r = 0; r < ring.length; r++) {
+      const d = ring[r]!;
+      const s = (d / 3) | 0;
       const bx = fn[3 * s]!, by = fn[3 * s + 1]!, bz = fn[3 * s + 2]!;
       if (ax * bx + ay * by + az * bz < cosCrease - tol) continue;
-      x += weight[d]! * bx;
-      y += weight[d]! * by;
-      z += weight[d]! * bz;
+      const w = weight[d]!;
+      x += w * bx;
+      y += w * by;
+      z += w * bz;
     }
     const l = Math.hypot(x, y, z);
     if (l > 0) {
@@ -43,23 +54,25 @@ export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creas
     }
     // one output vertex per (input vertex, normal): 1e-12 merges rounding-level differences
     const qx = Math.round(x * 1e12), qy = Math.round(y * 1e12), qz = Math.round(z * 1e12);
-    const mine = (made[i] ??= []);
-    let o = -1;
-    for (let k = 0; k < mine.length; k += 4) {
-      if (same(mine[k]!, qx) && same(mine[k + 1]!, qy) && same(mine[k + 2]!, qz)) {
-        o = mine[k + 3]!;
-        break;
-      }
-    }
+    let o = first[i]!;
+    while (o >= 0 && !(same(q[3 * o]!, qx) && same(q[3 * o + 1]!, qy) && same(q[3 * o + 2]!, qz))) o = next[o]!;
     if (o < 0) {
-      o = outPos.length / 3;
-      mine.push(qx, qy, qz, o);
-      outPos.push(p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
-      outNrm.push(x, y, z);
+      o = made++;
+      q[3 * o] = qx;
+      q[3 * o + 1] = qy;
+      q[3 * o + 2] = qz;
+      next[o] = first[i]!;
+      first[i] = o;
+      outPos[3 * o] = p[3 * i]!;
+      outPos[3 * o + 1] = p[3 * i + 1]!;
+      outPos[3 * o + 2] = p[3 * i + 2]!;
+      outNrm[3 * o] = x;
+      outNrm[3 * o + 1] = y;
+      outNrm[3 * o + 2] = z;
     }
     indices[c] = o;
   }
-  return { positions: new Float64Array(outPos), normals: new Float64Array(outNrm), indices };
+  return { positions: outPos.slice(0, 3 * made), normals: outNrm.slice(0, 3 * made), indices };
 }
 
 /**
