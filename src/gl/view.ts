@@ -69,6 +69,8 @@ export class GLView {
   private suspendAfterDraw = false;
   /** renderAt(): the drawing-buffer size to draw at instead of the on-screen one */
   private exportSize: [number, number] | null = null;
+  /** what the frame on screen shows, as drawUnlessShown() was told; '' after any other draw */
+  private shownKey = '';
 
   constructor(
     parent: HTMLElement,
@@ -172,8 +174,24 @@ export class GLView {
     return this.observedCss ?? { width: this.canvas.clientWidth, height: this.canvas.clientHeight };
   }
 
+  /**
+   * Draw, unless the frame on screen already shows `key` at this size. A panel that updates all
+   * its views on every change passes, per view, a key of everything its scene draws from; a view
+   * whose inputs did not change keeps its frame (a canvas not drawn to keeps its picture), and
+   * saves its draw and, where the page is composited on the CPU, the read-back of its canvas at
+   * the next commit. #/normals's crease slider redrew both teapots and the listing's triangle
+   * on every move, for one teapot that changed.
+   */
+  drawUnlessShown(key: string): boolean {
+    if (key && key === this.shownKey && this.created && this.drawn && !this.lost && this.hold === 'live' && !this.snapshot && this.lastSize === this.sizeKey()) return true;
+    const ok = this.draw();
+    this.shownKey = ok ? key : '';
+    return ok;
+  }
+
   /** Draw one frame now. Returns false when nothing could be drawn. */
   draw(): boolean {
+    this.shownKey = '';
     const gl = this.gl;
     if (!gl || this.lost || this.disposed || !this.scene || this.failed) return false;
     if (gl.isContextLost()) return false;

@@ -39,6 +39,12 @@ export class MeshView implements ViewScene {
     this.programs = programs;
   }
 
+  /** Everything render() draws from, the mesh by its key: for GLView.drawUnlessShown(). */
+  stateKey(): string {
+    const s = this.s;
+    return s ? JSON.stringify([s.key, s.modelView, s.projection, s.normalMatrix, s.shading, s.gamma, this.projection]) : '';
+  }
+
   private program(s: MeshViewState): Program {
     return this.programs!.get({ name: 'surface', vertex: 'programs/surface.vert', fragment: 'programs/surface.frag', defines: surfaceDefines({ diffuse: true, specular: 'none', shading: s.shading, ambient: true, lights: { directional: 1, point: 0, spot: 0 }, attenuation: false, clampNdotL: true, precision: 'highp', gamma: s.gamma, projection: this.projection }) });
   }
