@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { compareGolden, compareMarkupGolden } from './golden.ts';
-import { navigate, openPage, readout, readView, type OpenPage } from './harness.ts';
+import { watchDraws, navigate, openPage, readout, readView, shownPicture, type OpenPage } from './harness.ts';
 
 describe('#/colour', () => {
   let p: OpenPage;
@@ -75,6 +75,17 @@ describe('#/colour', () => {
       expect(await readout(p.page, 'chroma_x')).toBeCloseTo(x / (x + y + z), 12);
       expect(await readout(p.page, 'chroma_y')).toBeCloseTo(y / (x + y + z), 12);
     }
+  });
+
+  it('only γ redraws the monitor views: a colour or an a leaves their pictures on screen', async () => {
+    await navigate(p.page, '#/colour?rgb=0.2,0.4,0.6&a=0.5&monitor_gamma=2.2');
+    const drawn = await watchDraws(p.page);
+    const before = [await shownPicture(p.page, 'gradient'), await shownPicture(p.page, 'falloff')];
+    await navigate(p.page, '#/colour?rgb=0.9,0.1,0.3&a=0.25&monitor_gamma=2.2');
+    expect(await drawn()).toEqual([]);
+    expect([await shownPicture(p.page, 'gradient'), await shownPicture(p.page, 'falloff')]).toEqual(before);
+    await navigate(p.page, '#/colour?rgb=0.9,0.1,0.3&a=0.25&monitor_gamma=1.8');
+    expect(await drawn()).toEqual(['falloff', 'gradient']);
   });
 
   it('goldens at the defaults: the gradient and the falloff views, the cube’s markup', async () => {

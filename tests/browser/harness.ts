@@ -275,6 +275,38 @@ export interface Frame {
   data: Uint8Array;
 }
 
+/**
+ * Note which views draw from now on (any draw call on their canvas, by data-view name). The
+ * function returned gives the views drawn since its last call, sorted, and starts again.
+ */
+export async function watchDraws(page: Page): Promise<() => Promise<string[]>> {
+  await page.evaluate(() => {
+    const w = window as unknown as { __drawn: Set<string> };
+    w.__drawn = new Set();
+    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+    for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+      const f = proto[name]!;
+      proto[name] = function (this: WebGL2RenderingContext, ...a: unknown[]) {
+        w.__drawn.add((this.canvas as HTMLCanvasElement).dataset.view ?? '?');
+        return f.apply(this, a);
+      };
+    }
+  });
+  return () => page.evaluate(() => {
+    const w = window as unknown as { __drawn: Set<string> };
+    const d = [...w.__drawn].sort();
+    w.__drawn = new Set();
+    return d;
+  });
+}
+
+/** A view's picture as the page shows it (a screenshot: not a fresh draw, as readView makes), base64 PNG. */
+export async function shownPicture(page: Page, name: string): Promise<string> {
+  const el = await page.$(`canvas[data-view="${name}"]`);
+  if (!el) throw new Error(`no view named ${name}`);
+  return Buffer.from(await el.screenshot({ encoding: 'binary' })).toString('base64');
+}
+
 /** Draw a view and read its pixels back (rows top to bottom). */
 export async function readView(page: Page, name: string): Promise<Frame> {
   const r = await page.evaluate((n) => (window as unknown as { __shadingLab: { readView(n: string): { width: number; height: number; base64: string } | null } }).__shadingLab.readView(n), name);

@@ -7,7 +7,7 @@ import { parseQuery, splitQuery } from '../../src/params/url.ts';
 import { LIGHT_PRESETS, probePixel, reconcile, shadePixel, stateOf, type LightsState } from '../../src/panels/lights/model.ts';
 import { schema } from '../../src/panels/lights/schema.ts';
 import { compareGolden } from './golden.ts';
-import { navigate, notices, openPage, readout, readView, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { watchDraws, navigate, notices, openPage, readout, readView, shownPicture, waitReady, type Frame, type OpenPage } from './harness.ts';
 
 const SCHEMA = withCommon(schema);
 
@@ -264,6 +264,27 @@ describe('#/lights', () => {
     const probe = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('probe')!.split(',').map(Number);
     expect(probe[0]).toBeCloseTo(0.3, 2);
     expect(probe[1]).toBeCloseTo(0.6, 2);
+  });
+
+  it('a probe moved keeps both views’ frames; a light moved redraws both', async () => {
+    const route = '#/lights?lights=1&type=point&pos=1,1,2&shininess=20';
+    await navigate(p.page, `${route}&probe=0.45,0.45`);
+    const drawn = await watchDraws(p.page);
+    // the canvases' own pictures: the probe's marks and the gizmos (SVG over them) hidden
+    const hide = await p.page.addStyleTag({ content: '.view-overlay { visibility: hidden !important; }' });
+    const before = [await shownPicture(p.page, 'scene'), await shownPicture(p.page, 'outside')];
+    await navigate(p.page, `${route}&probe=0.6,0.3`);
+    expect(await drawn()).toEqual([]);
+    expect([await shownPicture(p.page, 'scene'), await shownPicture(p.page, 'outside')]).toEqual(before);
+    await hide.evaluate((e) => e.remove());
+    // the readouts follow the probe all the same
+    const s = stateFor(`${route}&probe=0.6,0.3`);
+    const f = await readView(p.page, 'scene');
+    const [x, y] = probePixel(s, f.width, f.height);
+    expect(await readout(p.page, 'diffuse_r')).toBe(shadePixel(s, f.width, f.height, x, y)!.result.diffuse[0]);
+    await drawn();
+    await navigate(p.page, `${route.replace('pos=1,1,2', 'pos=-1,1,2')}&probe=0.6,0.3`);
+    expect(await drawn()).toEqual(['outside', 'scene']);
   });
 
   it('a material preset sets the material controls; changing one makes it custom', async () => {

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { compareGolden } from './golden.ts';
-import { navigate, openPage, readout, readView, type OpenPage } from './harness.ts';
+import { watchDraws, navigate, openPage, readout, readView, shownPicture, type OpenPage } from './harness.ts';
 
 describe('#/normals', () => {
   let p: OpenPage;
@@ -43,48 +43,31 @@ describe('#/normals', () => {
 
   it('a change redraws only the views it changes, and the others keep their picture on screen', async () => {
     await navigate(p.page, '#/normals?crease=180&turn=30');
-    // clears per view from here: each draw clears its canvas first
-    await p.page.evaluate(() => {
-      const w = window as unknown as { __clears: Record<string, number> };
-      w.__clears = {};
-      const clear = WebGL2RenderingContext.prototype.clear;
-      WebGL2RenderingContext.prototype.clear = function (this: WebGL2RenderingContext, mask: number) {
-        const v = (this.canvas as HTMLCanvasElement).dataset.view ?? '?';
-        w.__clears[v] = (w.__clears[v] ?? 0) + 1;
-        return clear.call(this, mask);
-      };
-    });
-    const clears = async (): Promise<Record<string, number>> => p.page.evaluate(() => {
-      const w = window as unknown as { __clears: Record<string, number> };
-      const c = w.__clears;
-      w.__clears = {};
-      return c;
-    });
-    // the composited picture of a view, as the page shows it (not a fresh draw, as readView makes)
-    const shot = async (v: string): Promise<string> => Buffer.from(await (await p.page.$(`canvas[data-view="${v}"]`))!.screenshot({ encoding: 'binary' })).toString('base64');
+    const drawn = await watchDraws(p.page);
+    const shot = (v: string): Promise<string> => shownPicture(p.page, v);
     const facet = await shot('facet'), listing = await shot('listing');
     await navigate(p.page, '#/normals?crease=40&turn=30');
-    expect(await clears()).toEqual({ averaged: 1 });
+    expect(await drawn()).toEqual(['averaged']);
     expect(await shot('facet')).toBe(facet);
     expect(await shot('listing')).toBe(listing);
     await navigate(p.page, '#/normals?crease=40&turn=50');
-    expect(await clears()).toEqual({ facet: 1, averaged: 1 });
+    expect(await drawn()).toEqual(['averaged', 'facet']);
     await navigate(p.page, '#/normals?crease=40&turn=50&p0=3,4.5,5');
-    expect(await clears()).toEqual({ listing: 1 });
+    expect(await drawn()).toEqual(['listing']);
     await navigate(p.page, '#/normals?crease=40&turn=50&p0=3,4.5,5&gamma=1');
-    expect(await clears()).toEqual({ listing: 1, facet: 1, averaged: 1 });
+    expect(await drawn()).toEqual(['averaged', 'facet', 'listing']);
     // a new size is a new frame, whatever the state
     const size = p.page.viewport()!;
     const width = async (): Promise<number> => p.page.$eval('canvas[data-view="facet"]', (c) => (c as HTMLCanvasElement).width);
     const wide = await width();
     await p.page.setViewport({ ...size, width: 800 });
     await p.page.waitForFunction((w) => (document.querySelector('canvas[data-view="facet"]') as HTMLCanvasElement).width !== w && !!document.querySelector('[data-panel][data-ready]'), { polling: 'raf' }, wide);
-    expect(await clears()).toEqual({ listing: 1, facet: 1, averaged: 1 });
+    expect(await drawn()).toEqual(['averaged', 'facet', 'listing']);
     await p.page.setViewport(size);
     await p.page.waitForFunction((w) => (document.querySelector('canvas[data-view="facet"]') as HTMLCanvasElement).width === w && !!document.querySelector('[data-panel][data-ready]'), { polling: 'raf' }, wide);
     // what is on screen is this state's picture: the same as drawing the views afresh
     await navigate(p.page, '#/normals?crease=40&turn=50');
-    await clears();
+    await drawn();
     for (const v of ['facet', 'averaged', 'listing']) {
       const before = await shot(v);
       await p.page.evaluate((name) => (window as unknown as { __shadingLab: { panel: () => { views: Map<string, { draw(): boolean }> } } }).__shadingLab.panel().views.get(name)!.draw(), v);

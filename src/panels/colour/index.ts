@@ -125,8 +125,9 @@ function mount(host: PanelHost<ColourValues>): PanelInstance<ColourValues> {
       monitorCaption.textContent = `Red: the monitor shows a^γ (γ = ${formatNumber(g)}): a = ${formatNumber(s.a)} (the vertical line) is displayed at ${formatNumber(c.displayed * 100, 3)} % of the maximum, the red point. Blue: gamma correction sends a^(1/γ) instead, the blue point. Dashed: the two together, (a^(1/γ))^γ = a.`;
       gradientScene.gamma = g;
       falloffScene.gamma = g;
-      gradient.draw();
-      falloff.draw();
+      // only γ moves them: a colour or a dragged in the cube leaves both as they are
+      gradient.drawUnlessShown(gradientScene.stateKey());
+      falloff.drawUnlessShown(falloffScene.stateKey());
 
       spectra.line('s1', WAVELENGTHS.map((l, i) => [l, c.spectrum[i]!] as const), { stroke: '#111', 'stroke-width': 2.5 });
       spectra.line('s2', WAVELENGTHS.map((l, i) => [l, c.metamer[i]!] as const), { stroke: '#7b3fa0', 'stroke-width': 3, 'stroke-dasharray': '7 4' });

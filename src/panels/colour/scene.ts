@@ -10,6 +10,11 @@ export class MonitorScene implements ViewScene {
 
   constructor(private readonly mode: 0 | 1) {}
 
+  /** Everything render() draws from but the size: for GLView.drawUnlessShown(). */
+  stateKey(): string {
+    return `${this.mode}|${this.gamma}`;
+  }
+
   create(gl: WebGL2RenderingContext, programs: ProgramCache): void {
     this.programs = programs;
     this.vao = new VertexArray(gl, gl.TRIANGLES, [], 3); // no attributes: fullscreen.vert makes its corners from gl_VertexID

@@ -188,8 +188,9 @@ function mount(host: PanelHost<LightsValues>): PanelInstance<LightsValues> {
       outsideScene.state = { ...s, terms: 'all' };
       outsideScene.view = outsideView(s, placed);
       outsideScene.gamma = gamma;
-      view.draw();
-      outside.draw();
+      // a probe moved (a click, Shift+arrows) changes the overlays only: the views keep their frames
+      view.drawUnlessShown(scene.stateKey());
+      outside.drawUnlessShown(outsideScene.stateKey());
 
       // probe
       const W = view.canvas.width, H = view.canvas.height;

@@ -60,6 +60,14 @@ export class LightsScene implements ViewScene {
     this.triangle = new VertexArray(gl, gl.TRIANGLES, [], 3);
   }
 
+  /**
+   * Everything render() draws from but the size, for GLView.drawUnlessShown(): the whole state
+   * but the probe (the probe's marks are the SVG overlay's), the camera and the switches.
+   */
+  stateKey(): string {
+    return this.state && this.view ? JSON.stringify([{ ...this.state, probe: null }, Array.from(this.view), this.fovy, this.gamma, this.saturation]) : '';
+  }
+
   render(gl: WebGL2RenderingContext, width: number, height: number): void {
     const s = this.state, view = this.view;
     if (!s || !view || !this.triangle || !this.programs) return;
