@@ -349,6 +349,33 @@ describe('#/phong', () => {
     expect(seen).toEqual([false, true, true, true, false, true, false, true]);
   });
 
+  it('the grey family of lobes stays as drawn while n moves, and is drawn again for another model or axis', async () => {
+    await navigate(p.page, '#/phong?n=10&model=phong');
+    const family = '[data-plot="falloff"] [data-layer="family3"]';
+    const d = (): Promise<string | null> => p.page.$eval(family, (e) => e.getAttribute('d'));
+    const phong = await d();
+    await p.page.$eval(family, (e) => {
+      const w = window as unknown as { __familyWrites: number };
+      w.__familyWrites = 0;
+      new MutationObserver((m) => void (w.__familyWrites += m.length)).observe(e, { attributes: true });
+    });
+    const writes = (): Promise<number> => p.page.evaluate(() => {
+      const w = window as unknown as { __familyWrites: number };
+      const n = w.__familyWrites;
+      w.__familyWrites = 0;
+      return n;
+    });
+    for (const n of [20, 200, 5000]) await navigate(p.page, `#/phong?n=${n}&model=phong`);
+    expect(await writes()).toBe(0);
+    await navigate(p.page, '#/phong?n=5000&model=blinn');
+    expect(await writes()).toBeGreaterThan(0);
+    expect(await d()).not.toBe(phong);
+    await navigate(p.page, '#/phong?n=5000&model=blinn&logy=1');
+    expect(await writes()).toBeGreaterThan(0);
+    await navigate(p.page, '#/phong?n=50&model=phong');
+    expect(await d()).toBe(phong);
+  });
+
   it('readouts equal the model at extremes of every parameter, with no console errors', async () => {
     const routes = [
       'n=0', 'n=1e6', 'n=1e6&precision=mediump', 'n=1e6&model=blinn', 'n=1e6&model=blinn&precision=mediump', 'n=1e6&lobe=pow', 'n=1e6&normalized=1',

@@ -22,6 +22,8 @@ export class FalloffPlot {
   /** the horizon's line (φ = 90° − θ) is in the plotted range */
   horizonShown = false;
   private key = '';
+  /** the family as last drawn (its own samples and the lobe's model): n does not move it */
+  private familyKey = '';
 
   constructor() {
     this.plot = new Plot({ name: 'falloff', title: 'The specular lobe against φ, the angle between v and r', width: 480, height: 280, x: { domain: [-90, 90], label: 'φ (degrees between v and r)', ticks: [-90, -60, -30, 0, 30, 60, 90] }, y: LIN_Y });
@@ -38,7 +40,13 @@ export class FalloffPlot {
       p.setAxis('y', s.logy ? LOG_Y : LIN_Y);
     }
     const curve = (n: number, model = s.model) => samplePeaked((x) => lobeOf(model, x, n), -span, span, { peak: 0, width: Math.min(90, halfMaxAngleOf(model, n)) });
-    FAMILY.forEach((n, i) => p.line(`family${i}`, curve(n), { stroke: '#9aa3b2', 'stroke-width': 1, 'data-n': n }));
+    // the grey family depends on the axes and the model only: sampled again (seven curves, and
+    // the plot's comparison of each with what it drew) only when they change, not for each n
+    const familyKey = `${key}|${s.model}`;
+    if (familyKey !== this.familyKey) {
+      this.familyKey = familyKey;
+      FAMILY.forEach((n, i) => p.line(`family${i}`, curve(n), { stroke: '#9aa3b2', 'stroke-width': 1, 'data-n': n }));
+    }
     if (s.model === 'phong') {
       const m = blinnMatchingExponent(s.n);
       p.line('other', curve(m, 'blinn'), { stroke: '#b35900', 'stroke-width': 1.5, 'stroke-dasharray': '6 4', 'data-n': m });
