@@ -478,6 +478,15 @@ describe('#/lights redraws only what a change moves', () => {
     await set('kq', 0.5);
     expect(await writes()).toBeGreaterThan(0);
     expect(await p.page.$eval(curve, (e) => e.getAttribute('d'))).not.toBe(before);
+    // the spot factor's curve follows its cutoff and its exponent, and only them
+    const spotCurve = async (q: string): Promise<string | null> => {
+      await navigate(p.page, `#/lights?lights=1&type=spot&${q}`);
+      return p.page.$eval('[data-plot="spot"] [data-layer="curve"]', (e) => e.getAttribute('d'));
+    };
+    const first = await spotCurve('cutoff=40&exponent=2');
+    expect(await spotCurve('cutoff=40&exponent=20')).not.toBe(first);
+    expect(await spotCurve('cutoff=60&exponent=20')).not.toBe(await spotCurve('cutoff=40&exponent=20'));
+    expect(await spotCurve('cutoff=40&exponent=2&shininess=70')).toBe(first);
     // a new eye moves the camera's gizmo: the overlay is drawn again
     await p.page.evaluate(() => {
       const el = document.querySelector<HTMLInputElement>('form.controls input[name="eye"]')!;
