@@ -21,6 +21,11 @@ export interface ViewScene {
   render(gl: WebGL2RenderingContext, width: number, height: number): void;
   /** delete GL objects (not the programs: the view's cache owns those) */
   dispose(): void;
+  /**
+   * Everything render() draws from but the size, as a string ('' when it cannot say): a scene
+   * that has one lets GLView.drawUnlessShown() keep a frame that already shows it.
+   */
+  stateKey?(): string;
 }
 
 export interface ViewEvents {
@@ -175,14 +180,16 @@ export class GLView {
   }
 
   /**
-   * Draw, unless the frame on screen already shows `key` at this size. A panel that updates all
-   * its views on every change passes, per view, a key of everything its scene draws from; a view
-   * whose inputs did not change keeps its frame (a canvas not drawn to keeps its picture), and
-   * saves its draw and, where the page is composited on the CPU, the read-back of its canvas at
-   * the next commit. #/normals's crease slider redrew both teapots and the listing's triangle
-   * on every move, for one teapot that changed.
+   * Draw, unless the frame on screen already shows what the scene would draw now (its
+   * stateKey(), at this size). A panel that updates all its views on every change calls this
+   * for each: a view whose inputs did not change keeps its frame (a canvas not drawn to keeps
+   * its picture), and saves its draw and, where the page is composited on the CPU, the read-back
+   * of its canvas at the next commit. #/normals's crease slider redrew both teapots and the
+   * listing's triangle on every move, for one teapot that changed. A scene with no stateKey()
+   * is drawn every time.
    */
-  drawUnlessShown(key: string): boolean {
+  drawUnlessShown(): boolean {
+    const key = this.scene?.stateKey?.() ?? '';
     if (key && key === this.shownKey && this.created && this.drawn && !this.lost && this.hold === 'live' && !this.snapshot && this.lastSize === this.sizeKey()) return true;
     const ok = this.draw();
     this.shownKey = ok ? key : '';

@@ -66,7 +66,7 @@ function term(name: TermName, on: TermName | null, tex: string): string {
 /**
  * A number of the numbers line, as a slot: a plain decimal (its sign outside) is wrapped in
  * \htmlData{n=k}{…}, so that a later state with the same shape (the LaTeX with every slot's
- * digits taken out) changes only the slots' text on the page (LiveEquation), not the typesetting.
+ * digits replaced by a stand-in: shapeOf) changes only the slots' text on the page (LiveEquation), not the typesetting.
  * Any other form (0 from a tiny value, a power of ten) is part of the shape.
  */
 function slotter(): (x: number) => string {
@@ -80,18 +80,22 @@ function slotter(): (x: number) => string {
 
 const SLOT = /\\htmlData\{n=(\d+)\}\{([\d.]+)\}/g;
 
-/** The numbers line's shape (each slot's digits replaced by #) and the slots' digits in order. */
-export function shapeOf(tex: string): { shape: string; values: string[] } {
+/** A slot's stand-in in a line's shape: digits no number of the line has (9…9 around k). */
+const sentinel = (k: number): string => `9${String(k).padStart(4, '0')}9`;
+
+/**
+ * The numbers line's shape, each slot's digits replaced by its stand-in (two states with the same
+ * shape differ only in their slots' digits; the shape is what a new one is typeset from), and
+ * the slots' digits in order.
+ */
+function shapeOf(tex: string): { shape: string; values: string[] } {
   const values: string[] = [];
   const shape = tex.replace(SLOT, (_m, k: string, v: string) => {
     values[Number(k)] = v;
-    return `\\htmlData{n=${k}}{#}`;
+    return `\\htmlData{n=${k}}{${sentinel(Number(k))}}`;
   });
   return { shape, values };
 }
-
-/** A slot's stand-in while a new shape is typeset: digits no number of the line has (9…9 around k). */
-export const sentinel = (k: number): string => `9${String(k).padStart(4, '0')}9`;
 
 /** The symbolic form, then the numbers substituted, as two LaTeX lines. */
 export function equationTex(e: EquationNumbers, on: TermName | null, lobe: 'v·r' | 'n·h' = e.lights[0]?.baseName ?? 'v·r'): { symbolic: string; numbers: string } {
@@ -197,7 +201,7 @@ export class LiveEquation {
         // the MathML. Typesetting costs 2–3 ms of script and a relayout of the whole line; a
         // slider that moves the numbers only writes their text.
         this.shownShape = shape;
-        this.render(shape.replace(/\\htmlData\{n=(\d+)\}\{#\}/g, (_m, k: string) => `\\htmlData{n=${k}}{${sentinel(Number(k))}}`), this.numbers, KATEX_OPTIONS);
+        this.render(shape, this.numbers, KATEX_OPTIONS);
         this.slots = findSlots(this.numbers, values.length);
       }
       if (!this.slots) this.render(this.numbersTex, this.numbers, KATEX_OPTIONS);

@@ -126,8 +126,8 @@ function mount(host: PanelHost<ColourValues>): PanelInstance<ColourValues> {
       gradientScene.gamma = g;
       falloffScene.gamma = g;
       // only γ moves them: a colour or a dragged in the cube leaves both as they are
-      gradient.drawUnlessShown(gradientScene.stateKey());
-      falloff.drawUnlessShown(falloffScene.stateKey());
+      gradient.drawUnlessShown();
+      falloff.drawUnlessShown();
 
       spectra.line('s1', WAVELENGTHS.map((l, i) => [l, c.spectrum[i]!] as const), { stroke: '#111', 'stroke-width': 2.5 });
       spectra.line('s2', WAVELENGTHS.map((l, i) => [l, c.metamer[i]!] as const), { stroke: '#7b3fa0', 'stroke-width': 3, 'stroke-dasharray': '7 4' });

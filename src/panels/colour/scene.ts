@@ -10,7 +10,7 @@ export class MonitorScene implements ViewScene {
 
   constructor(private readonly mode: 0 | 1) {}
 
-  /** Everything render() draws from but the size: for GLView.drawUnlessShown(). */
+  /** Everything render() draws from but the size (ViewScene.stateKey). */
   stateKey(): string {
     return `${this.mode}|${this.gamma}`;
   }

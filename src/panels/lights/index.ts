@@ -189,8 +189,8 @@ function mount(host: PanelHost<LightsValues>): PanelInstance<LightsValues> {
       outsideScene.view = outsideView(s, placed);
       outsideScene.gamma = gamma;
       // a probe moved (a click, Shift+arrows) changes the overlays only: the views keep their frames
-      view.drawUnlessShown(scene.stateKey());
-      outside.drawUnlessShown(outsideScene.stateKey());
+      view.drawUnlessShown();
+      outside.drawUnlessShown();
 
       // probe
       const W = view.canvas.width, H = view.canvas.height;

@@ -61,8 +61,8 @@ export class LightsScene implements ViewScene {
   }
 
   /**
-   * Everything render() draws from but the size, for GLView.drawUnlessShown(): the whole state
-   * but the probe (the probe's marks are the SVG overlay's), the camera and the switches.
+   * Everything render() draws from but the size (ViewScene.stateKey): the whole state but the
+   * probe (the probe's marks are the SVG overlay's), the camera and the switches.
    */
   stateKey(): string {
     return this.state && this.view ? JSON.stringify([{ ...this.state, probe: null }, Array.from(this.view), this.fovy, this.gamma, this.saturation]) : '';

@@ -89,7 +89,7 @@ function mount(host: PanelHost<NormalsValues>): PanelInstance<NormalsValues> {
       const positions = new Float64Array(got.flatMap((g) => [...g.vertex]));
       const normals = new Float64Array(got.flatMap((g) => [...g.normal]));
       listingScene.s = { mesh: { positions, normals, indices: Uint32Array.from([0, 1, 2]) }, key: `${positions.join()}|${normals.join()}`, modelView: cam.modelView, projection: cam.projection, normalMatrix: [1, 0, 0, 0, 1, 0, 0, 0, 1], shading: 'gouraud', gamma: s.gamma };
-      listingView.drawUnlessShown(listingScene.stateKey());
+      listingView.drawUnlessShown();
 
       // the model, facet and averaged
       let m: MeshData;
@@ -112,8 +112,8 @@ function mount(host: PanelHost<NormalsValues>): PanelInstance<NormalsValues> {
       facetScene.s = { mesh: facet.mesh, key: name, ...mc, shading: 'phong', gamma: s.gamma };
       averagedScene.s = { mesh: averaged!, key: ak, ...mc, shading: 'phong', gamma: s.gamma };
       // each view drawn only when what it shows changed: a crease move redraws one teapot, a vertex drag neither
-      facetView.drawUnlessShown(facetScene.stateKey());
-      averagedView.drawUnlessShown(averagedScene.stateKey());
+      facetView.drawUnlessShown();
+      averagedView.drawUnlessShown();
       avgCaption.textContent = `Averaged: each vertex takes the facet normals around it, averaged (slide 88)${s.crease < 180 ? `, except across edges sharper than ${num(s.crease)}°, which keep a hard edge` : ''}; lit per pixel. The silhouette stays polygonal.`;
     },
     dispose() {

@@ -39,7 +39,7 @@ export class MeshView implements ViewScene {
     this.programs = programs;
   }
 
-  /** Everything render() draws from, the mesh by its key: for GLView.drawUnlessShown(). */
+  /** Everything render() draws from, the mesh by its key (ViewScene.stateKey). */
   stateKey(): string {
     const s = this.s;
     return s ? JSON.stringify([s.key, s.modelView, s.projection, s.normalMatrix, s.shading, s.gamma, this.projection]) : '';
