@@ -48,7 +48,8 @@ describe('npm run bench -- --smoke', () => {
       // their first click loads (45,995 B with the label fitting of figure text, 0.3543). The
       // offline cache's module, fetched 3 s after the first panel instead of with it, gave back
       // 187 B (45,880 B), and drawing a view only when what it shows changed took 89 of them
-      // (GLView.drawUnlessShown, on every route): 45,969 B, 0.3541.
+      // (GLView.drawUnlessShown, on every route): 45,969 B, 0.3541; 45,990 B (0.3543) once its
+      // key came from the scene (ViewScene.stateKey).
       expect(saved.ratios.js_vs_three, `${saved.js_gzip_bytes.lab_panel} B vs ${saved.js_gzip_bytes.three_minimal_scene} B gzip`).toBeLessThanOrEqual(0.355);
       // the interior's error, followed away from the silhouette: per-pixel Phong falls below 1/255
       const edge = saved.interior_maxerr_by_edge_px.find((x: { renderer: string; method: string }) => x.renderer === 'lab' && x.method === 'phong-diffuse');
