@@ -131,10 +131,13 @@ export async function dragSlider(page, id, n) {
   return page.evaluate(() => window.__drag.times);
 }
 
-/** A page that draws nothing: a slider whose change marks the panel ready in the next animation frame. */
+/**
+ * A page that draws nothing: a slider whose change marks the panel ready at the end of its task,
+ * as the lab's host runs an input's update (src/shell/host.ts, invalidate) with nothing to draw.
+ */
 const FLOOR_PAGE = `<!doctype html><meta name="viewport" content="width=device-width"><div data-panel="floor" data-ready><form class="controls"><input type="range" min="0" max="100" value="50" style="width:600px"></form></div>
 <script>const root = document.querySelector('[data-panel]');
-document.querySelector('input').addEventListener('input', () => { root.removeAttribute('data-ready'); requestAnimationFrame(() => root.setAttribute('data-ready', '')); });</script>`;
+document.querySelector('input').addEventListener('input', () => { root.removeAttribute('data-ready'); queueMicrotask(() => root.setAttribute('data-ready', '')); });</script>`;
 
 /** Both measures on FLOOR_PAGE: what the measurement itself costs, with nothing to draw. */
 export async function floorOf(browser, changes, width, height) {

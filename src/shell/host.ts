@@ -111,6 +111,8 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
   // not overlap the next, or data-ready could be set while a later state is still drawing
   let running = false;
   let rerun = false;
+  /** an update has started since the last animation frame (see invalidate) */
+  let updatedThisFrame = false;
   let disposed = false;
   let instance: PanelInstance | null = null;
   let announceNext = false;
@@ -138,6 +140,10 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
       return;
     }
     running = true;
+    if (!updatedThisFrame) {
+      updatedThisFrame = true;
+      requestAnimationFrame(() => (updatedThisFrame = false));
+    }
     const changed = pending;
     pending = new Set();
     const values = state.values();
@@ -175,12 +181,23 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     if (!scheduled && ![...views.values()].some((v) => v.restoring)) root.setAttribute('data-ready', '');
   };
 
-  const invalidate = (names: Iterable<string> = []): void => {
+  /**
+   * `now`: an input's change (a control, the panel's own set, the shell's). It is drawn at once,
+   * at the end of the task that made it, unless an update already ran since the last animation
+   * frame (or is still running): then it waits for the next frame, as every other change does,
+   * so there is at most one update a frame. A pointer dragging a slider sends its changes at the
+   * start of a frame, so their updates run in that frame either way; a key press, a click or a
+   * script's change no longer waits up to a frame (16.7 ms at 60 Hz) before any work begins.
+   * Other changes (the layout, a restored context, the first frame) wait for the next frame:
+   * their sizes come from the layout that frame makes.
+   */
+  const invalidate = (names: Iterable<string> = [], now = false): void => {
     for (const n of names) pending.add(n);
     root.removeAttribute('data-ready');
     if (!scheduled && !disposed) {
       scheduled = true;
-      requestAnimationFrame(() => void frame());
+      if (now && !updatedThisFrame && !running) queueMicrotask(() => void frame());
+      else requestAnimationFrame(() => void frame());
     }
   };
 
@@ -191,7 +208,7 @@ export function mountPanel(container: HTMLElement, meta: PanelMeta, mod: PanelMo
     announceNext = true;
     controls.show(state.values());
     writeQuery();
-    invalidate(r.changed);
+    invalidate(r.changed, true);
   };
 
   const state = panelState(mod, query, notify);

@@ -98,6 +98,43 @@ describe('the shell', () => {
     await p.close();
   });
 
+  it('draws an input’s change in the task that made it, and a second change in that frame in the next frame', async () => {
+    const p = await openPage('#/lambert?theta=30');
+    const seen = await p.page.evaluate(
+      () =>
+        new Promise<{ first: { ready: boolean; ratio: number }; second: { ready: boolean; ratio: number } }>((resolve) => {
+          // from inside an animation frame's callbacks, as a script (or the lecture's glide) changes a control
+          requestAnimationFrame(async () => {
+            const root = document.querySelector('[data-panel="lambert"]')!;
+            const slider = root.querySelector<HTMLInputElement>('input[type="range"][name="theta"]')!;
+            const state = (): { ready: boolean; ratio: number } => ({ ready: root.hasAttribute('data-ready'), ratio: Number(root.querySelector('[data-readout="ratio"]')!.getAttribute('data-value')) });
+            const set = (v: number): void => {
+              slider.value = String(v);
+              slider.dispatchEvent(new Event('input', { bubbles: true }));
+            };
+            // the rest of this task (its microtasks), never a frame: no frame can come in between
+            const restOfTask = async (): Promise<void> => {
+              for (let i = 0; i < 50; i++) await Promise.resolve();
+            };
+            set(40);
+            await restOfTask();
+            const first = state();
+            set(50);
+            await restOfTask();
+            resolve({ first, second: state() });
+          });
+        }),
+    );
+    // the first change was drawn in its own task: no wait for the next frame
+    expect(seen.first.ready).toBe(true);
+    expect(seen.first.ratio).toBeCloseTo(Math.cos((40 * Math.PI) / 180), 12);
+    // the second, in the same frame, waits for the next one: at most one update a frame
+    expect(seen.second).toEqual({ ready: false, ratio: seen.first.ratio });
+    await waitReady(p.page);
+    expect(await readout(p.page, 'ratio')).toBeCloseTo(Math.cos((50 * Math.PI) / 180), 12);
+    await p.close();
+  });
+
   it('a control rewrites the address in place and the readouts follow', async () => {
     const p = await openPage('#/lambert');
     const historyLength = await p.page.evaluate(() => history.length);
