@@ -395,6 +395,42 @@ describe('#/accuracy', () => {
     }
   });
 
+  it('paints the error image in false colour from the errors of the two pictures, in screen orientation', async () => {
+    // the ramp's stops as the panel's caption describes it: black, blue, magenta, orange, yellow,
+    // from 0 to the 99th percentile (or the largest error where that is 0); grey outside the interior
+    const STOPS = [[0, 0, 0], [30, 40, 160], [170, 40, 150], [240, 120, 30], [255, 240, 80]];
+    const ramp = (t: number): number[] => {
+      const x = Math.max(0, Math.min(1, t)) * 4, i = Math.min(3, Math.floor(x)), f = x - i;
+      return [0, 1, 2].map((c) => STOPS[i]![c]! + (STOPS[i + 1]![c]! - STOPS[i]![c]!) * f);
+    };
+    // the same size twice (the picture's buffer is reused), then another size
+    for (const [size, q] of [[SIZE, 'n=41&method=gouraud&mesh=uv16'], [SIZE, 'n=9&method=flat&mesh=ico2'], [40, 'n=9&method=flat&mesh=ico2']] as const) {
+      await navigate(p.page, `#/accuracy?size=${size}&model=phong&light=30&${q}`);
+      const method = q.match(/method=(\w+)/)![1]!, mesh = q.match(/mesh=(\w+)/)![1]!;
+      const img = await readFloat(p, size, { method, mesh }), ref = await readFloat(p, size, 'reference');
+      const p99 = await readout(p.page, 'p99'), top = p99 > 0 ? p99 : await readout(p.page, 'maxerr');
+      const shown = await p.page.$eval('canvas[data-plot="error-image"]', (c) => {
+        const e = c as HTMLCanvasElement;
+        return { width: e.width, height: e.height, data: Array.from(e.getContext('2d')!.getImageData(0, 0, e.width, e.height).data) };
+      });
+      expect([shown.width, shown.height], q).toEqual([size, size]);
+      let worst = 0, interior = 0;
+      for (let y = 0; y < size; y++) {
+        for (let x = 0; x < size; x++) {
+          const k = (size - 1 - y) * size + x; // GL rows run bottom to top, the canvas's top to bottom
+          const inside = img[4 * k + 3]! > 0.5 && ref[4 * k + 3]! > 0.5;
+          const e = Math.max(...[0, 1, 2].map((c) => Math.abs(img[4 * k + c]! - ref[4 * k + c]!)));
+          const want = inside ? ramp(e / top) : [96, 96, 96];
+          if (inside) interior++;
+          for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(shown.data[4 * (y * size + x) + c]! - want[c]!));
+          expect(shown.data[4 * (y * size + x) + 3], q).toBe(255);
+        }
+      }
+      expect(interior, q).toBeGreaterThan(size * size * 0.5);
+      expect(worst, q).toBeLessThanOrEqual(1); // a byte's rounding
+    }
+  });
+
   it('has no console errors, and leaves no GL objects behind when closed', async () => {
     await navigate(p.page, '#/');
     const live = await p.page.evaluate(() => (window as unknown as { __shadingLab: { stats: { live: Record<string, number> } } }).__shadingLab.stats.live);

@@ -13,6 +13,8 @@ export class ErrorImage {
   private scaleTop: SVGTextElement;
   private caption: HTMLElement;
   private text: FigureText;
+  private ctx: CanvasRenderingContext2D | null = null;
+  private pixels: ImageData | null = null;
 
   constructor() {
     this.canvas = h('canvas', { 'data-plot': 'error-image', role: 'img', 'aria-label': 'Error image of the selected point in false colour', class: 'error-image' });
@@ -41,11 +43,15 @@ export class ErrorImage {
   /** `top` is the error drawn yellow (the 99th percentile: a few rim pixels would otherwise darken the rest). */
   show(image: Float32Array, size: number, top: number, maxerr: number, label: string): void {
     const c = this.canvas;
-    c.width = size;
-    c.height = size;
-    const ctx = c.getContext('2d');
+    // setting a canvas's size, even to the one it has, clears and reallocates it
+    if (c.width !== size || c.height !== size) {
+      c.width = size;
+      c.height = size;
+    }
+    const ctx = (this.ctx ??= c.getContext('2d'));
     if (!ctx) return;
-    const out = ctx.createImageData(size, size);
+    // every pixel is written below: the last picture's buffer is reused
+    const out = this.pixels?.width === size ? this.pixels : (this.pixels = ctx.createImageData(size, size));
     if (!(top > 0)) top = 1;
     const data = out.data;
     for (let y = 0; y < size; y++) {
