@@ -10,7 +10,7 @@ import { facetNormals, vertexCount, type MeshData, type NormalWeighting } from '
  */
 export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creaseDeg: number): MeshData {
   const p = m.positions;
-  const { fn, groupOf, around, weight } = cornersOf(m, weighting);
+  const { fn, groupOf, ringStart, ring, weight } = cornersOf(m, weighting);
   const cosCrease = Math.cos((Math.min(180, Math.max(0, creaseDeg)) * Math.PI) / 180);
   const tol = 1e-9; // coplanar facets differ by rounding only
   const nc = m.indices.length;
@@ -33,8 +33,8 @@ export function withCreaseNormals(m: MeshData, weighting: NormalWeighting, creas
     const i = m.indices[c]!;
     const ax = fn[3 * t]!, ay = fn[3 * t + 1]!, az = fn[3 * t + 2]!;
     let x = 0, y = 0, z = 0;
-    const ring = around[groupOf[i]!]!;
-    for (let r = 0; r < ring.length; r++) {
+    const g = groupOf[i]!;
+    for (let r = ringStart[g]!, end = ringStart[g + 1]!; r < end; r++) {
       const d = ring[r]!;
       const s = (d / 3) | 0;
       const bx = fn[3 * s]!, by = fn[3 * s + 1]!, bz = fn[3 * s + 2]!;
@@ -147,8 +147,9 @@ interface Corners {
   fn: ArrayLike<number>;
   /** per vertex, its welded group (vertices at the same position) */
   groupOf: Int32Array;
-  /** per welded group, the triangle corners around it */
-  around: number[][];
+  /** per welded group g, the triangle corners around it: ring[ringStart[g]] … ring[ringStart[g + 1] − 1], in corner order */
+  ringStart: Int32Array;
+  ring: Int32Array;
   /** per corner, its weight in the average */
   weight: Float64Array;
 }
@@ -161,6 +162,52 @@ interface Corners {
  */
 const cornersCache = new WeakMap<MeshData, Map<NormalWeighting, Corners>>();
 
+/** Equal as positions: 0 and −0 are one place, and so are NaNs (as their text, "0" and "NaN", was). */
+const samePlace = (a: number, b: number): boolean => a === b || (a !== a && b !== b);
+
+/**
+ * Vertices at exactly the same position share a group, numbered in order of first appearance.
+ * An open-addressing table on the coordinates' bits: keying a Map by each vertex's position as
+ * text, and an array of corners per group, were half of cornersOf's time: with this table and
+ * the rings in one array, a 96 × 48 UV sphere's first withCreaseNormals went from 10.7 to 5.2 ms
+ * (medians of 41 in Node; #/mach builds a new mesh on every change of its slices).
+ */
+function positionGroups(p: ArrayLike<number>, nv: number): { groupOf: Int32Array; count: number } {
+  const groupOf = new Int32Array(nv);
+  const firstOf = new Int32Array(nv); // per group, its first vertex
+  let size = 16;
+  while (size < 2 * nv) size *= 2;
+  const slots = new Int32Array(size).fill(-1); // a group per slot
+  const bits = new Float64Array(1), word = new Uint32Array(bits.buffer);
+  let count = 0;
+  for (let i = 0; i < nv; i++) {
+    let h = 0x811c9dc5;
+    for (let c = 0; c < 3; c++) {
+      const x = p[3 * i + c]!;
+      bits[0] = x !== x ? NaN : x + 0; // one NaN and one zero, as samePlace has them
+      h = Math.imul(h ^ word[0]!, 0x01000193);
+      h = Math.imul(h ^ word[1]!, 0x01000193);
+    }
+    let k = (h ^ (h >>> 15)) & (size - 1);
+    for (;;) {
+      const g = slots[k]!;
+      if (g < 0) {
+        slots[k] = count;
+        firstOf[count] = i;
+        groupOf[i] = count++;
+        break;
+      }
+      const f = firstOf[g]!;
+      if (samePlace(p[3 * f]!, p[3 * i]!) && samePlace(p[3 * f + 1]!, p[3 * i + 1]!) && samePlace(p[3 * f + 2]!, p[3 * i + 2]!)) {
+        groupOf[i] = g;
+        break;
+      }
+      k = (k + 1) & (size - 1);
+    }
+  }
+  return { groupOf, count };
+}
+
 function cornersOf(m: MeshData, weighting: NormalWeighting): Corners {
   const cached = cornersCache.get(m)?.get(weighting);
   if (cached) return cached;
@@ -168,17 +215,11 @@ function cornersOf(m: MeshData, weighting: NormalWeighting): Corners {
   const nt = m.indices.length / 3;
   const p = m.positions;
   const fn = facetNormals(m);
-  const groupOf = new Int32Array(nv);
-  const groups = new Map<string, number>();
-  for (let i = 0; i < nv; i++) {
-    const k = `${p[3 * i]},${p[3 * i + 1]},${p[3 * i + 2]}`;
-    let g = groups.get(k);
-    if (g === undefined) groups.set(k, (g = groups.size));
-    groupOf[i] = g;
-  }
+  const { groupOf, count } = positionGroups(p, nv);
   // corner weights and, per welded vertex, the corners around it
   const weight = new Float64Array(nt * 3);
-  const around: number[][] = Array.from({ length: groups.size }, () => []);
+  const counted = new Int32Array(count + 1); // corners with a direction, per group (then the ring's starts)
+  const kept = new Uint8Array(3 * nt);
   for (let t = 0; t < nt; t++) {
     for (let k = 0; k < 3; k++) {
       const c = 3 * t + k;
@@ -189,10 +230,17 @@ function cornersOf(m: MeshData, weighting: NormalWeighting): Corners {
       const cl = Math.hypot(cx, cy, cz);
       if (!(cl > 0)) continue; // degenerate: no direction, no weight
       weight[c] = weighting === 'area' ? cl / 2 : weighting === 'angle' ? Math.atan2(cl, ux * vx + uy * vy + uz * vz) : 1;
-      around[groupOf[i]!]!.push(c);
+      counted[groupOf[i]! + 1]!++;
+      kept[c] = 1;
     }
   }
-  const made: Corners = { fn, groupOf, around, weight };
+  // the rings as one array (not an array per group): starts by prefix sum, then every corner
+  // with a direction, in order
+  for (let g = 0; g < count; g++) counted[g + 1]! += counted[g]!;
+  const ringStart = counted.slice();
+  const ring = new Int32Array(counted[count]!);
+  for (let c = 0; c < 3 * nt; c++) if (kept[c]) ring[counted[groupOf[m.indices[c]!]!]!++] = c;
+  const made: Corners = { fn, groupOf, ringStart, ring, weight };
   const byWeighting = cornersCache.get(m) ?? new Map<NormalWeighting, Corners>();
   byWeighting.set(weighting, made);
   cornersCache.set(m, byWeighting);

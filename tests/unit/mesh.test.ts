@@ -122,6 +122,31 @@ describe('vertex normals averaged from facets (slides 87–88)', () => {
     for (const cn of [0, 1]) expect([...soft.normals.subarray(3 * soft.indices[cn]!, 3 * soft.indices[cn]! + 3)].map((x) => Math.round(x * 1e12) / 1e12)).toEqual([1, 0, 0]);
   });
 
+  it('welds corners at exactly the same place, 0 and −0 alike, and nothing nearer than that', () => {
+    // the fold above with its right side's copy of the fold edge stored apart: (−0, 0, −0) and (0, 1, 0)
+    // are the same places as (0, 0, 0) and (0, 1, 0); the edge's other copy sits 1e-12 away (not the same)
+    const split = (dz: number): MeshData => ({
+      positions: new Float64Array([0, 0, 0, 0, 1, 0, 1, 0.5, 1, -0, 0, -0, 0, 1 + dz, 0, 1, 0.5, -1]),
+      normals: new Float64Array(18),
+      indices: new Uint32Array([0, 1, 2, 4, 3, 5]),
+    });
+    const soft = withCreaseNormals(split(0), 'area', 180);
+    for (const cn of [0, 1, 3, 4]) expect([...soft.normals.subarray(3 * soft.indices[cn]!, 3 * soft.indices[cn]! + 3)].map((x) => Math.round(x * 1e12) / 1e12), `corner ${cn}`).toEqual([1, 0, 0]);
+    const apart = withCreaseNormals(split(1e-12), 'area', 180);
+    // (0, 1, 0) and (0, 1 + 1e-12, 0) are two places: each keeps its own side's facet normal
+    const r = Math.SQRT1_2;
+    expect([...apart.normals.subarray(3 * apart.indices[1]!, 3 * apart.indices[1]! + 3)].map((x) => Math.round(x * 1e9) / 1e9)).toEqual([r, 0, -r].map((x) => Math.round(x * 1e9) / 1e9));
+    // and a thousand vertices in a row: each place its own group, every copy found (no slot lost)
+    const n = 1000, pos = new Float64Array(6 * n * 3), idx: number[] = [];
+    for (let i = 0; i < n; i++) {
+      // two triangles per i, each with its own copies of the shared edge (i, 0, 0)–(i, 1, 0)
+      pos.set([i, 0, 0, i, 1, 0, i + 0.5, 0.5, 1, i, 0, 0, i, 1, 0, i + 0.5, 0.5, -1], 18 * i);
+      idx.push(6 * i, 6 * i + 1, 6 * i + 2, 6 * i + 4, 6 * i + 3, 6 * i + 5);
+    }
+    const row = withCreaseNormals({ positions: pos, normals: new Float64Array(pos.length), indices: new Uint32Array(idx) }, 'area', 180);
+    for (let i = 0; i < n; i++) for (const cn of [0, 1, 3, 4]) expect(Math.round(row.normals[3 * row.indices[6 * i + cn]!]! * 1e12) / 1e12, `${i}:${cn}`).toBe(1);
+  });
+
   it('the crease-independent part kept per mesh and weighting gives what a fresh mesh gives, at every crease', () => {
     const m = uvSphere(9, 6);
     for (const w of ['area', 'uniform', 'angle'] as NormalWeighting[]) {
