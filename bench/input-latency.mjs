@@ -166,6 +166,13 @@ export async function inputToFrame(browser, siteUrl, { changes = 30, width = 128
     await page.goto(`${siteUrl}#/`);
     await page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
     const ids = (await page.$$eval('.panel-list a[href^="#/"]', (as) => as.map((a) => a.getAttribute('href').slice(2)))).filter((id) => !only || only.includes(id));
+    // A fresh browser runs the shell's code cold: in three fresh browsers, 60 changes of
+    // #/raster (the home page's first panel) each, timed as inPage times them, the first 20-30
+    // took 30-55 ms and the rest 15-20. One round of changes on the first panel warms the code;
+    // it is kept as `warmup`, not dropped, and every panel (the first too) is then measured warm.
+    const first = ids[0];
+    const cold = first ? await page.evaluate(inPage, first, changes) : null;
+    const warmup = cold?.times.length ? { panel: first, changes: cold.times.length, median_ms: quantile(cold.times, 0.5), p95_ms: quantile(cold.times, 0.95) } : null;
     const rows = [];
     for (const id of ids) {
       const stop = onPanel ? await onPanel(page, id) : null;
@@ -184,7 +191,7 @@ export async function inputToFrame(browser, siteUrl, { changes = 30, width = 128
       });
       if (stop) await stop();
     }
-    return { width, height, rows, floor: await floorOf(browser, changes, width, height) };
+    return { width, height, warmup, rows, floor: await floorOf(browser, changes, width, height) };
   } finally {
     await page.close();
   }

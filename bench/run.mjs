@@ -327,10 +327,12 @@ export async function runBench(opts = {}) {
     // (SkiaOutputSurfaceImplOnGpu::SwapBuffers in a trace of 15 #/raster changes), whatever
     // the panel drew.
     const { inputToFrame } = await import('./input-latency.mjs');
-    const changes = o.smoke ? 3 : o.quick ? 10 : 30;
+    // 60: the 95th percentile is then the fourth-slowest change, not the second (of 30), steadier from run to run
+    const changes = o.smoke ? 3 : o.quick ? 10 : 60;
     const itfAt = { changes, width: o.smoke ? 640 : 1280, height: o.smoke ? 360 : 720 };
     const logItf = (how, itf) => {
       for (const r of itf.rows) log(`  input to frame #/${r.panel} (${r.control ?? 'no slider'}, ${how}): median ${r.median_ms?.toFixed(1) ?? '—'} ms, p95 ${r.p95_ms?.toFixed(1) ?? '—'} ms; dragged: ${r.drag_median_ms?.toFixed(1) ?? '—'} / ${r.drag_p95_ms?.toFixed(1) ?? '—'} ms; open ${r.open_ms.toFixed(0)} ms`);
+      if (itf.warmup) log(`  input to frame, the warm-up (#/${itf.warmup.panel} in a fresh browser, before the rows above, ${how}): median ${itf.warmup.median_ms.toFixed(1)} ms, p95 ${itf.warmup.p95_ms.toFixed(1)} ms`);
       log(`  input to frame, the floor (a page that draws nothing, ${how}): ${itf.floor.median_ms.toFixed(1)} / ${itf.floor.p95_ms.toFixed(1)} ms; dragged: ${itf.floor.drag_median_ms?.toFixed(1) ?? '—'} / ${itf.floor.drag_p95_ms?.toFixed(1) ?? '—'} ms`);
     };
     let itf, itfSwift = null;

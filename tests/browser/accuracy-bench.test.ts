@@ -84,6 +84,10 @@ describe('npm run bench -- --smoke', () => {
         expect(x.drag_median_ms, x.panel).toBeGreaterThan(0);
         expect(x.drag_p95_ms, x.panel).toBeGreaterThanOrEqual(x.drag_median_ms);
       }
+      // the cold round on the first panel, kept beside the warm rows
+      expect(itf.warmup.panel).toBe(itf.rows[0].panel);
+      expect(itf.warmup.changes).toBe(itf.changes);
+      expect(itf.warmup.p95_ms).toBeGreaterThanOrEqual(itf.warmup.median_ms);
       // the floor, both ways, on a page that draws nothing (a shape, not a time)
       expect(itf.floor.median_ms).toBeGreaterThan(0);
       expect(itf.floor.drag_median_ms).toBeGreaterThan(0);

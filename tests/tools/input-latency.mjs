@@ -4,7 +4,7 @@
 // bench/input-latency.mjs). Median and 95th percentile over N changes at 1280×720 (SwiftShader,
 // this machine), the time to open the panel from another one, and the floor of both measures on
 // a page that draws nothing. A measurement, not a test: nothing asserts a time.
-// Usage: npm run build && node tests/tools/input-latency.mjs [--changes 30] [--profile panel]
+// Usage: npm run build && node tests/tools/input-latency.mjs [--changes 60] [--profile panel]
 //   --profile <id>  also records a CPU profile of that panel's changes and prints the heaviest
 //                   functions (self time), to see where the time goes
 //   --swiftshader-compositing  composite the page through SwiftShader too, as the bench's main
@@ -18,7 +18,7 @@ import puppeteer from 'puppeteer';
 import { inputToFrame } from '../../bench/input-latency.mjs';
 import { serve } from '../../bench/run.mjs';
 
-const { values: opt } = parseArgs({ options: { changes: { type: 'string', default: '30' }, profile: { type: 'string' }, only: { type: 'string' }, 'swiftshader-compositing': { type: 'boolean' }, dist: { type: 'string' } } });
+const { values: opt } = parseArgs({ options: { changes: { type: 'string', default: '60' }, profile: { type: 'string' }, only: { type: 'string' }, 'swiftshader-compositing': { type: 'boolean' }, dist: { type: 'string' } } });
 const N = Number(opt.changes);
 // the built site, served as the bench serves it
 const server = await serve(resolve(opt.dist ?? resolve(import.meta.dirname, '../../dist')));
@@ -48,12 +48,13 @@ const onPanel = async (page, id) => {
   };
 };
 const W = Number(process.env.W ?? 1280), H = Number(process.env.H ?? 720);
-const { rows, floor } = await inputToFrame(browser, `${base}/index.html`, { changes: N, width: W, height: H, only: opt.only ? opt.only.split(',') : null, onPanel });
+const { rows, floor, warmup } = await inputToFrame(browser, `${base}/index.html`, { changes: N, width: W, height: H, only: opt.only ? opt.only.split(',') : null, onPanel });
 console.log(`\ninput to frame at ${W}×${H}, ${N} changes of the first slider (ms; open = from the home page to the first frame)`);
 console.log('                                    script input event     mouse drag');
 console.log('panel      control        open     median     p95     median     p95');
 const f = (x) => (x ?? NaN).toFixed(1).padStart(8);
 for (const r of rows) console.log(`${r.panel.padEnd(10)} ${String(r.control).padEnd(12)} ${r.open_ms.toFixed(0).padStart(6)}   ${f(r.median_ms)}${f(r.p95_ms)}   ${f(r.drag_median_ms)}${f(r.drag_p95_ms)}`);
+if (warmup) console.log(`${'warm-up'.padEnd(10)} ${`#/${warmup.panel} cold`.padEnd(12)} ${''.padStart(6)}   ${f(warmup.median_ms)}${f(warmup.p95_ms)}   (a fresh browser's first round, before the rows above)`);
 console.log(`${'floor'.padEnd(10)} ${'(no drawing)'.padEnd(12)} ${''.padStart(6)}   ${f(floor.median_ms)}${f(floor.p95_ms)}   ${f(floor.drag_median_ms)}${f(floor.drag_p95_ms)}`);
 await browser.close();
 await server.close();
