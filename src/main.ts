@@ -155,7 +155,7 @@ async function showPanel(meta: PanelMeta, query: string, token: number): Promise
     headingLevel: lecture ? 2 : 1, // in lecture mode the state's name is the page's heading
     autoLayout,
     onQueryChange: (q) => {
-      if (!lecture) history.replaceState(null, '', formatRoute(meta.id, q));
+      if (!lecture) setAddress(formatRoute(meta.id, q));
     },
     onFrame: (values) => {
       toolbar.sync(values);
@@ -191,8 +191,36 @@ async function showLecture(query: string, token: number): Promise<void> {
   await lecture.open(query, token);
 }
 
+/**
+ * The address bar follows the state (CONTRACT.md), but each history.replaceState is a
+ * same-document navigation that cost the browser's own main thread 13–15 ms here, on the two
+ * cores that also draw the frame (RenderFrameHostImpl::DidCommitSameDocumentNavigation, a trace
+ * of 20 #/accuracy changes). So a burst of changes (a drag, a held key, a script) rewrites it at
+ * most every ADDRESS_MS: the first at once, the latest once ADDRESS_MS have passed since the
+ * write before, so the address is never more than ADDRESS_MS behind. A control's change event
+ * (a drag let go, a key, a typed number) writes it at once; a new route drops it.
+ */
+const ADDRESS_MS = 200;
+/** the address waiting for the end of the last write's ADDRESS_MS ('' : none), and that timer */
+let addressUrl = '', addressTimer = 0;
+function setAddress(url: string): void {
+  addressUrl = url;
+  if (addressTimer) return;
+  history.replaceState(null, '', url);
+  addressUrl = '';
+  addressTimer = window.setTimeout(endOfWrite, ADDRESS_MS);
+}
+function endOfWrite(): void {
+  clearTimeout(addressTimer);
+  addressTimer = 0;
+  if (addressUrl) setAddress(addressUrl);
+}
+window.addEventListener('change', () => addressUrl && endOfWrite());
+
 async function route(): Promise<void> {
   const token = ++navToken;
+  // a rewrite still waiting belongs to the state before this navigation
+  addressUrl = '';
   notices.dropOwner(null); // the last address's own notices (the panel's go with the panel)
   const r = parseRoute(location.hash);
   if (r.panel === '') return showHome(token, r.query);
@@ -236,7 +264,8 @@ window.addEventListener('hashchange', () => void route());
 // of the lab takes over as the page loads (the browser checks sw.js then): listen from the start,
 // the first install takes control quietly (no controller yet), a later one is a new version
 try {
-  if (navigator.serviceWorker?.controller) navigator.serviceWorker.addEventListener('controllerchange', () => notices.show('Shading Lab was updated on this computer: reload the page to use the new version (it works offline too).', 'updated'));
+  // (its words come with the offline module: text on every route's first download otherwise)
+  if (navigator.serviceWorker?.controller) navigator.serviceWorker.addEventListener('controllerchange', () => void import('./shell/offline.ts').then((m) => notices.show(m.UPDATED, 'updated')));
 } catch {
   /* a sandboxed frame may not even ask: no offline cache there */
 }

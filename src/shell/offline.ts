@@ -15,6 +15,9 @@
  */
 declare const __SERVICE_WORKER__: boolean | undefined;
 
+/** What the page says when a new version of the lab has taken over (main.ts listens from the start). */
+export const UPDATED = 'Shading Lab was updated on this computer: reload the page to use the new version (it works offline too).';
+
 /** how long the page must have had no input before the caching starts (ms) */
 export const QUIET_MS = 2000;
 

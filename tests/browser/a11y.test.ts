@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { SHELL_PARAMS, withCommon, type ParamSpec } from '../../src/params/schema.ts';
 import { defaults } from '../../src/params/url.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { navigate, openPage, recordingPage, waitReady, type OpenPage } from './harness.ts';
+import { address, navigate, openPage, type OpenPage, recordingPage, waitReady } from './harness.ts';
 
 const AXE = resolve(import.meta.dirname, '../../node_modules/axe-core/axe.min.js');
 
@@ -59,7 +59,7 @@ describe('axe-core finds no violations', () => {
   it('#/lambert with the toolbar’s snippet and lecture forms open, after switching to the projector theme by its button', async () => {
     const p = await openPage('#/lambert');
     await p.page.click('[data-action=theme]');
-    await p.page.waitForFunction(() => location.hash.includes('theme=projector') && document.documentElement.dataset.theme === 'projector', { polling: 'mutation' });
+    await p.page.waitForFunction(() => location.hash.includes('theme=projector') && document.documentElement.dataset.theme === 'projector', { polling: 'raf' });
     await waitReady(p.page);
     // the projector theme puts the panel on a stage: its tools are in the Menu's drawer
     await p.page.click('[data-action=menu]');
@@ -118,7 +118,7 @@ describe('keyboard only', () => {
     const p0 = mainControl(schema);
     it(`#/${meta.id}: Tab reaches ${p0.name} with a visible focus ring, a key changes it, the address follows, the change is announced`, async () => {
       const p = await openPage(`#/${meta.id}`);
-      const before = await p.page.evaluate(() => location.hash);
+      const before = await address(p.page);
       // the browser keeps no form state for the lab (its state is the address): every control
       // says autocomplete="off", or its form does, or every replaceState of a change serialises
       // them all (#/lights: 2.4–4 ms a change instead of 0.7–1.2)
@@ -143,9 +143,9 @@ describe('keyboard only', () => {
       expect(ring.style).not.toBe('none');
       expect(ring.width).toBeGreaterThanOrEqual(2);
       await p.page.keyboard.press(keyFor(p0));
-      await p.page.waitForFunction((b) => location.hash !== b, { polling: 'mutation' }, before);
+      await p.page.waitForFunction((b) => location.hash !== b, { polling: 'raf' }, before);
       await waitReady(p.page);
-      expect(await p.page.evaluate(() => location.hash)).toContain(`${p0.name}=`);
+      expect(await address(p.page)).toContain(`${p0.name}=`);
       // screen readers hear the key readouts, in words, once the change settles
       await p.page.waitForFunction(() => (document.querySelector('[data-announce]')?.textContent ?? '') !== '', { polling: 'mutation', timeout: 5000 });
       const said = await p.page.$eval('[data-announce]', (e) => ({ text: e.textContent ?? '', live: e.getAttribute('aria-live') }));
@@ -178,16 +178,16 @@ describe('keyboard only', () => {
       (e as HTMLInputElement).value = '60';
       e.dispatchEvent(new Event('change'));
     });
-    await p.page.waitForFunction(() => location.hash.includes('theta=60'), { polling: 'mutation' });
+    await p.page.waitForFunction(() => location.hash.includes('theta=60'), { polling: 'raf' });
     await waitReady(p.page); // the handle steps from the value it shows
     await p.page.$eval('[data-plot=beam] [role=slider]', (e) => (e as SVGElement).focus());
     await p.page.keyboard.press('ArrowRight');
-    await p.page.waitForFunction(() => location.hash.includes('theta=65'), { polling: 'mutation' });
+    await p.page.waitForFunction(() => location.hash.includes('theta=65'), { polling: 'raf' });
     await waitReady(p.page);
     await p.page.keyboard.down('Shift');
     await p.page.keyboard.press('ArrowLeft');
     await p.page.keyboard.up('Shift');
-    await p.page.waitForFunction(() => location.hash.includes('theta=64.5'), { polling: 'mutation' });
+    await p.page.waitForFunction(() => location.hash.includes('theta=64.5'), { polling: 'raf' });
     await waitReady(p.page);
     // throttled: the last value of the burst is the one spoken
     await p.page.waitForFunction(() => document.querySelector('[data-announce]')?.textContent === 'n·l = 0.43, 64.5 degrees from the normal', { polling: 'mutation', timeout: 5000 });

@@ -221,7 +221,7 @@ describe('#/accuracy', () => {
     await navigate(p.page, `#/accuracy?size=${SIZE}&method=phong&mesh=uv64`);
     await swept(p);
     await p.page.click('[data-plot="error-time"] [data-point="flat:ico2"] circle');
-    await p.page.waitForFunction(() => location.hash.includes('method=flat') && location.hash.includes('mesh=ico2') && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
+    await p.page.waitForFunction(() => location.hash.includes('method=flat') && location.hash.includes('mesh=ico2') && !!document.querySelector('[data-panel][data-ready]'), { polling: 'raf' });
     expect(await readout(p.page, 'triangles')).toBe(320);
     expect(await p.page.$eval('tr.selected', (r) => r.getAttribute('data-mesh'))).toBe('ico2');
   });

@@ -3,7 +3,7 @@ import { join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { assembleStage } from '../../src/shaderlib/assemble.ts';
 import { surfaceDefines, type SurfaceFeatures } from '../../src/shaderlib/features.ts';
-import { navigate, notices, openPage, readout, recordingPage, url, waitReady } from './harness.ts';
+import { address, navigate, notices, openPage, readout, recordingPage, url, waitReady } from './harness.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
 
 const SHADERS = resolve(import.meta.dirname, '../../shaders');
@@ -135,13 +135,59 @@ describe('the shell', () => {
     await p.close();
   });
 
+  it('rewrites the address at most every 200 ms in a burst of changes, the last state within that; a change event writes at once, a new route drops what waits', async () => {
+    const p = await openPage('#/lambert?theta=30');
+    const seen = await p.page.evaluate(async () => {
+      const writes: string[] = [];
+      const replace = history.replaceState.bind(history);
+      history.replaceState = (data: unknown, unused: string, url?: string | URL | null) => {
+        writes.push(String(url));
+        replace(data, unused, url);
+      };
+      const slider = document.querySelector<HTMLInputElement>('[data-panel="lambert"] input[type="range"][name="theta"]')!;
+      const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
+      const t0 = performance.now();
+      // a drag's worth of changes, one a frame: a same-document navigation each would cost the browser 13–15 ms
+      for (let i = 1; i <= 20; i++) {
+        slider.value = String(30 + i);
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+        await frame();
+      }
+      const burst = { writes: writes.length, ms: performance.now() - t0 };
+      // the last change reaches the address within 200 ms
+      await new Promise((r) => setTimeout(r, 250));
+      const last = location.hash;
+      // a control's change event (the drag let go) writes at once
+      slider.value = '12';
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      slider.value = '13';
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      slider.dispatchEvent(new Event('change', { bubbles: true }));
+      const afterChange = location.hash;
+      // a change still waiting when the route changes is dropped, not written over the new route
+      slider.value = '14';
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      location.hash = '#/phong';
+      await new Promise((r) => setTimeout(r, 300));
+      return { burst, last, afterChange, route: location.hash };
+    });
+    // the first at once, then one per 200 ms (the burst takes about 20 frames)
+    expect(seen.burst.writes).toBeGreaterThanOrEqual(1);
+    expect(seen.burst.writes).toBeLessThanOrEqual(1 + Math.ceil(seen.burst.ms / 200));
+    expect(seen.burst.writes).toBeLessThan(10);
+    expect(seen.last).toBe('#/lambert?theta=50');
+    expect(seen.afterChange).toBe('#/lambert?theta=13');
+    expect(seen.route.startsWith('#/phong')).toBe(true);
+    await p.close();
+  });
+
   it('a control rewrites the address in place and the readouts follow', async () => {
     const p = await openPage('#/lambert');
     const historyLength = await p.page.evaluate(() => history.length);
     await p.page.focus('input[type="range"][name="theta"]');
     for (let i = 0; i < 3; i++) await p.page.keyboard.press('ArrowRight');
     await waitReady(p.page);
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     const theta = Number(/theta=([^&]+)/.exec(hash)?.[1]);
     expect(theta).toBeGreaterThan(30);
     expect(await readout(p.page, 'ratio')).toBeCloseTo(Math.cos((theta * Math.PI) / 180), 12);
@@ -153,7 +199,7 @@ describe('the shell', () => {
     });
     await waitReady(p.page);
     expect(await readout(p.page, 'diffuse')).toBeCloseTo(0.25 * Math.cos((theta * Math.PI) / 180), 12);
-    expect(await p.page.evaluate(() => location.hash)).toContain('kd=0.25');
+    expect(await address(p.page)).toContain('kd=0.25');
     await p.close();
   });
 

@@ -250,6 +250,24 @@ export async function openPage(route: string, o: { width?: number; height?: numb
 }
 
 /** Wait until the panel (or the home page) says every view shows the current state. */
+/**
+ * The address once it shows the open panel's state. A burst of changes rewrites the address at
+ * most every 200 ms (src/main.ts, setAddress), so read at once after a change it can still show
+ * the one before. Waits until it is the panel's own query (MountedPanel.query), then returns it.
+ */
+export async function address(page: Page, timeout = 5_000): Promise<string> {
+  await page.waitForFunction(
+    () => {
+      const m = (window as unknown as { __shadingLab: { panel(): { root: HTMLElement; query(): string } | null } }).__shadingLab.panel();
+      if (!m) return true;
+      const q = m.query();
+      return location.hash === `#/${m.root.dataset.panel}${q ? `?${q}` : ''}`;
+    },
+    { polling: 'raf', timeout },
+  );
+  return page.evaluate(() => location.hash);
+}
+
 export async function waitReady(page: Page, timeout = 60_000): Promise<void> {
   await page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { timeout, polling: 'mutation' });
 }

@@ -4,7 +4,7 @@ import { toByte } from '../../src/model/encode.ts';
 import type { Vec3 } from '../../src/model/vec.ts';
 import { compareGolden } from './golden.ts';
 import { comparePixels, expectedPixel } from './lambert-pixels.ts';
-import { navigate, notices, openPage, readout, readView, waitReady, type OpenPage } from './harness.ts';
+import { address, navigate, notices, openPage, type OpenPage, readout, readView, waitReady } from './harness.ts';
 
 describe('#/lambert', () => {
   let p: OpenPage;
@@ -72,7 +72,7 @@ describe('#/lambert', () => {
     await p.page.mouse.up();
     await waitReady(p.page);
     expect(await readout(p.page, 'ratio')).toBe(1);
-    expect(await p.page.evaluate(() => location.hash)).toBe('#/lambert?theta=0');
+    expect(await address(p.page)).toBe('#/lambert?theta=0');
     await p.page.$eval('[data-plot="beam"] .handle', (e) => (e as SVGGElement).focus());
     await p.page.keyboard.press('ArrowRight');
     await waitReady(p.page);

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { navigate, notices, openPage, recordingPage, url, waitReady, type OpenPage } from './harness.ts';
+import { address, navigate, notices, openPage, type OpenPage, recordingPage, url, waitReady } from './harness.ts';
 
 /**
  * Issue 14: every panel and every lecture step as a projected screen. The numbers are measured
@@ -405,7 +405,7 @@ describe('controls the state does not use are hidden; controls=a,b trims the pan
     expect(await shown(p.page)).toEqual(['shading', 'slices']);
     await p.page.select('select[name=shading]', 'flat');
     await waitReady(p.page);
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     expect(hash).toContain('controls=shading,slices');
     expect(hash).toContain('n=40'); // the hidden parameters keep their values
   });
@@ -445,7 +445,7 @@ describe('one theme and layout for the whole lab', () => {
     await p.page.waitForFunction(() => document.querySelector('[data-panel="phong"][data-ready]'), { polling: 'mutation' });
     expect(await theme()).toBe('projector');
     expect(await p.page.evaluate(() => document.documentElement.dataset.layout)).toBe('stage'); // the projector theme's default
-    expect(await p.page.evaluate(() => location.hash)).toContain('theme=projector');
+    expect(await address(p.page)).toContain('theme=projector');
     await openLecture(p.page, 2);
     expect(await theme()).toBe('projector');
     await p.page.keyboard.press('ArrowRight');
@@ -455,13 +455,13 @@ describe('one theme and layout for the whole lab', () => {
     // a plain link to a panel, with no theme in it: the remembered theme is used and written
     await navigate(p.page, '#/lambert');
     expect(await theme()).toBe('projector');
-    expect(await p.page.evaluate(() => location.hash)).toBe('#/lambert?theme=projector');
+    expect(await address(p.page)).toBe('#/lambert?theme=projector');
     // a new page on this browser remembers it too
     const again = await p.page.browserContext().newPage();
     await again.setViewport({ width: 1280, height: 720 });
     await again.goto(url('#/mach'), { waitUntil: 'load' });
     await waitReady(again);
-    expect(await again.evaluate(() => location.hash)).toBe('#/mach?theme=projector');
+    expect(await address(again)).toBe('#/mach?theme=projector');
     await again.close();
     // switching back in the toolbar is remembered as well
     await p.page.click('[data-action=menu]');

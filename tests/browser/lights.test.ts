@@ -7,7 +7,7 @@ import { parseQuery, splitQuery } from '../../src/params/url.ts';
 import { LIGHT_PRESETS, probePixel, reconcile, shadePixel, stateOf, type LightsState } from '../../src/panels/lights/model.ts';
 import { schema } from '../../src/panels/lights/schema.ts';
 import { compareGolden } from './golden.ts';
-import { watchDraws, navigate, notices, openPage, readout, readView, shownPicture, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { address, type Frame, navigate, notices, openPage, type OpenPage, readout, readView, shownPicture, waitReady, watchDraws } from './harness.ts';
 
 const SCHEMA = withCommon(schema);
 
@@ -100,7 +100,7 @@ describe('#/lights', () => {
     await navigate(p.page, '#/lights?lights=5&type=spot&l1_type=point');
     await p.page.click('button[data-preset="directional"]');
     await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     const values: ParamValues = parseQuery(hash.slice(hash.indexOf('?') + 1), SCHEMA).values;
     for (const [k, v] of Object.entries(LIGHT_PRESETS.directional.values)) expect(values[k], k).toEqual(v);
   });
@@ -236,7 +236,7 @@ describe('#/lights', () => {
     await p.page.focus('[data-code="opengl"] [data-bind="shininess."]');
     await p.page.keyboard.press('ArrowUp');
     await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
-    let hash = await p.page.evaluate(() => location.hash);
+    let hash = await address(p.page);
     const after = Number(new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('shininess'));
     expect(after).toBeGreaterThan(32);
     expect(await p.page.$eval('[data-bind="shininess."]', (e) => Number(e.textContent))).toBeCloseTo(after, 3);
@@ -248,7 +248,7 @@ describe('#/lights', () => {
     await p.page.mouse.move(box.x + box.width / 2 + 40, box.y + box.height / 2, { steps: 4 });
     await p.page.mouse.up();
     await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
-    hash = await p.page.evaluate(() => location.hash);
+    hash = await address(p.page);
     const pos = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('pos')!.split(',').map(Number);
     expect(pos[0]).toBeGreaterThan(2);
     expect(pos.slice(1)).toEqual([2, 3]);
@@ -260,7 +260,7 @@ describe('#/lights', () => {
     const box = (await canvas.boundingBox())!;
     await canvas.click({ offset: { x: box.width * 0.3, y: box.height * 0.6 } }); // scrolls it into view first
     await p.page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' });
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     const probe = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('probe')!.split(',').map(Number);
     expect(probe[0]).toBeCloseTo(0.3, 2);
     expect(probe[1]).toBeCloseTo(0.6, 2);
@@ -289,12 +289,12 @@ describe('#/lights', () => {
 
   it('a material preset sets the material controls; changing one makes it custom', async () => {
     await navigate(p.page, '#/lights?preset=ruby');
-    let hash = await p.page.evaluate(() => location.hash);
+    let hash = await address(p.page);
     expect(hash).toContain('preset=ruby');
     expect(hash).toContain('kd=0.61424,0.04136,0.04136');
     await navigate(p.page, `${hash.replace('kd=0.61424,0.04136,0.04136', 'kd=0.5,0.04136,0.04136')}`);
     await p.page.waitForFunction(() => location.hash.includes('preset') === false && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
-    hash = await p.page.evaluate(() => location.hash);
+    hash = await address(p.page);
     expect(hash).toContain('kd=0.5,0.04136,0.04136');
   });
 
@@ -308,7 +308,7 @@ describe('#/lights', () => {
     await p.page.mouse.move(box.x + 240, box.y + 180, { steps: 6 });
     await p.page.mouse.up();
     await p.page.waitForFunction(() => location.hash.includes('eye=') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     const eye = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('eye')!.split(',').map(Number);
     expect(Math.hypot(eye[0]!, eye[1]!, eye[2]!)).toBeCloseTo(5, 2);
     expect(Math.abs(eye[0]!)).toBeGreaterThan(0.5);
@@ -324,7 +324,7 @@ describe('#/lights', () => {
     await p.page.waitForFunction(() => location.hash.includes('probe=0.52,0.5') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
     await p.page.keyboard.press('ArrowLeft');
     await p.page.waitForFunction(() => location.hash.includes('eye=') && !!document.querySelector('[data-panel][data-ready]'), { polling: 100 });
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     const eye = new Map(splitQuery(hash.slice(hash.indexOf('?') + 1))).get('eye')!.split(',').map(Number);
     expect(eye[0]).toBeCloseTo(-5 * Math.sin(Math.PI / 36), 2);
   });
@@ -430,12 +430,12 @@ describe('#/lights: a value that cannot be used with the others, from a control'
       e.dispatchEvent(new Event('change'));
     });
     await waitReady(p.page);
-    expect(await p.page.evaluate(() => location.hash)).toContain('cutoff=90');
+    expect(await address(p.page)).toContain('cutoff=90');
     expect(await p.page.$eval('input[type="number"][name="cutoff"]', (e) => (e as HTMLInputElement).value)).toBe('90');
     expect((await notices(p.page)).filter((n) => n.includes('cutoff = “120”'))).toHaveLength(1);
     await p.page.select('select[name="preset"]', 'gold');
     await waitReady(p.page);
-    const values = parseQuery((await p.page.evaluate(() => location.hash)).split('?')[1] ?? '', SCHEMA).values;
+    const values = parseQuery((await address(p.page)).split('?')[1] ?? '', SCHEMA).values;
     expect(values.preset).toBe('gold');
     expect(values.kd).toEqual(MATERIAL_PRESETS.gold.kd);
     await p.close();

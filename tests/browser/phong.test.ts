@@ -410,7 +410,7 @@ describe('#/phong', () => {
     await navigate(p.page, '#/phong?phi=10&n=20');
     await p.page.$eval('[data-plot="reflection"] .handle', (e) => (e as SVGElement).focus());
     await p.page.keyboard.press('ArrowRight');
-    await p.page.waitForFunction(() => document.querySelector('[data-readout="phong"]')?.getAttribute('data-value') !== null && location.hash.includes('phi=12'), { polling: 'mutation' });
+    await p.page.waitForFunction(() => document.querySelector('[data-readout="phong"]')?.getAttribute('data-value') !== null && location.hash.includes('phi=12'), { polling: 'raf' });
     await waitReady(p.page);
     expect(await readout(p.page, 'phong')).toBe(readouts(state('phi=12&n=20')).phong);
   });

@@ -8,7 +8,7 @@ import { fitFor } from '../../src/panels/reflect/diagram.ts';
 import { derive, EYE, KD, KS, type ReflectState } from '../../src/panels/reflect/model.ts';
 import { ARROW_MAX, PATCH_HALF } from '../../src/panels/reflect/scene.ts';
 import { compareGolden, compareMarkupGolden } from './golden.ts';
-import { loseAndRestoreContext, navigate, recordingPage, notices, openPage, readout, readView, url, waitReady, type Frame, type OpenPage } from './harness.ts';
+import { address, type Frame, loseAndRestoreContext, navigate, notices, openPage, type OpenPage, readout, readView, recordingPage, url, waitReady } from './harness.ts';
 
 const D = Math.PI / 180;
 
@@ -169,7 +169,7 @@ describe('#/reflect', () => {
     await press(p.page, 'ArrowLeft');
     await press(p.page, 'ArrowLeft'); // already at 1: stays
     expect(await stepNow(p.page)).toBe(1);
-    expect(await p.page.evaluate(() => location.hash)).toContain('step=1');
+    expect(await address(p.page)).toContain('step=1');
     expect(await p.page.$eval('.reflect-steps li.current', (e) => (e as HTMLElement).dataset.step)).toBe('1');
     await press(p.page, 'ArrowRight');
     expect(await stepNow(p.page)).toBe(2);
@@ -204,7 +204,7 @@ describe('#/reflect', () => {
     // N's handle: ← tilts, ↑ lengthens
     await focus(p.page, '.handle[aria-label^="Normal"]');
     await press(p.page, 'ArrowUp');
-    expect(await p.page.evaluate(() => location.hash)).toContain('nlen=1.1');
+    expect(await address(p.page)).toContain('nlen=1.1');
     await press(p.page, 'Home');
     expect(await stepNow(p.page)).toBe(2);
 
@@ -234,7 +234,7 @@ describe('#/reflect', () => {
     await p.page.mouse.move(tx, ty, { steps: 4 });
     await p.page.mouse.up();
     await waitReady(p.page);
-    expect(await p.page.evaluate(() => location.hash)).toContain('theta=-20');
+    expect(await address(p.page)).toContain('theta=-20');
     expect(await readout(p.page, 'angle_out')).toBeCloseTo(20, 12);
     // N: direction and length follow the pointer
     const [nx, ny] = at(0, 1);
@@ -244,7 +244,7 @@ describe('#/reflect', () => {
     await p.page.mouse.move(mx, my, { steps: 4 });
     await p.page.mouse.up();
     await waitReady(p.page);
-    const hash = await p.page.evaluate(() => location.hash);
+    const hash = await address(p.page);
     expect(hash).toContain('ntilt=10');
     expect(hash).toContain('nlen=1.5');
   });

@@ -3,7 +3,7 @@
  * pan instead (touch-action), and every target measures at least 44 CSS px under a coarse pointer.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { recordingPage, url, waitReady, type OpenPage } from './harness.ts';
+import { address, type OpenPage, recordingPage, url, waitReady } from './harness.ts';
 
 const PHONE = { width: 390, height: 844, deviceScaleFactor: 2, isMobile: true, hasTouch: true };
 
@@ -83,7 +83,7 @@ describe('a phone (390×844, touch) on #/lambert', () => {
     const theta = await paramValue(o, 'theta');
     expect(theta).toBeLessThan(20);
     expect(await o.page.evaluate(() => scrollY)).toBe(scrollBefore);
-    expect(await o.page.evaluate(() => location.hash)).toContain(`theta=${theta}`);
+    expect(await address(o.page)).toContain(`theta=${theta}`);
   });
 
   it('buttons, inputs, selects and the handle measure at least 44 px', async () => {
