@@ -14,9 +14,10 @@ export function quantile(xs, q) {
 
 /**
  * In the page: open a panel from the home page, let it settle (its fonts in, two frames), then n
- * slider changes, each timed to the frame after data-ready (`times`; `ready`: to data-ready itself). Options: `open: false` starts on the
- * panel already shown (tests/tools/change-trace.mjs traces from there); `marks: true` brackets
- * each change with performance marks "change i start" and "change i end".
+ * slider changes, each timed to the frame after data-ready (`times`; `ready`: to data-ready
+ * itself). Options: `open: false` starts on the panel already shown (tests/tools/change-trace.mjs
+ * traces from there); `marks: true` brackets each change with performance marks "change i start"
+ * and "change i end".
  * Self-contained: puppeteer sends its source to the page.
  */
 export function inPage(id, n, o = {}) {

@@ -249,7 +249,6 @@ export async function openPage(route: string, o: { width?: number; height?: numb
   return p;
 }
 
-/** Wait until the panel (or the home page) says every view shows the current state. */
 /**
  * The address once it shows the open panel's state. A burst of changes rewrites the address at
  * most every 200 ms (src/main.ts, setAddress), so read at once after a change it can still show
@@ -268,6 +267,7 @@ export async function address(page: Page, timeout = 5_000): Promise<string> {
   return page.evaluate(() => location.hash);
 }
 
+/** Wait until the panel (or the home page) says every view shows the current state. */
 export async function waitReady(page: Page, timeout = 60_000): Promise<void> {
   await page.waitForFunction(() => !!document.querySelector('[data-panel][data-ready]'), { timeout, polling: 'mutation' });
 }
