@@ -195,27 +195,25 @@ async function showLecture(query: string, token: number): Promise<void> {
  * The address bar follows the state (CONTRACT.md), but each history.replaceState is a
  * same-document navigation that cost the browser's own main thread 13–15 ms here, on the two
  * cores that also draw the frame (RenderFrameHostImpl::DidCommitSameDocumentNavigation, a trace
- * of 20 #/accuracy changes). So a burst of changes (a drag, a held key, a script) rewrites it at
- * most every ADDRESS_MS: the first at once, the latest once ADDRESS_MS have passed since the
- * write before, so the address is never more than ADDRESS_MS behind. A control's change event
- * (a drag let go, a key, a typed number) writes it at once; a new route drops it.
+ * of 20 #/accuracy changes). So a change after a rest is written at once, and the changes of a
+ * burst (a drag, a script, the mach panel's turn) once it has rested ADDRESS_MS. A control's
+ * change event (a drag let go, a key, a typed number) writes at once; a new route drops it.
  */
 const ADDRESS_MS = 200;
-/** the address waiting for the end of the last write's ADDRESS_MS ('' : none), and that timer */
+/** the address not yet written ('' : none), and the timer of the burst's rest */
 let addressUrl = '', addressTimer = 0;
 function setAddress(url: string): void {
   addressUrl = url;
-  if (addressTimer) return;
-  history.replaceState(null, '', url);
-  addressUrl = '';
-  addressTimer = window.setTimeout(endOfWrite, ADDRESS_MS);
-}
-function endOfWrite(): void {
+  const rested = !addressTimer;
   clearTimeout(addressTimer);
-  addressTimer = 0;
-  if (addressUrl) setAddress(addressUrl);
+  addressTimer = window.setTimeout(() => ((addressTimer = 0), writeAddress()), ADDRESS_MS);
+  if (rested) writeAddress();
 }
-window.addEventListener('change', () => addressUrl && endOfWrite());
+function writeAddress(): void {
+  if (addressUrl) history.replaceState(null, '', addressUrl);
+  addressUrl = '';
+}
+window.addEventListener('change', writeAddress);
 
 async function route(): Promise<void> {
   const token = ++navToken;
