@@ -195,21 +195,24 @@ async function showLecture(query: string, token: number): Promise<void> {
  * The address bar follows the state (CONTRACT.md), but each history.replaceState is a
  * same-document navigation that cost the browser's own main thread 13–15 ms here, on the two
  * cores that also draw the frame (RenderFrameHostImpl::DidCommitSameDocumentNavigation, a trace
- * of 20 #/accuracy changes). So a change after a rest is written at once, and the changes of a
- * burst (a drag, a script, the mach panel's turn) once it has rested ADDRESS_MS. A control's
- * change event (a drag let go, a key, a typed number) writes at once; a new route drops it.
+ * of 20 #/accuracy changes). So the address is written once the changes have rested ADDRESS_MS,
+ * and in a burst (a drag, a script, the mach panel's turn) at most ADDRESS_MAX_MS after its
+ * first change not yet written: a drag's 30–60 changes a second cost one navigation. A
+ * control's change event (a drag let go, a key, a typed number) writes it at once; a new route
+ * drops it.
  */
-const ADDRESS_MS = 200;
-/** the address not yet written ('' : none), and the timer of the burst's rest */
-let addressUrl = '', addressTimer = 0;
+const ADDRESS_MS = 200, ADDRESS_MAX_MS = 1000;
+/** the address not yet written ('' : none), and the timers of the changes' rest and of the burst */
+let addressUrl = '', addressTimer = 0, addressMost = 0;
 function setAddress(url: string): void {
   addressUrl = url;
-  const rested = !addressTimer;
   clearTimeout(addressTimer);
-  addressTimer = window.setTimeout(() => ((addressTimer = 0), writeAddress()), ADDRESS_MS);
-  if (rested) writeAddress();
+  addressTimer = window.setTimeout(writeAddress, ADDRESS_MS);
+  addressMost ||= window.setTimeout(writeAddress, ADDRESS_MAX_MS);
 }
 function writeAddress(): void {
+  clearTimeout(addressMost);
+  addressMost = 0;
   if (addressUrl) history.replaceState(null, '', addressUrl);
   addressUrl = '';
 }

@@ -135,7 +135,7 @@ describe('the shell', () => {
     await p.close();
   });
 
-  it('writes the address at once after a rest, a burst of changes once it has rested 200 ms; a change event writes at once, a new route drops what waits', async () => {
+  it('writes the address once the changes rest 200 ms, in a burst at most a second behind; a change event writes at once, a new route drops what waits', async () => {
     const p = await openPage('#/lambert?theta=30');
     const seen = await p.page.evaluate(async () => {
       const writes: string[] = [];
@@ -146,26 +146,23 @@ describe('the shell', () => {
       };
       const slider = document.querySelector<HTMLInputElement>('[data-panel="lambert"] input[type="range"][name="theta"]')!;
       const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
-      // a drag's worth of changes, one a frame: a same-document navigation each would cost the browser 13–15 ms
-      let rests = 0, at = performance.now();
-      for (let i = 1; i <= 20; i++) {
-        slider.value = String(30 + i);
+      // a drag's worth of changes, one a frame for 1.5 s: a same-document navigation each would cost the browser 13–15 ms
+      const t0 = performance.now();
+      let rests = 0, at = t0, i = 0;
+      while (performance.now() - t0 < 1500) {
+        slider.value = String(31 + (i++ % 40));
         slider.dispatchEvent(new Event('input', { bubbles: true }));
         await frame();
         const now = performance.now();
         if (now - at >= 200) rests++; // a frame that long is a rest: its change may be written
         at = now;
       }
-      const burst = { writes: [...writes], rests };
+      const burst = { writes: writes.length, rests, ms: performance.now() - t0, value: slider.value };
       // rested 200 ms: the burst's last state is written
       await new Promise((r) => setTimeout(r, 250));
       const last = location.hash;
-      // after a rest, a change is written at once
+      // a change waits for the rest, or for a control's change event (the drag let go)
       slider.value = '12';
-      slider.dispatchEvent(new Event('input', { bubbles: true }));
-      const afterRest = location.hash;
-      // the next waits for the burst's rest, or for a control's change event (the drag let go)
-      slider.value = '13';
       slider.dispatchEvent(new Event('input', { bubbles: true }));
       const waiting = location.hash;
       slider.dispatchEvent(new Event('change', { bubbles: true }));
@@ -175,15 +172,14 @@ describe('the shell', () => {
       slider.dispatchEvent(new Event('input', { bubbles: true }));
       location.hash = '#/phong';
       await new Promise((r) => setTimeout(r, 300));
-      return { burst, last, afterRest, waiting, afterChange, route: location.hash };
+      return { burst, last, waiting, afterChange, route: location.hash };
     });
-    // the first change at once; the rest of the burst not before it rests
-    expect(seen.burst.writes[0]).toBe('#/lambert?theta=31');
-    expect(seen.burst.writes.length).toBeLessThanOrEqual(1 + seen.burst.rests);
-    expect(seen.last).toBe('#/lambert?theta=50');
-    expect(seen.afterRest).toBe('#/lambert?theta=12');
-    expect(seen.waiting).toBe('#/lambert?theta=12');
-    expect(seen.afterChange).toBe('#/lambert?theta=13');
+    // in the burst: written at least once (at most a second behind), and at most once a second
+    expect(seen.burst.writes).toBeGreaterThanOrEqual(1);
+    expect(seen.burst.writes).toBeLessThanOrEqual(seen.burst.rests + Math.ceil(seen.burst.ms / 1000));
+    expect(seen.last).toBe(`#/lambert?theta=${seen.burst.value}`);
+    expect(seen.waiting).toBe(seen.last);
+    expect(seen.afterChange).toBe('#/lambert?theta=12');
     expect(seen.route.startsWith('#/phong')).toBe(true);
     await p.close();
   });
