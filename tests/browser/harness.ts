@@ -250,9 +250,9 @@ export async function openPage(route: string, o: { width?: number; height?: numb
 }
 
 /**
- * The address once it shows the open panel's state. A burst of changes rewrites the address once
- * it has rested 200 ms (src/main.ts, setAddress), so read at once after a change it can still
- * show the one before. Waits until it is the panel's own query (MountedPanel.query), then returns it.
+ * The address once it shows the open panel's state. A change reaches the address once the
+ * changes have rested 200 ms (in a burst, at most a second later; src/main.ts, setAddress), so
+ * read at once after a change it can still show the one before. Waits until it is the panel's own query (MountedPanel.query), then returns it.
  */
 export async function address(page: Page, timeout = 5_000): Promise<string> {
   await page.waitForFunction(

@@ -27,7 +27,7 @@ const MESH_DEPS = ['compare', 'focus', 'shading', 'model', 'mesh', 'slices', 'st
 const MESH_NAMES: Record<string, string> = { uvsphere: 'UV sphere', icosphere: 'icosphere', cube: 'cube', cylinder: 'cylinder', teapot: 'teapot', bunny: 'bunny', tjunction: 'T-junction panel' };
 const STIMULUS_DEPS = ['focus', 'sigma_c', 'sigma_s', 'inhibit', 'size'];
 const PLANE_DEPS = ['interp', 'pan', 'size'];
-/** Turning speed while playing, degrees per second; the address is rewritten once per degree. */
+/** Turning speed while playing, degrees per second; `turn` is set once per degree (the address follows at most a second behind). */
 const TURN_SPEED = 10;
 
 /** compare=shading: the row's views, left to right; the main view (the panel's own) draws Gouraud. */
