@@ -19,12 +19,16 @@ export class Animation {
   private raf = 0;
   private last = 0;
 
-  /** tick(dt in seconds); return false to stop (the end of a one-off animation) */
+  /**
+   * tick(dt in seconds); return false to stop (the end of a one-off animation). The button says
+   * "Play <label>" / "Pause <label>", or `texts` where given.
+   */
   constructor(
-    private readonly label: string,
+    label: string,
     private readonly tick: (dt: number) => boolean | void,
+    private readonly texts: { play: string; pause: string } = { play: `Play ${label}`, pause: `Pause ${label}` },
   ) {
-    this.button = h('button', { type: 'button', class: 'play', 'aria-pressed': 'false', 'data-animation': label, text: `Play ${label}` });
+    this.button = h('button', { type: 'button', class: 'play', 'aria-pressed': 'false', 'data-animation': label, text: texts.play });
     this.button.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
   }
 
@@ -62,7 +66,7 @@ export class Animation {
 
   private show(): void {
     this.button.setAttribute('aria-pressed', String(this.playing));
-    this.button.textContent = `${this.playing ? 'Pause' : 'Play'} ${this.label}`;
+    this.button.textContent = this.playing ? this.texts.pause : this.texts.play;
   }
 
   dispose(): void {

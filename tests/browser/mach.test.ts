@@ -345,10 +345,21 @@ describe('#/mach', () => {
     await p.page.waitForFunction(() => /row=0\.75/.test(location.hash));
     await p.page.waitForSelector('[data-panel][data-ready]');
     expect((await profile(p)).row).toBe(Math.floor(0.25 * r.height));
+    const button = (): Promise<{ pressed: string | null; text: string | null }> =>
+      p.page.$eval('button.mach-play', (b) => ({ pressed: b.getAttribute('aria-pressed'), text: b.textContent }));
+    expect(await button()).toEqual({ pressed: 'false', text: '▶ Turn the mesh' });
     await p.page.click('button.mach-play');
+    expect(await button()).toEqual({ pressed: 'true', text: '❚❚ Pause' });
     await p.page.waitForFunction(() => /turn=[1-9]/.test(location.hash), { timeout: 20_000 });
     await p.page.click('button.mach-play');
+    expect(await button()).toEqual({ pressed: 'false', text: '▶ Turn the mesh' });
     await p.page.waitForSelector('[data-panel][data-ready]');
+    // paused, it stays where it stopped (10° a second: a turn would show within 0.3 s)
+    const turn = (): Promise<string> => p.page.$eval('input[type="range"][name="turn"]', (e) => (e as HTMLInputElement).value);
+    const stopped = await turn();
+    expect(Number(stopped)).toBeGreaterThan(0);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(await turn()).toBe(stopped);
   });
 
   it('draws the same frame again after the GL context is lost and restored', async () => {

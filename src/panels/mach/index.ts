@@ -8,6 +8,7 @@ import { lateralInhibition } from '../../model/mach.ts';
 import { Plot } from '../../plot/plot.ts';
 import type { PanelHost, PanelInstance, PanelModule } from '../../shell/panel.ts';
 import { h } from '../../ui/dom.ts';
+import { Animation } from '../../ui/motion.ts';
 import { formatNumber } from '../../ui/format.ts';
 import { readoutList } from '../../ui/readout.ts';
 import './mach.css';
@@ -63,12 +64,27 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
   meshView.setScene(meshScene);
   const rowLine = h('div', { class: 'mach-row-line', 'aria-hidden': 'true' });
   const rowHandle = h('div', { class: 'mach-row-handle', tabindex: 0, role: 'slider', 'aria-label': 'Profile row (drag, or use the arrow keys)', 'aria-valuemin': 0, 'aria-valuemax': 1 });
-  const playButton = h('button', { type: 'button', class: 'mach-play', text: '▶ Turn the mesh' });
+  // the slow turn, played and paused by its button: a degree at a time
+  let acc = 0;
+  const turning = new Animation(
+    'the turn',
+    (dt) => {
+      acc += dt * TURN_SPEED;
+      if (acc < 1) return;
+      const whole = Math.floor(acc);
+      acc -= whole;
+      let turn = host.values().turn + whole;
+      if (turn > 180) turn -= 360;
+      host.set({ turn: Math.round(turn * 10) / 10 });
+    },
+    { play: '▶ Turn the mesh', pause: '❚❚ Pause' },
+  );
+  turning.button.classList.add('mach-play');
   const meshCaption = h('figcaption');
   // the pixel whose facet the n·l and v readouts describe: the middle of the profile row
   const probeMark = h('div', { class: 'mach-probe', 'aria-hidden': 'true' });
   const mainLabel = h('figcaption', { class: 'mach-compare-label', text: COMPARED.find((c) => c.shading === MAIN_COMPARED)!.caption, hidden: true });
-  meshView.element.append(rowLine, rowHandle, probeMark, mainLabel, h('div', { class: 'mach-tools' }, playButton), meshCaption);
+  meshView.element.append(rowLine, rowHandle, probeMark, mainLabel, h('div', { class: 'mach-tools' }, turning.button), meshCaption);
   /** the row's other views, by shading, once compare=shading has been on */
   const compared = new Map<ShadingFrequency, { view: GLView; scene: MeshScene }>();
   const comparedViews = (): Array<{ view: GLView; scene: MeshScene }> => {
@@ -184,33 +200,6 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
     else return;
     e.preventDefault();
     host.set({ row: Number(Math.min(1, Math.max(0, next)).toFixed(4)) });
-  });
-
-  // play / pause the slow turn
-  let playing = false;
-  let raf = 0;
-  let last = 0;
-  let acc = 0;
-  const tick = (t: number): void => {
-    if (!playing) return;
-    if (last) acc += ((t - last) / 1000) * TURN_SPEED;
-    last = t;
-    if (acc >= 1) {
-      const whole = Math.floor(acc);
-      acc -= whole;
-      let turn = host.values().turn + whole;
-      if (turn > 180) turn -= 360;
-      host.set({ turn: Math.round(turn * 10) / 10 });
-    }
-    raf = requestAnimationFrame(tick);
-  };
-  playButton.addEventListener('click', () => {
-    playing = !playing;
-    playButton.textContent = playing ? '❚❚ Pause' : '▶ Turn the mesh';
-    playButton.setAttribute('aria-pressed', String(playing));
-    last = 0;
-    if (playing) raf = requestAnimationFrame(tick);
-    else cancelAnimationFrame(raf);
   });
 
   let builtKey = '';
@@ -483,8 +472,7 @@ function mount(host: PanelHost<MachValues>): PanelInstance<MachValues> {
       first = false;
     },
     dispose() {
-      playing = false;
-      cancelAnimationFrame(raf);
+      turning.dispose();
     },
   };
 }
