@@ -120,11 +120,15 @@ export default defineConfig(({ mode, command }) => {
         // the lab (index.html) and the custom element's script, dist/shading-lab.js
         input: { index: resolve(root, 'index.html'), 'shading-lab': resolve(root, 'src/embed.ts') },
         output: {
-          entryFileNames: (c) => (c.name === 'shading-lab' ? 'shading-lab.js' : 'assets/[name]-[hash].js'),
+          // Content hashes of 6 characters, not 8: 36 bits, no collision to fear among the site's
+          // ~150 files, and random text gzip cannot shrink, in every import of every chunk (the
+          // shell names each panel's): 154 B gzip less on #/accuracy's first download
+          // (`npm run build && node tests/tools/load-metrics.mjs '#/accuracy'`: 46,104 → 45,950).
+          entryFileNames: (c) => (c.name === 'shading-lab' ? 'shading-lab.js' : 'assets/[name]-[hash:6].js'),
           // panel chunks named after their panel: a test checks an element loads only its own
           chunkFileNames: (c) => {
             const m = /[/\\]src[/\\]panels[/\\]([^/\\]+)[/\\]index\.ts$/.exec(c.facadeModuleId ?? '');
-            return m ? `assets/panel-${m[1]}-[hash].js` : 'assets/[name]-[hash].js';
+            return m ? `assets/panel-${m[1]}-[hash:6].js` : 'assets/[name]-[hash:6].js';
           },
         },
       },
