@@ -5,12 +5,10 @@
 // build, the median over the rounds of each figure. A measurement, not a test.
 // Usage: npm run build && node tests/tools/ab-latency.mjs <panel> <distA> <distB> [--rounds 6] [--changes 60] [--no-drag]
 //   (a second build: `npx vite build --outDir /tmp/b --emptyOutDir` on the other code)
-import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import puppeteer from 'puppeteer';
 import { dragSlider, inPage, quantile } from '../../bench/input-latency.mjs';
-import { serve } from '../../bench/run.mjs';
+import { launchBench, serve } from '../../bench/run.mjs';
 
 const { values: opt, positionals } = parseArgs({ allowPositionals: true, options: { rounds: { type: 'string', default: '6' }, changes: { type: 'string', default: '60' }, 'no-drag': { type: 'boolean' } } });
 const [id, ...dists] = positionals;
@@ -20,11 +18,8 @@ if (!id || dists.length !== 2) {
 }
 const N = Number(opt.changes);
 const servers = await Promise.all(dists.map((d) => serve(resolve(d))));
-const exe = process.env.PUPPETEER_EXECUTABLE_PATH ?? ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => { try { statSync(p); return true; } catch { return false; } });
-// as input-latency.mjs: the page composited on the CPU, WebGL from SwiftShader
-const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars'];
-if (process.getuid?.() === 0) args.push('--no-sandbox');
-const browser = await puppeteer.launch({ headless: true, executablePath: exe, args });
+// the bench's browser for input_to_frame: the page composited on the CPU, WebGL from SwiftShader
+const browser = await launchBench({ softwareCompositing: true });
 const names = ['A', 'B'];
 const rows = [[], []];
 const f = (x) => (x ?? NaN).toFixed(1).padStart(7);

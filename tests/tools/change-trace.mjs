@@ -10,18 +10,15 @@ import { readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import puppeteer from 'puppeteer';
 import { inPage } from '../../bench/input-latency.mjs';
-import { serve } from '../../bench/run.mjs';
+import { launchBench, serve } from '../../bench/run.mjs';
 
 const { values: opt, positionals } = parseArgs({ allowPositionals: true, options: { changes: { type: 'string', default: '30' }, slowest: { type: 'string', default: '0' }, dist: { type: 'string' } } });
 const id = positionals[0] ?? 'mach';
 const N = Number(opt.changes);
 const server = await serve(resolve(opt.dist ?? resolve(import.meta.dirname, '../../dist')));
-// as input-latency.mjs: the page composited on the CPU, WebGL from SwiftShader
-const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-gpu-compositing', '--no-first-run', '--hide-scrollbars', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-if (process.getuid?.() === 0) args.push('--no-sandbox');
-const browser = await puppeteer.launch({ headless: true, executablePath: process.env.PUPPETEER_EXECUTABLE_PATH ?? '/usr/lib/chromium/chromium', args });
+// as input-latency.mjs: the bench's browser, the page composited on the CPU, WebGL from SwiftShader
+const browser = await launchBench({ softwareCompositing: true });
 const page = await browser.newPage();
 await page.setViewport({ width: 1280, height: 720 });
 await page.goto(`${server.url}/index.html#/${id}`);

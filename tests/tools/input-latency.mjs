@@ -11,22 +11,18 @@
 //                   browser does (by default on the CPU, as bench/results.json's input_to_frame)
 //   --dist <dir>    the built site to serve (default dist/; `vite build --minify false` for
 //                   readable profiles)
-import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import puppeteer from 'puppeteer';
 import { inputToFrame } from '../../bench/input-latency.mjs';
-import { serve } from '../../bench/run.mjs';
+import { launchBench, serve } from '../../bench/run.mjs';
 
 const { values: opt } = parseArgs({ options: { changes: { type: 'string', default: '60' }, profile: { type: 'string' }, only: { type: 'string' }, 'swiftshader-compositing': { type: 'boolean' }, dist: { type: 'string' } } });
 const N = Number(opt.changes);
 // the built site, served as the bench serves it
 const server = await serve(resolve(opt.dist ?? resolve(import.meta.dirname, '../../dist')));
 const base = server.url;
-const exe = process.env.PUPPETEER_EXECUTABLE_PATH ?? ['/usr/lib/chromium/chromium', '/usr/bin/chromium'].find((p) => { try { statSync(p); return true; } catch { return false; } });
-const args = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--hide-scrollbars', ...(opt['swiftshader-compositing'] ? [] : ['--disable-gpu-compositing'])];
-if (process.getuid?.() === 0) args.push('--no-sandbox');
-const browser = await puppeteer.launch({ headless: true, executablePath: exe, args });
+// the bench's own browser (bench/run.mjs), composited on the CPU unless asked otherwise
+const browser = await launchBench({ softwareCompositing: !opt['swiftshader-compositing'] });
 const onPanel = async (page, id) => {
   if (opt.profile !== id) return null;
   // a CPU profile of this panel's changes: the heaviest functions by self time
