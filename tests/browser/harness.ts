@@ -318,11 +318,24 @@ export async function watchDraws(page: Page): Promise<() => Promise<string[]>> {
   });
 }
 
-/** A view's picture as the page shows it (a screenshot: not a fresh draw, as readView makes), base64 PNG. */
+/**
+ * A view's picture as the page shows it (a screenshot: not a fresh draw, as readView makes), base64 PNG.
+ * Taken inside the viewport (the view is scrolled into it first). Puppeteer's default for an
+ * element, captureBeyondViewport, has Chromium emulate another view size during the capture; on
+ * a loaded machine the page got a frame at that size (the body 1 px wide, then 1280 px again) and
+ * redrew every view twice, which a test that counts draws (lights.test.ts, a probe moved) saw as
+ * the panel's own redraw: CI failed on it once, and 2 runs of 3 failed here with both cores busy.
+ */
 export async function shownPicture(page: Page, name: string): Promise<string> {
   const el = await page.$(`canvas[data-view="${name}"]`);
   if (!el) throw new Error(`no view named ${name}`);
-  return Buffer.from(await el.screenshot({ encoding: 'binary' })).toString('base64');
+  const box = await el.evaluate((e) => {
+    e.scrollIntoView({ block: 'nearest', inline: 'nearest' });
+    const r = e.getBoundingClientRect();
+    return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, vw: innerWidth, vh: innerHeight };
+  });
+  if (box.top < 0 || box.left < 0 || box.bottom > box.vh || box.right > box.vw) throw new Error(`view ${name} does not fit in the viewport (${box.vw}×${box.vh}): its picture would be cut`);
+  return Buffer.from(await el.screenshot({ encoding: 'binary', captureBeyondViewport: false, scrollIntoView: false })).toString('base64');
 }
 
 /** Draw a view and read its pixels back (rows top to bottom). */
