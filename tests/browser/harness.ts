@@ -335,7 +335,7 @@ export async function shownPicture(page: Page, name: string): Promise<string> {
     return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, vw: innerWidth, vh: innerHeight };
   });
   if (box.top < 0 || box.left < 0 || box.bottom > box.vh || box.right > box.vw) throw new Error(`view ${name} does not fit in the viewport (${box.vw}×${box.vh}): its picture would be cut`);
-  return Buffer.from(await el.screenshot({ encoding: 'binary', captureBeyondViewport: false, scrollIntoView: false })).toString('base64');
+  return Buffer.from(await el.screenshot({ encoding: 'binary', captureBeyondViewport: false })).toString('base64');
 }
 
 /** Draw a view and read its pixels back (rows top to bottom). */
