@@ -356,10 +356,10 @@ export async function notices(page: Page): Promise<string[]> {
  * data-ready was set) and then for data-ready on the panel the address names now ('' is the
  * home page, which is also where an unknown panel goes). Setting the hash it already has
  * changes nothing, so then the panel on screen is the one to wait for.
- * Not for lecture mode, which opens its state after a module load: wait on its step there.
+ * Not for lecture mode, which opens its state after a module load: navigateLecture() waits for it.
  */
 export async function navigate(page: Page, route: string, timeout = 60_000): Promise<void> {
-  if (/^#?\/lecture\b/.test(route)) throw new Error('navigate() cannot tell when a lecture step is shown; wait on the lecture bar instead');
+  if (/^#?\/lecture\b/.test(route)) throw new Error('navigate() cannot tell when a lecture step is shown; use navigateLecture()');
   const hash = await page.evaluate(async (r) => {
     const before = location.hash;
     let onChange = (): void => {};
@@ -371,6 +371,41 @@ export async function navigate(page: Page, route: string, timeout = 60_000): Pro
     return location.hash;
   }, route);
   await waitPanelReady(page, parseRoute(hash).panel, timeout);
+}
+
+/**
+ * Set a lecture address (`#/lecture?…`) and wait until the lecture has opened it and its panel
+ * is drawn. The step counter and data-ready may already read as wanted from the state before
+ * (the same step, answered or changed), so this first waits until the lecture has shown a step
+ * for the new address: it sets the counter's text again (a new text node), and in the same task
+ * hands the panel its state, which takes data-ready away when the state changes. Waiting on the
+ * counter's text alone let a key pressed next reach the step before, under load (CPU busy): a
+ * revealed question stepped on, then the new step came up unanswered. `step` (1-based), when
+ * given, is the step the counter must then show.
+ */
+export async function navigateLecture(page: Page, route: string, step?: number, timeout = 60_000): Promise<void> {
+  if (!/^#?\/lecture\b/.test(route)) throw new Error(`navigateLecture() opens lecture addresses only, not ${route}`);
+  await page.evaluate(
+    async (r, ms) => {
+      const count = document.querySelector('[data-lecture-count]');
+      const before = count?.firstChild ?? null;
+      const shown = new Promise<void>((resolve, reject) => {
+        if (!count) return resolve(); // no lecture open yet: the wait below is enough
+        const watch = new MutationObserver(() => {
+          if (count.firstChild === before) return;
+          watch.disconnect();
+          resolve();
+        });
+        watch.observe(count, { childList: true });
+        setTimeout(() => reject(new Error(`the lecture did not show a step for ${r} within ${ms} ms`)), ms);
+      });
+      location.hash = r;
+      await shown;
+    },
+    route,
+    timeout,
+  );
+  await page.waitForFunction((k) => (k === null || !!document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`)) && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation', timeout }, step ?? null);
 }
 
 /** Wait for data-ready on the panel with this id ('' = the home page). */

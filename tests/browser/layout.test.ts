@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { address, navigate, notices, openPage, type OpenPage, recordingPage, url, waitReady } from './harness.ts';
+import { address, navigate, navigateLecture, notices, openPage, type OpenPage, recordingPage, url, waitReady } from './harness.ts';
 
 /**
  * Issue 14: every panel and every lecture step as a projected screen. The numbers are measured
@@ -142,10 +142,7 @@ function measure(page: Page): Promise<Measure> {
 
 /** Open lecture mode at a step (navigate() proves panel routes only) and wait for its frame. */
 async function openLecture(page: Page, step: number): Promise<void> {
-  await page.evaluate((k) => {
-    location.hash = `#/lecture?step=${k}`;
-  }, step);
-  await page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`) && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation', timeout: 60_000 }, step);
+  await navigateLecture(page, `#/lecture?step=${step}`, step);
 }
 
 /** What a stage must hold, with a message naming the panel or step. */

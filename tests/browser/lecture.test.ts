@@ -3,7 +3,7 @@ import { lambertRatio } from '../../src/model/lambert.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { notices, openPage, readout, waitReady, type OpenPage } from './harness.ts';
+import { navigateLecture, notices, openPage, readout, waitReady, type OpenPage } from './harness.ts';
 import type { Page } from 'puppeteer';
 
 const steps = builtInSteps(LECTURE_STATES, (id) => PANEL_INFO.some((p) => p.meta.id === id));
@@ -76,10 +76,7 @@ describe('lecture mode', () => {
 
   it('leaves arrow keys to a focused slider', async () => {
     const k = steps.findIndex((s) => s.panel === 'lambert') + 1;
-    await p.page.evaluate((k) => {
-      location.hash = `#/lecture?step=${k}`;
-    }, k);
-    await p.page.waitForFunction((k) => location.hash === `#/lecture?step=${k}` && !!document.querySelector('[data-panel="lambert"][data-ready]'), { polling: 'mutation' }, k);
+    await navigateLecture(p.page, `#/lecture?step=${k}`, k);
     await p.page.focus('input[type=range][name=theta]');
     const before = await readout(p.page, 'ratio');
     await p.page.keyboard.press('ArrowRight');

@@ -4,7 +4,7 @@ import { lambertRatio } from '../../src/model/lambert.ts';
 import { builtInSteps, formatLectureQuery } from '../../src/shell/lecture-query.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { openPage, readout, waitReady, type OpenPage } from './harness.ts';
+import { navigateLecture, openPage, readout, waitReady, type OpenPage } from './harness.ts';
 
 const steps = builtInSteps(LECTURE_STATES, (id) => PANEL_INFO.some((p) => p.meta.id === id));
 /** 1-based step of the first built-in question on the lambert panel (60°: how bright?) */
@@ -47,10 +47,7 @@ async function answered(page: Page): Promise<void> {
 
 /** Show lecture step k (1-based) afresh and wait until its panel is drawn. */
 async function showStep(page: Page, k: number): Promise<void> {
-  await page.evaluate((k) => {
-    location.hash = `#/lecture?step=${k}&x=${Math.random()}`;
-  }, k);
-  await page.waitForFunction((k) => document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`) && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' }, k);
+  await navigateLecture(page, `#/lecture?step=${k}&x=${Math.random()}`, k);
 }
 
 /** Wait until the lambert panel's ratio readout shows the cosine of theta. */
