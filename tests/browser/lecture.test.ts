@@ -3,7 +3,7 @@ import { lambertRatio } from '../../src/model/lambert.ts';
 import { LECTURE_STATES } from '../../src/shell/lecture-states.ts';
 import { builtInSteps } from '../../src/shell/lecture-query.ts';
 import { PANEL_INFO } from '../unit/panels.ts';
-import { navigateLecture, notices, openPage, readout, waitReady, type OpenPage } from './harness.ts';
+import { navigate, navigateLecture, notices, openPage, readout, waitReady, type OpenPage } from './harness.ts';
 import type { Page } from 'puppeteer';
 
 const steps = builtInSteps(LECTURE_STATES, (id) => PANEL_INFO.some((p) => p.meta.id === id));
@@ -105,10 +105,7 @@ describe('my lecture', () => {
       ['#/lambert?theta=45&kd=0.5', 'Forty-five degrees'],
       ['#/lambert?theta=-20&clamp=0', 'Minus twenty & no clamp'],
     ] as const) {
-      await p.page.evaluate((r) => {
-        location.hash = r;
-      }, route);
-      await p.page.waitForFunction((r) => location.hash === r && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation' }, route);
+      await navigate(p.page, route); // the hash alone reads as set before the panel has its state
       await p.page.click('[data-action="add-to-lecture"]');
       const box = await p.page.waitForSelector('form.snippet:not([hidden]) input[type=text]');
       await box!.evaluate((e) => ((e as HTMLInputElement).value = ''));
