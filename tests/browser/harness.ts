@@ -380,10 +380,10 @@ export async function navigate(page: Page, route: string, timeout = 60_000): Pro
  * for the new address: it sets the counter's text again (a new text node), and in the same task
  * hands the panel its state, which takes data-ready away when the state changes. Waiting on the
  * counter's text alone let a key pressed next reach the step before, under load (CPU busy): a
- * revealed question stepped on, then the new step came up unanswered. `step` (1-based), when
- * given, is the step the counter must then show.
+ * revealed question stepped on, then the new step came up unanswered. `step` (1-based) is the
+ * step the counter must then show.
  */
-export async function navigateLecture(page: Page, route: string, step?: number, timeout = 60_000): Promise<void> {
+export async function navigateLecture(page: Page, route: string, step: number, timeout = 60_000): Promise<void> {
   if (!/^#?\/lecture\b/.test(route)) throw new Error(`navigateLecture() opens lecture addresses only, not ${route}`);
   await page.evaluate(
     async (r, ms) => {
@@ -394,10 +394,14 @@ export async function navigateLecture(page: Page, route: string, step?: number, 
         const watch = new MutationObserver(() => {
           if (count.firstChild === before) return;
           watch.disconnect();
+          clearTimeout(late);
           resolve();
         });
         watch.observe(count, { childList: true });
-        setTimeout(() => reject(new Error(`the lecture did not show a step for ${r} within ${ms} ms`)), ms);
+        const late = setTimeout(() => {
+          watch.disconnect();
+          reject(new Error(`the lecture did not show a step for ${r} within ${ms} ms`));
+        }, ms);
       });
       location.hash = r;
       await shown;
@@ -405,7 +409,7 @@ export async function navigateLecture(page: Page, route: string, step?: number, 
     route,
     timeout,
   );
-  await page.waitForFunction((k) => (k === null || !!document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`)) && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation', timeout }, step ?? null);
+  await page.waitForFunction((k) => !!document.querySelector('[data-lecture-count]')?.textContent?.startsWith(`${k} /`) && !!document.querySelector('[data-panel][data-ready]'), { polling: 'mutation', timeout }, step);
 }
 
 /** Wait for data-ready on the panel with this id ('' = the home page). */
